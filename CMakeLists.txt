@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(truelight VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(TRUELIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TRUELIGHT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(TRUELIGHT_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(TruelightWarnings)
+include(TruelightDependencies)
+include(TruelightTesting)
+
+enable_testing()
+
+add_subdirectory(shared_shading)
+add_subdirectory(scenes)
+add_subdirectory(raster_gl)
+add_subdirectory(rt_reference)
+add_subdirectory(reports)
+add_subdirectory(apps)
+add_subdirectory(tests)
+add_subdirectory(bench)

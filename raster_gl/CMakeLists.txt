@@ -1,0 +1,1 @@
+# raster_gl: filled in by its module's work.

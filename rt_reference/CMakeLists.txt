@@ -1,0 +1,1 @@
+# rt_reference: filled in by its module's work.

@@ -1,0 +1,1 @@
+# shared_shading: filled in by its module's work.
