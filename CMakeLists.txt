@@ -22,6 +22,7 @@ enable_testing()
 
 add_subdirectory(shared_shading)
 add_subdirectory(scenes)
+add_subdirectory(scenes/tools)
 add_subdirectory(raster_gl)
 add_subdirectory(rt_reference)
 add_subdirectory(reports)

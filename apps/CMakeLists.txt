@@ -1,1 +1,8 @@
-# apps: filled in by its module's work.
+# The truelight command: a thin layer over the libraries (argument parsing, exit codes).
+add_executable(truelight truelight_main.cpp commands.cpp)
+target_link_libraries(truelight PRIVATE scenes CLI11::CLI11 truelight_warnings)
+target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
+
+add_test(NAME apps.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
+                               $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.cli PROPERTIES LABELS cpu)

@@ -1,0 +1,46 @@
+// truelight: checks a rasterizer's lighting against an Embree reference, pixel by pixel.
+// This file only parses the command line and maps failures to exit codes; the work is done by
+// the libraries.
+#include <cstdlib>
+#include <exception>
+#include <functional>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "truelight/scenes/scene_loader.hpp"
+
+int main(int argc, char** argv) {
+  using namespace truelight::apps;
+  CLI::App app{"truelight: tells a rasterizer's author, pixel by pixel, whether its lighting is "
+               "right, by rendering the same scene with OpenGL and with an Embree ray caster."};
+  app.set_version_flag("--version", TRUELIGHT_VERSION);
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes:\n"
+      "  0  success\n"
+      "  1  the comparison failed: the lighting is wrong\n"
+      "  2  bad input: a malformed scene, a missing file, a bad option\n"
+      "  3  the environment cannot render (no EGL display, no OpenGL 4.5)\n");
+
+  std::function<int()> run;
+  addSceneCommands(app, run);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitSuccess : kExitBadInput;
+  }
+  try {
+    return run ? run() : kExitBadInput;
+  } catch (const truelight::scenes::SceneError& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}

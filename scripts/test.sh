@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Builds truelight and runs every test:
+#   1. a release build, all tests (labels cpu and gl; gl tests use a headless EGL context);
+#   2. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests;
+#   3. a short libFuzzer run (clang) of the scene loader over the project's scenes.
+# Set TRUELIGHT_QUICK=1 to run only the first.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+cd "$TRUELIGHT_ROOT"
+export LP_NUM_THREADS=${LP_NUM_THREADS:-2}
+
+echo "== release build and tests"
+truelight_build build -DCMAKE_BUILD_TYPE=Release -DTRUELIGHT_WERROR=ON
+ctest --test-dir build --output-on-failure --timeout 600
+
+if [ "${TRUELIGHT_QUICK:-0}" = 1 ]; then
+  exit 0
+fi
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+truelight_build build-asan -DCMAKE_BUILD_TYPE=Debug -DTRUELIGHT_SANITIZE=ON
+# Mesa's llvmpipe keeps some allocations for the life of the process; the suppressions name
+# only libraries outside this project.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  LSAN_OPTIONS=suppressions=$TRUELIGHT_ROOT/scripts/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure --timeout 900
+
+echo "== libFuzzer run of the scene loader"
+TRUELIGHT_TARGETS=scene_loader_fuzzer truelight_build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DTRUELIGHT_FUZZ=ON -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+ctest --test-dir build-fuzz --output-on-failure -L fuzz --timeout 300
