@@ -1,0 +1,1 @@
+# scenes tests: see below.
