@@ -29,3 +29,7 @@ add_subdirectory(reports)
 add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# Every C++ and GLSL file follows .clang-format.
+add_test(NAME format.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(format.clang_format PROPERTIES LABELS cpu)

@@ -14,8 +14,9 @@
 
 int main(int argc, char** argv) {
   using namespace truelight::apps;
-  CLI::App app{"truelight: tells a rasterizer's author, pixel by pixel, whether its lighting is "
-               "right, by rendering the same scene with OpenGL and with an Embree ray caster."};
+  CLI::App app{
+      "truelight: tells a rasterizer's author, pixel by pixel, whether its lighting is "
+      "right, by rendering the same scene with OpenGL and with an Embree ray caster."};
   app.set_version_flag("--version", TRUELIGHT_VERSION);
   app.require_subcommand(1);
   app.footer(

@@ -1,1 +1,12 @@
-# rt_reference: filled in by its module's work.
+# rt_reference: the Embree ray caster that computes the ground truth on its own path.
+add_library(rt_reference STATIC
+  src/camera_model.cpp
+  src/embree_device.cpp
+  src/primary_visibility.cpp
+  src/ray_scene.cpp)
+target_include_directories(rt_reference PUBLIC include)
+target_link_libraries(rt_reference PUBLIC scenes embree TBB::tbb glm::glm PRIVATE truelight_warnings)
+
+truelight_add_test(rt_reference_test LABEL cpu
+  SOURCES tests/camera_model_test.cpp tests/primary_visibility_test.cpp
+  LIBS rt_reference)

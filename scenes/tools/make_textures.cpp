@@ -134,8 +134,12 @@ Rgba tire(int x, int y, int size) {
   return {g + n, g + n, g + n, 1};
 }
 
-Rgba headlight(int, int, int) { return {1.0f, 1.0f, 0.92f, 1}; }
-Rgba brakelight(int, int, int) { return {0.90f, 0.05f, 0.05f, 1}; }
+Rgba headlight(int, int, int) {
+  return {1.0f, 1.0f, 0.92f, 1};
+}
+Rgba brakelight(int, int, int) {
+  return {0.90f, 0.05f, 0.05f, 1};
+}
 
 // An 8x8 black-and-white checker: the texture-LOD scene's pattern.
 Rgba checker(int x, int y, int size) {
@@ -152,9 +156,12 @@ Pattern skyFace(int face, bool night) {
     const float u = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(size) - 1.0f;
     const float v = 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(size) - 1.0f;
     float elevation = 0.0f;  // sin of the elevation angle
-    if (face == 2) elevation = 1.0f / std::sqrt(1.0f + u * u + v * v);
-    else if (face == 3) elevation = -1.0f / std::sqrt(1.0f + u * u + v * v);
-    else elevation = -v / std::sqrt(1.0f + u * u + v * v);
+    if (face == 2)
+      elevation = 1.0f / std::sqrt(1.0f + u * u + v * v);
+    else if (face == 3)
+      elevation = -1.0f / std::sqrt(1.0f + u * u + v * v);
+    else
+      elevation = -v / std::sqrt(1.0f + u * u + v * v);
     const Rgba zenith = night ? Rgba{0.01f, 0.01f, 0.04f, 1} : Rgba{0.20f, 0.45f, 0.85f, 1};
     const Rgba horizon = night ? Rgba{0.05f, 0.05f, 0.12f, 1} : Rgba{0.75f, 0.85f, 0.95f, 1};
     const Rgba earth = night ? Rgba{0.02f, 0.02f, 0.02f, 1} : Rgba{0.35f, 0.33f, 0.30f, 1};
@@ -188,11 +195,11 @@ int main(int argc, char** argv) {
     Pattern pattern;
   };
   const std::vector<Entry> textures = {
-      {"grass.png", 64, grass},         {"road.png", 64, road},
-      {"tree.png", 32, tree},           {"lamp.png", 32, lampMetal},
-      {"lamp_bulb.png", 16, lampBulb},  {"window.png", 32, window},
-      {"car_paint.png", 32, carPaint},  {"tire.png", 32, tire},
-      {"headlight.png", 4, headlight},  {"brakelight.png", 4, brakelight},
+      {"grass.png", 64, grass},        {"road.png", 64, road},
+      {"tree.png", 32, tree},          {"lamp.png", 32, lampMetal},
+      {"lamp_bulb.png", 16, lampBulb}, {"window.png", 32, window},
+      {"car_paint.png", 32, carPaint}, {"tire.png", 32, tire},
+      {"headlight.png", 4, headlight}, {"brakelight.png", 4, brakelight},
       {"checker.png", 64, checker},
   };
   bool ok = true;

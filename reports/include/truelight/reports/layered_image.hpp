@@ -1,0 +1,49 @@
+// A float image made of named layers (`raster.R`, `reference.G`, `mask.Y`...), as tev, Nuke and
+// OpenImageIO name the channels of a multi-layer EXR, and its lossless EXR file form.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace truelight::reports {
+
+// Reading or writing an image failed; the message names the file and the reason.
+class ImageIoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class LayeredImage {
+ public:
+  LayeredImage(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // Adds the channels `layer.c` for each c in `channels` (e.g. "raster", {"R", "G", "B", "A"}),
+  // initialized to zero. Throws std::invalid_argument on a duplicate or empty name.
+  void addLayer(const std::string& layer, const std::vector<std::string>& channels);
+  bool hasChannel(const std::string& fullName) const;
+  // The plane of one channel (row-major, row 0 at the top), by its full name `layer.c`.
+  std::vector<float>& channel(const std::string& fullName);
+  const std::vector<float>& channel(const std::string& fullName) const;
+  const std::vector<std::string>& channelNames() const { return names_; }
+
+ private:
+  int width_;
+  int height_;
+  std::vector<std::string> names_;
+  std::vector<std::vector<float>> planes_;
+};
+
+// Writes `image` as one 32-bit float EXR with PIZ compression (lossless; measured the fastest
+// lossless codec for float here). The file is written under a temporary name in the same
+// folder and renamed into place, so a failure never leaves a half-written file.
+void writeExr(const std::filesystem::path& file, const LayeredImage& image);
+
+// Reads every channel of an image file (any format OpenImageIO reads) as float.
+LayeredImage readImage(const std::filesystem::path& file);
+
+}  // namespace truelight::reports

@@ -1,0 +1,55 @@
+// The reference's own camera: the course's view matrix and OpenGL's perspective, computed here
+// in double precision from the scene's camera parameters (never from the rasterizer's
+// matrices), and the ray through each pixel centre.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "truelight/scenes/scene.hpp"
+
+namespace truelight::rt {
+
+struct Ray {
+  glm::dvec3 origin{0.0};
+  glm::dvec3 direction{0.0, 0.0, -1.0};  // unit, world space
+};
+
+class CameraModel {
+ public:
+  // Throws std::invalid_argument for a size of zero or beyond kMaxImageSize, a non-finite
+  // position or angle, or a field of view outside (0, 180) degrees.
+  CameraModel(const scenes::Camera& camera, int width, int height);
+
+  // view = rotateX(-pitch) * rotateY(-yaw) * translate(-position), as the course builds it.
+  const glm::dmat4& viewFromWorld() const { return viewFromWorld_; }
+  const glm::dmat4& worldFromView() const { return worldFromView_; }
+  // OpenGL's perspective (glm::perspective's convention: clip z in [-w, w]).
+  const glm::dmat4& clipFromView() const { return clipFromView_; }
+  double near() const { return near_; }
+  double far() const { return far_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // The view-space direction (not normalized, z = -1) through the image point (x, y), in pixels
+  // from the top-left corner of the image: the pixel centre of column i, row j is
+  // (i + 0.5, j + 0.5). Row 0 is the top of the image.
+  glm::dvec3 viewDirectionThrough(double x, double y) const;
+  // The world-space ray through the centre of pixel (column, row).
+  Ray rayThroughPixelCentre(int column, int row) const;
+
+ private:
+  int width_;
+  int height_;
+  double near_;
+  double far_;
+  double tanHalfFovY_;
+  double aspect_;
+  glm::dvec3 position_;
+  glm::dmat4 viewFromWorld_;
+  glm::dmat4 worldFromView_;
+  glm::dmat4 clipFromView_;
+};
+
+inline constexpr int kMaxImageSize = 16384;
+
+}  // namespace truelight::rt
