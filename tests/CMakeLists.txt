@@ -1,1 +1,7 @@
-# tests: filled in by its module's work.
+# tests: checks that span modules.
+
+# The GLSL build of the shared lighting (a compute shader on the EGL context) against its C++
+# build, over the same cases (shared_shading/tests/parity_kernel.glsl).
+truelight_add_test(shading_parity_test LABEL gl
+                   SOURCES shading_parity_test.cpp
+                   LIBS raster_gl shared_shading_parity_kernel)

@@ -1,0 +1,263 @@
+// The lighting math of both renderers, written once (GLSL and C++, see prelude.glsl for the
+// rules). Formulas, composition and guards are explained in docs/SHADING.md.
+//
+// Every function works in VIEW space on inputs the caller has already transformed: the caller
+// builds a view-space copy of the lights (sun.direction = mat3(view) * direction,
+// spot.position = (view * vec4(position, 1)).xyz, spot.direction = mat3(view) * direction).
+// Matrices are deliberately not part of the shared code: each renderer owns its transforms.
+#pragma once
+#include "truelight/shading/prelude.glsl"
+#include "truelight/shading/uniforms.glsl"
+
+SHADING_CONST(int, SPECULAR_PHONG, 0);
+SHADING_CONST(int, SPECULAR_BLINN, 1);
+SHADING_CONST(int, SPOT_OPENGL, 0);
+SHADING_CONST(int, SPOT_DIRECT3D, 1);
+SHADING_CONST(int, kDefaultCelLevels, 4);
+SHADING_CONST(float, kAttenuationStart, 7.0f);
+SHADING_CONST(float, kAttenuationEnd, 10.0f);
+// A vector whose largest component is below this has no usable direction. Far above the
+// denormals, which a GPU may flush to zero.
+SHADING_CONST(float, kTinyComponent, 1e-30f);
+// Below this width a smoothstep is treated as a step (its slope would exceed 1e6).
+SHADING_CONST(float, kMinSmoothWidth, 1e-6f);
+SHADING_CONST(float, kLargestFloat, 3.402823466e38f);
+
+// Plain struct (not a block): which variant of each model to evaluate.
+struct ShadingConfig {
+  int specularModel;  // SPECULAR_PHONG or SPECULAR_BLINN
+  int spotModel;      // SPOT_OPENGL or SPOT_DIRECT3D
+  int celLevels;      // bands of the sun's diffuse and specular factors; <= 0: no banding
+};
+
+// What lights send towards the eye, split so that a per-vertex (Gouraud) variant can interpolate
+// it and multiply by the texture per fragment. Material colours are applied; the texture is not.
+struct LightTerms {
+  vec3 ambient;   // to be multiplied by the texture
+  vec3 diffuse;   // to be multiplied by the texture
+  vec3 specular;  // added as is
+};
+
+SHADING_FN ShadingConfig defaultShadingConfig() {
+  ShadingConfig cfg;
+  cfg.specularModel = SPECULAR_PHONG;
+  cfg.spotModel = SPOT_OPENGL;
+  cfg.celLevels = kDefaultCelLevels;
+  return cfg;
+}
+
+SHADING_FN LightTerms noLight() {
+  LightTerms terms;
+  terms.ambient = vec3(0.0f);
+  terms.diffuse = vec3(0.0f);
+  terms.specular = vec3(0.0f);
+  return terms;
+}
+
+// ---- Guards ---------------------------------------------------------------------------------
+
+// The unit vector along v, or fallback when v has no direction (zero, tiny, infinite or NaN
+// components). Dividing by the largest component first keeps dot(v, v) in [1, 3], so no finite
+// vector overflows or underflows. (GPUs need not honour NaN: the NaN test is for the C++ build.)
+SHADING_FN vec3 safeNormalize(IN(vec3) v, IN(vec3) fallback) {
+  float largest = max(max(abs(v.x), abs(v.y)), abs(v.z));
+  if (any(isnan(v)) || any(isinf(v)) || largest < kTinyComponent) {
+    return fallback;
+  }
+  return normalize(v / largest);
+}
+
+// x^e for the factors of the lighting models: 0 for x <= 0 (so 0^0 is 0: a light that does not
+// reach the point stays off), 1 for e == 0 and x > 0 (pow as exp2(e * log2(x)) would give NaN if
+// a GPU flushed a tiny x to 0), and never infinite. e must be finite and >= 0.
+SHADING_FN float safePow(float x, float e) {
+  if (isnan(x) || x <= 0.0f) {
+    return 0.0f;
+  }
+  if (e == 0.0f) {
+    return 1.0f;
+  }
+  return min(pow(x, e), kLargestFloat);
+}
+
+// smoothstep with edge0 < edge1 required; a width below kMinSmoothWidth (or reversed edges)
+// becomes a step at edge1 instead of a division by (almost) zero.
+SHADING_FN float safeSmoothstep(float edge0, float edge1, float x) {
+  float width = edge1 - edge0;
+  if (width < kMinSmoothWidth) {
+    return x >= edge1 ? 1.0f : 0.0f;
+  }
+  float t = clamp((x - edge0) / width, 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// A surface without a usable normal (zero, or not finite) is lit as if it faced view-space up:
+// a deterministic, visible choice, the same in both renderers (docs/SHADING.md, "Guards").
+SHADING_FN vec3 viewUp() {
+  return vec3(0.0f, 1.0f, 0.0f);
+}
+
+SHADING_FN vec3 surfaceNormal(IN(vec3) normalView) {
+  return safeNormalize(normalView, viewUp());
+}
+
+// The point -> eye direction. A point at the eye itself (never rasterized: it lies before the
+// near plane) looks along +Z, towards where the camera would be.
+SHADING_FN vec3 observerDirection(IN(vec3) positionView) {
+  return safeNormalize(-positionView, vec3(0.0f, 0.0f, 1.0f));
+}
+
+// ---- Reflection models (N, L, O unit; L: point -> light, O: point -> eye) --------------------
+
+SHADING_FN float lambertFactor(IN(vec3) N, IN(vec3) L) {
+  return max(dot(N, L), 0.0f);
+}
+
+// (R . O)^shininess with R = reflect(-L, N); 0 when the light is behind the surface.
+SHADING_FN float phongFactor(IN(vec3) N, IN(vec3) L, IN(vec3) O, float shininess) {
+  if (dot(N, L) <= 0.0f) {
+    return 0.0f;
+  }
+  vec3 R = reflect(-L, N);
+  return safePow(clamp(dot(R, O), 0.0f, 1.0f), shininess);
+}
+
+// (B . N)^shininess with B = normalize(L + O); 0 when the light is behind the surface, and when
+// L = -O (no bisector).
+SHADING_FN float blinnFactor(IN(vec3) N, IN(vec3) L, IN(vec3) O, float shininess) {
+  if (dot(N, L) <= 0.0f) {
+    return 0.0f;
+  }
+  vec3 B = safeNormalize(L + O, vec3(0.0f));
+  return safePow(clamp(dot(B, N), 0.0f, 1.0f), shininess);
+}
+
+SHADING_FN float specularFactor(int model, IN(vec3) N, IN(vec3) L, IN(vec3) O, float shininess) {
+  if (model == SPECULAR_BLINN) {
+    return blinnFactor(N, L, O, shininess);
+  }
+  return phongFactor(N, L, O, shininess);
+}
+
+// ---- Spots (L: unit, point -> light; spotDir: unit, = -(view-space spot direction)) ----------
+
+// The course's OpenGL model: (cos gamma)^c inside the cone (cos gamma > cos delta), 0 outside.
+SHADING_FN float openGLSpotFactor(IN(vec3) L, IN(vec3) spotDir, float cosDelta, float exponent) {
+  float cosGamma = dot(L, spotDir);
+  if (cosGamma > cosDelta) {
+    return safePow(min(cosGamma, 1.0f), exponent);
+  }
+  return 0.0f;
+}
+
+// The course's Direct3D-like model: a smooth edge from cosOuter = (cos delta)^(1.01 + c/2) (a
+// slightly wider cone, wider for sharper spots) up to cosInner = cos delta; full inside.
+SHADING_FN float direct3DSpotFactor(IN(vec3) L, IN(vec3) spotDir, float cosDelta, float exponent) {
+  float cosGamma = dot(L, spotDir);
+  float cosInner = cosDelta;
+  float cosOuter = safePow(cosDelta, 1.01f + 0.5f * exponent);
+  return safeSmoothstep(cosOuter, cosInner, cosGamma);
+}
+
+SHADING_FN float spotFactor(int model, IN(vec3) L, IN(vec3) spotDir, float cosDelta,
+                            float exponent) {
+  if (model == SPOT_DIRECT3D) {
+    return direct3DSpotFactor(L, spotDir, cosDelta, exponent);
+  }
+  return openGLSpotFactor(L, spotDir, cosDelta, exponent);
+}
+
+// The course's custom attenuation of spots: 1 up to 7 units, 0 from 10 on, smooth in between.
+SHADING_FN float distanceAttenuation(float d) {
+  return 1.0f - smoothstep(kAttenuationStart, kAttenuationEnd, d);
+}
+
+// Cel shading: floor(x * levels) / levels, so 4 levels give 0, .25, .5, .75 (and 1 at x = 1).
+SHADING_FN float celQuantize(float x, int levels) {
+  if (levels <= 0) {
+    return x;
+  }
+  return floor(x * float(levels)) / float(levels);
+}
+
+// ---- Per-light contributions ----------------------------------------------------------------
+
+// sun.direction: view space, the way the light travels (L = -direction). Cel bands apply to the
+// sun's diffuse and specular factors only (cfg.celLevels <= 0 gives the unbanded lighting).
+SHADING_FN LightTerms directionalLightContribution(IN(Material) mat, IN(vec3) N, IN(vec3) O,
+                                                   IN(DirectionalLight) sun,
+                                                   IN(ShadingConfig) cfg) {
+  vec3 L = safeNormalize(-sun.direction, vec3(0.0f));
+  float diffuseFactor = celQuantize(lambertFactor(N, L), cfg.celLevels);
+  float specFactor =
+      celQuantize(specularFactor(cfg.specularModel, N, L, O, mat.shininess), cfg.celLevels);
+  LightTerms terms;
+  terms.ambient = sun.ambient * mat.ambient;
+  terms.diffuse = diffuseFactor * sun.diffuse * mat.diffuse;
+  terms.specular = specFactor * sun.specular * mat.specular;
+  return terms;
+}
+
+// spot.position, spot.direction: view space; spot.direction is where the spot points, so the
+// annex's spotDir = -direction. The spot factor scales all three terms (ambient included), the
+// distance attenuation the diffuse and specular ones. A point exactly at the spot gets nothing.
+SHADING_FN LightTerms spotLightContribution(IN(Material) mat, IN(vec3) positionView, IN(vec3) N,
+                                            IN(vec3) O, IN(SpotLight) spot, IN(ShadingConfig) cfg) {
+  vec3 toLight = spot.position - positionView;
+  vec3 L = safeNormalize(toLight, vec3(0.0f));
+  vec3 spotDir = safeNormalize(-spot.direction, vec3(0.0f));
+  // cos(90 degrees) rounds to -4e-8 in float: clamp so a 90-degree cone stops at the plane.
+  float cosDelta = max(cos(radians(spot.openingAngle)), 0.0f);
+  float cone = spotFactor(cfg.spotModel, L, spotDir, cosDelta, spot.exponent);
+  float attenuation = distanceAttenuation(length(toLight));
+  float diffuseFactor = lambertFactor(N, L);
+  float specFactor = specularFactor(cfg.specularModel, N, L, O, mat.shininess);
+  LightTerms terms;
+  terms.ambient = cone * spot.ambient * mat.ambient;
+  terms.diffuse = (cone * attenuation * diffuseFactor) * spot.diffuse * mat.diffuse;
+  terms.specular = (cone * attenuation * specFactor) * spot.specular * mat.specular;
+  return terms;
+}
+
+SHADING_FN LightTerms addLightTerms(IN(LightTerms) a, IN(LightTerms) b) {
+  LightTerms sum;
+  sum.ambient = a.ambient + b.ambient;
+  sum.diffuse = a.diffuse + b.diffuse;
+  sum.specular = a.specular + b.specular;
+  return sum;
+}
+
+// ---- Whole evaluation -----------------------------------------------------------------------
+
+// Every light at one point (vertex or fragment), global ambient included. normalView need not be
+// unit (it is normalized here, after interpolation); spotsView[0 .. nSpots-1] are used.
+SHADING_FN LightTerms accumulateLighting(IN(Material) mat, IN(vec3) positionView,
+                                         IN(vec3) normalView, IN(DirectionalLight) sunView,
+                                         IN_ARRAY(SpotLight, spotsView, kMaxSpotLights), int nSpots,
+                                         IN(vec3) globalAmbient, IN(ShadingConfig) cfg) {
+  vec3 N = surfaceNormal(normalView);
+  vec3 O = observerDirection(positionView);
+  LightTerms sum = noLight();
+  sum.ambient = globalAmbient * mat.ambient;
+  sum = addLightTerms(sum, directionalLightContribution(mat, N, O, sunView, cfg));
+  int count = min(nSpots, kMaxSpotLights);
+  for (int i = 0; i < count; ++i) {
+    sum = addLightTerms(sum, spotLightContribution(mat, positionView, N, O, spotsView[i], cfg));
+  }
+  return sum;
+}
+
+// color = emission + (ambient + diffuse) * texture + specular; alpha = texture alpha.
+SHADING_FN vec4 composeColor(IN(Material) mat, IN(LightTerms) terms, IN(vec4) texColor) {
+  vec3 rgb = mat.emission + (terms.ambient + terms.diffuse) * vec3(texColor) + terms.specular;
+  return vec4(rgb, texColor.a);
+}
+
+SHADING_FN vec4 shadeFragment(IN(Material) mat, IN(vec4) texColor, IN(vec3) positionView,
+                              IN(vec3) normalView, IN(DirectionalLight) sunView,
+                              IN_ARRAY(SpotLight, spotsView, kMaxSpotLights), int nSpots,
+                              IN(vec3) globalAmbient, IN(ShadingConfig) cfg) {
+  LightTerms terms = accumulateLighting(mat, positionView, normalView, sunView, spotsView, nSpots,
+                                        globalAmbient, cfg);
+  return composeColor(mat, terms, texColor);
+}

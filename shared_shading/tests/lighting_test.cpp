@@ -1,0 +1,244 @@
+// Each formula of lighting.glsl (C++ build) against values worked out by hand.
+#include "truelight/shading/lighting.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace truelight::shading {
+namespace {
+
+constexpr float kEps = 1e-6f;
+
+vec3 unit(float x, float y, float z) {
+  return glm::normalize(vec3(x, y, z));
+}
+
+// The unit vector at `degrees` from +Y, in the XY plane.
+vec3 fromUp(float degrees) {
+  float a = glm::radians(degrees);
+  return vec3(std::sin(a), std::cos(a), 0.0f);
+}
+
+TEST(Lambert, NormalIncidenceIsOne) {
+  EXPECT_FLOAT_EQ(lambertFactor(vec3(0, 1, 0), vec3(0, 1, 0)), 1.0f);
+}
+
+TEST(Lambert, FollowsCosineAndClampsBehind) {
+  EXPECT_NEAR(lambertFactor(vec3(0, 1, 0), fromUp(60.0f)), 0.5f, kEps);
+  EXPECT_EQ(lambertFactor(vec3(0, 1, 0), vec3(0, -1, 0)), 0.0f);
+  EXPECT_EQ(lambertFactor(vec3(0, 1, 0), vec3(1, 0, 0)), 0.0f);
+}
+
+TEST(Specular, PhongAndBlinnAreOneAtTheMirrorDirection) {
+  vec3 N(0, 1, 0);
+  vec3 L = unit(1, 1, 0);
+  vec3 O = unit(-1, 1, 0);  // the mirror of L about N
+  for (float shininess : {1.0f, 10.0f, 100.0f, 10000.0f}) {
+    EXPECT_NEAR(phongFactor(N, L, O, shininess), 1.0f, 1e-3f) << shininess;
+    EXPECT_NEAR(blinnFactor(N, L, O, shininess), 1.0f, 1e-3f) << shininess;
+  }
+  EXPECT_NEAR(specularFactor(SPECULAR_PHONG, N, L, O, 7.0f), 1.0f, 1e-5f);
+  EXPECT_NEAR(specularFactor(SPECULAR_BLINN, N, L, O, 7.0f), 1.0f, 1e-5f);
+}
+
+TEST(Specular, HandWorkedOffMirrorValues) {
+  // L along N, O at 60 degrees: R = N, R.O = cos 60 = 0.5; B at 30 degrees from N.
+  vec3 N(0, 1, 0);
+  vec3 O = fromUp(60.0f);
+  EXPECT_NEAR(phongFactor(N, N, O, 2.0f), 0.25f, kEps);
+  float cos30 = std::cos(glm::radians(30.0f));
+  EXPECT_NEAR(blinnFactor(N, N, O, 2.0f), cos30 * cos30, kEps);
+  EXPECT_EQ(specularFactor(SPECULAR_BLINN, N, N, O, 2.0f), blinnFactor(N, N, O, 2.0f));
+}
+
+TEST(Specular, ZeroWhenTheLightIsBehind) {
+  vec3 N(0, 1, 0);
+  EXPECT_EQ(phongFactor(N, vec3(0, -1, 0), vec3(0, -1, 0), 10.0f), 0.0f);
+  EXPECT_EQ(blinnFactor(N, vec3(0, -1, 0), vec3(0, -1, 0), 10.0f), 0.0f);
+  EXPECT_EQ(phongFactor(N, vec3(1, 0, 0), vec3(-1, 0, 0), 10.0f), 0.0f);  // grazing: dot = 0
+}
+
+TEST(Specular, BlinnWithoutBisectorIsZero) {
+  EXPECT_EQ(blinnFactor(vec3(0, 1, 0), unit(1, 1, 0), -unit(1, 1, 0), 1.0f), 0.0f);
+}
+
+TEST(Spot, OnTheAxisIsOne) {
+  float cosDelta = std::cos(glm::radians(30.0f));
+  EXPECT_FLOAT_EQ(openGLSpotFactor(vec3(0, 1, 0), vec3(0, 1, 0), cosDelta, 6.0f), 1.0f);
+  EXPECT_FLOAT_EQ(direct3DSpotFactor(vec3(0, 1, 0), vec3(0, 1, 0), cosDelta, 6.0f), 1.0f);
+}
+
+TEST(Spot, JustInsideIsCosToTheExponentJustOutsideIsZero) {
+  float cosDelta = std::cos(glm::radians(30.0f));
+  vec3 spotDir(0, 1, 0);
+  float cosInside = std::cos(glm::radians(29.5f));
+  EXPECT_NEAR(openGLSpotFactor(fromUp(29.5f), spotDir, cosDelta, 6.0f), std::pow(cosInside, 6.0f),
+              kEps);
+  EXPECT_EQ(openGLSpotFactor(fromUp(30.5f), spotDir, cosDelta, 6.0f), 0.0f);
+  EXPECT_EQ(openGLSpotFactor(fromUp(120.0f), spotDir, cosDelta, 6.0f), 0.0f);
+  EXPECT_EQ(spotFactor(SPOT_OPENGL, fromUp(20.0f), spotDir, cosDelta, 6.0f),
+            openGLSpotFactor(fromUp(20.0f), spotDir, cosDelta, 6.0f));
+}
+
+TEST(Spot, Direct3DFadesBetweenOuterAndInnerCones) {
+  float cosDelta = std::cos(glm::radians(30.0f));
+  float exponent = 6.0f;
+  float cosOuter = std::pow(cosDelta, 1.01f + exponent / 2.0f);  // about 46.7 degrees
+  float outerDegrees = glm::degrees(std::acos(cosOuter));
+  vec3 spotDir(0, 1, 0);
+  EXPECT_FLOAT_EQ(direct3DSpotFactor(fromUp(29.0f), spotDir, cosDelta, exponent), 1.0f);
+  EXPECT_EQ(direct3DSpotFactor(fromUp(outerDegrees + 0.5f), spotDir, cosDelta, exponent), 0.0f);
+  // Half-way in cos: smoothstep(0.5) = 0.5.
+  float cosHalf = 0.5f * (cosOuter + cosDelta);
+  vec3 L(std::sqrt(1.0f - cosHalf * cosHalf), cosHalf, 0.0f);
+  EXPECT_NEAR(direct3DSpotFactor(L, spotDir, cosDelta, exponent), 0.5f, 1e-5f);
+  EXPECT_EQ(spotFactor(SPOT_DIRECT3D, L, spotDir, cosDelta, exponent),
+            direct3DSpotFactor(L, spotDir, cosDelta, exponent));
+}
+
+TEST(Attenuation, OneBelowSevenZeroBeyondTenHalfAtEightAndAHalf) {
+  for (float d : {0.0f, 3.0f, 6.99f, 7.0f}) EXPECT_EQ(distanceAttenuation(d), 1.0f) << d;
+  for (float d : {10.0f, 10.01f, 15.0f, 1e30f}) EXPECT_EQ(distanceAttenuation(d), 0.0f) << d;
+  EXPECT_FLOAT_EQ(distanceAttenuation(8.5f), 0.5f);
+}
+
+TEST(Cel, FourLevels) {
+  EXPECT_EQ(celQuantize(0.0f, 4), 0.0f);
+  EXPECT_EQ(celQuantize(0.2f, 4), 0.0f);
+  EXPECT_EQ(celQuantize(0.3f, 4), 0.25f);
+  EXPECT_EQ(celQuantize(0.6f, 4), 0.5f);
+  EXPECT_EQ(celQuantize(0.99f, 4), 0.75f);
+  EXPECT_EQ(celQuantize(1.0f, 4), 1.0f);
+}
+
+TEST(Cel, ZeroOrNegativeLevelsMeanOff) {
+  EXPECT_EQ(celQuantize(0.3f, 0), 0.3f);
+  EXPECT_EQ(celQuantize(0.3f, -2), 0.3f);
+}
+
+TEST(Guards, ZeroNormalIsViewUp) {
+  EXPECT_EQ(surfaceNormal(vec3(0.0f)), vec3(0, 1, 0));
+  EXPECT_EQ(surfaceNormal(vec3(1e-35f, 0.0f, 0.0f)), vec3(0, 1, 0));
+  EXPECT_EQ(surfaceNormal(vec3(INFINITY, 0.0f, 0.0f)), vec3(0, 1, 0));
+  EXPECT_EQ(surfaceNormal(vec3(NAN, 1.0f, 0.0f)), vec3(0, 1, 0));
+}
+
+TEST(Guards, SafeNormalizeKeepsTheDirectionOfHugeAndTinyVectors) {
+  vec3 expected = unit(3, 4, 0);
+  for (float scale : {1e-25f, 1e-3f, 1.0f, 1e20f, 1e37f}) {
+    vec3 n = safeNormalize(scale * vec3(3, 4, 0), vec3(9.0f));
+    EXPECT_NEAR(glm::distance(n, expected), 0.0f, kEps) << scale;
+  }
+}
+
+TEST(Guards, SafePow) {
+  EXPECT_EQ(safePow(0.0f, 0.0f), 0.0f);
+  EXPECT_EQ(safePow(-0.5f, 2.0f), 0.0f);
+  EXPECT_EQ(safePow(NAN, 2.0f), 0.0f);
+  EXPECT_EQ(safePow(1e-40f, 0.0f), 1.0f);
+  EXPECT_EQ(safePow(0.5f, 0.0f), 1.0f);
+  EXPECT_FLOAT_EQ(safePow(0.5f, 2.0f), 0.25f);
+  EXPECT_TRUE(std::isfinite(safePow(2.0f, 10000.0f)));
+  EXPECT_EQ(safePow(0.999f, 10000.0f), std::pow(0.999f, 10000.0f));
+}
+
+TEST(Guards, NothingIsNanOrInfiniteForDegenerateInputs) {
+  std::vector<vec3> vectors = {vec3(0.0f),         vec3(1e-35f),           vec3(1e-20f, 0, 0),
+                               vec3(3, 4, 0),      vec3(1e20f, -1e20f, 0), vec3(0, 1, 0),
+                               vec3(1, 1e-7f, 0),  vec3(0, -1, 0),         unit(1, 0.001f, 0),
+                               vec3(-1e30f, 0, 1), vec3(INFINITY, 0, 0)};
+  std::vector<float> shininesses = {0.0f, 1.0f, 3.0f, 10.0f, 100.0f, 1000.0f, 10000.0f};
+  auto finite = [](vec4 v) { return std::isfinite(v.x + v.y + v.z + v.w); };
+  Material mat{vec3(0.1f), vec3(0.2f), vec3(0.5f), vec3(0.7f), 10.0f};
+  DirectionalLight sun{vec3(0.1f), vec3(1.0f), vec3(1.0f), vec3(0, -1, 0)};
+  SpotLight spots[kMaxSpotLights] = {};
+  spots[0] = SpotLight{vec3(0.1f), vec3(1.0f), vec3(1.0f), vec3(0, 2, 0), vec3(0, -1, 0), 6, 30};
+  spots[1] = SpotLight{vec3(0.1f), vec3(1.0f), vec3(1.0f), vec3(0.0f), vec3(0.0f), 0, 90};
+  for (vec3 N : vectors) {
+    for (vec3 L : vectors) {
+      for (vec3 O : vectors) {
+        for (float s : shininesses) {
+          vec3 n = safeNormalize(N, vec3(0.0f));
+          vec3 l = safeNormalize(L, vec3(0.0f));
+          vec3 o = safeNormalize(O, vec3(0.0f));
+          ASSERT_TRUE(std::isfinite(phongFactor(n, l, o, s) + blinnFactor(n, l, o, s)));
+          ASSERT_TRUE(std::isfinite(openGLSpotFactor(l, o, std::cos(glm::radians(30.0f)), s) +
+                                    direct3DSpotFactor(l, o, 0.0f, s)));
+        }
+        mat.shininess = 10000.0f;
+        sun.direction = L;
+        for (ShadingConfig cfg : {ShadingConfig{SPECULAR_PHONG, SPOT_OPENGL, 4},
+                                  ShadingConfig{SPECULAR_BLINN, SPOT_DIRECT3D, 0}}) {
+          vec4 color = shadeFragment(mat, vec4(1.0f), O, N, sun, spots, 2, vec3(0.05f), cfg);
+          ASSERT_TRUE(finite(color)) << "N " << N.x << "," << N.y << "," << N.z;
+        }
+      }
+    }
+  }
+}
+
+// Sun head-on on a plane (normal up), viewed along the normal: Lambert 1 and Phong 1 exactly.
+TEST(ShadeFragment, SunHeadOnOnAPlane) {
+  Material mat{vec3(0.1f, 0, 0), vec3(0.2f), vec3(0.5f, 0.6f, 0.7f), vec3(0.3f), 10.0f};
+  DirectionalLight sun{vec3(0.1f), vec3(1.0f), vec3(0.5f), vec3(0, -1, 0)};
+  SpotLight spots[kMaxSpotLights] = {};
+  vec4 tex(0.5f, 1.0f, 1.0f, 0.75f);
+  vec3 position(0, -1, 0);  // O = (0, 1, 0) = N = L
+  vec4 color = shadeFragment(mat, tex, position, vec3(0, 2, 0), sun, spots, 0, vec3(0.05f),
+                             defaultShadingConfig());
+  // emission + (globalAmbient*ka + sunAmbient*ka + 1*sunDiffuse*kd) * tex + 1*sunSpecular*ks
+  EXPECT_NEAR(color.r, 0.1f + (0.01f + 0.02f + 0.5f) * 0.5f + 0.15f, kEps);  // 0.515
+  EXPECT_NEAR(color.g, 0.01f + 0.02f + 0.6f + 0.15f, kEps);                  // 0.78
+  EXPECT_NEAR(color.b, 0.01f + 0.02f + 0.7f + 0.15f, kEps);                  // 0.88
+  EXPECT_EQ(color.a, 0.75f);
+}
+
+// A spot straight above the point, pointing down; 3 units away (no attenuation).
+TEST(ShadeFragment, SpotStraightAbove) {
+  Material mat{vec3(0.0f), vec3(0.2f), vec3(0.5f, 0.6f, 0.7f), vec3(0.3f), 10.0f};
+  DirectionalLight sun{vec3(0.0f), vec3(0.0f), vec3(0.0f), vec3(0, -1, 0)};
+  SpotLight spots[kMaxSpotLights] = {};
+  spots[0] = SpotLight{vec3(0.2f),    vec3(1.0f, 0.5f, 0.0f), vec3(0, 0, 1),
+                       vec3(0, 2, 0), vec3(0, -1, 0),         2.0f,
+                       30.0f};
+  vec4 color = shadeFragment(mat, vec4(1.0f), vec3(0, -1, 0), vec3(0, 1, 0), sun, spots, 1,
+                             vec3(0.0f), defaultShadingConfig());
+  EXPECT_NEAR(color.r, 0.2f * 0.2f + 1.0f * 0.5f, kEps);  // 0.54
+  EXPECT_NEAR(color.g, 0.2f * 0.2f + 0.5f * 0.6f, kEps);  // 0.34
+  EXPECT_NEAR(color.b, 0.2f * 0.2f + 1.0f * 0.3f, kEps);  // 0.34
+  EXPECT_EQ(color.a, 1.0f);
+  // The same spot turned away lights nothing, not even its ambient part.
+  spots[0].direction = vec3(0, 1, 0);
+  color = shadeFragment(mat, vec4(1.0f), vec3(0, -1, 0), vec3(0, 1, 0), sun, spots, 1, vec3(0.0f),
+                        defaultShadingConfig());
+  EXPECT_EQ(vec3(color), vec3(0.0f));
+}
+
+TEST(ShadeFragment, ZeroNormalShadesLikeViewUp) {
+  Material mat{vec3(0.0f), vec3(0.2f), vec3(0.5f), vec3(0.3f), 10.0f};
+  DirectionalLight sun{vec3(0.1f), vec3(1.0f), vec3(0.5f), unit(0.3f, -1, 0.2f)};
+  SpotLight spots[kMaxSpotLights] = {};
+  vec3 position(0.5f, -1.0f, -3.0f);
+  vec4 zero = shadeFragment(mat, vec4(1.0f), position, vec3(0.0f), sun, spots, 0, vec3(0.0f),
+                            defaultShadingConfig());
+  vec4 up = shadeFragment(mat, vec4(1.0f), position, vec3(0, 1, 0), sun, spots, 0, vec3(0.0f),
+                          defaultShadingConfig());
+  EXPECT_EQ(zero, up);
+}
+
+TEST(LightTerms, CelBandsOnlyTheSun) {
+  Material mat{vec3(0.0f), vec3(1.0f), vec3(1.0f), vec3(1.0f), 1.0f};
+  DirectionalLight sun{vec3(0.0f), vec3(1.0f), vec3(0.0f), -fromUp(50.0f)};  // N.L = 0.643
+  ShadingConfig cfg = defaultShadingConfig();
+  vec3 N(0, 1, 0);
+  LightTerms banded = directionalLightContribution(mat, N, N, sun, cfg);
+  EXPECT_FLOAT_EQ(banded.diffuse.x, 0.5f);
+  cfg.celLevels = 0;
+  LightTerms smooth = directionalLightContribution(mat, N, N, sun, cfg);
+  EXPECT_NEAR(smooth.diffuse.x, std::cos(glm::radians(50.0f)), kEps);
+}
+
+}  // namespace
+}  // namespace truelight::shading
