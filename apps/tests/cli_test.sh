@@ -47,11 +47,12 @@ check "day has the sun" grep -qi "sun" <<<"$info_day"
 
 check "street night info" run 0 scene info "$street" --variant night
 info_night=$(cat "$tmp/out")
-check "night has 9 spots" grep -qE "9 spot" <<<"$info_night"
-check "day has 4 spots" grep -qE "4 spot" <<<"$info_day"
+check "night has 9 spots" grep -qE "enabled spots: 9" <<<"$info_night"
+check "day has 4 spots" grep -qE "enabled spots: 4" <<<"$info_day"
+check "night has no sun" grep -qE "sun: off" <<<"$info_night"
 # lamp0 stands at x = -40, z = -3.5, turned a quarter about +Y: its spot at lamp-local
 # (-2.77, 5.2, 0) is at world (-40, 5.2, -0.73), pointing down.
-check "lamp0 spot in world space" grep -qE "lamp0Spot.*\(-40(\.0+)?, 5\.2(0*)?, -0\.73(0*)?\)" <<<"$info_night"
+check "lamp0 spot in world space" grep -qE "lamp0Spot.*position \[-40, 5\.2, -0\.73\], direction \[0, -1, 0\]" <<<"$info_night"
 
 check "missing file exits 2" run 2 scene info "$tmp/nope.json"
 check "missing file is named" grep -q "nope.json" "$tmp/err"
@@ -63,6 +64,12 @@ check "unknown key is named with the file" grep -q "bad.json.*bogus" "$tmp/err"
 check "unknown variant exits 2" run 2 scene info "$street" --variant dusk
 check "unknown variant is named" grep -q "dusk" "$tmp/err"
 check "unknown option exits 2" run 2 scene info "$street" --frobnicate
+
+check "export-obj" run 0 scene export-obj "$street" --out "$tmp/street.obj"
+# Every triangle of the scene is a face line; the counts agree with scene info's total.
+faces=$(grep -c '^f ' "$tmp/street.obj")
+check "export-obj writes every triangle" grep -qE "total.* $faces triangles" <<<"$info_day"
+check "export-obj into a missing folder exits 2" run 2 scene export-obj "$street" --out "$tmp/no/such/dir.obj"
 
 for f in "$src"/scenes/focused/*.json; do
   check "focused scene $(basename "$f") loads" run 0 scene info "$f"

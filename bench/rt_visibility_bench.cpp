@@ -1,0 +1,55 @@
+// The reference's primary visibility pass (one coherent 16-wide packet per 4x4 tile, over TBB)
+// on the street scene at 1280x720, in Mrays/s. scripts/bench-rt-vs-viewer.sh runs it side by
+// side with Embree's own `viewer` on the same geometry and camera.
+#include <malloc.h>
+
+#include <cstdlib>
+#include <string>
+
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include "truelight/rt_reference/primary_visibility.hpp"
+#include "truelight/scenes/scene_loader.hpp"
+
+namespace {
+
+using namespace truelight;
+
+const scenes::Scene& streetScene() {
+  static const scenes::Scene scene =
+      scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
+  return scene;
+}
+
+void BM_PrimaryVisibility(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const int height = static_cast<int>(state.range(1));
+  const scenes::Scene& scene = streetScene();
+  const rt::EmbreeDevice device;
+  const rt::RayScene rayScene(device, scene);
+  const rt::CameraModel camera(scene.cameras[scene.findCamera("overview")], width, height);
+  for (auto _ : state) {
+    auto hits = rt::tracePrimaryVisibility(rayScene, camera);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  const double rays = static_cast<double>(width) * height;
+  state.counters["Mrays/s"] =
+      benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["triangles"] = static_cast<double>(rayScene.triangleCount());
+}
+BENCHMARK(BM_PrimaryVisibility)->Args({1280, 720})->UseRealTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Keep freed memory in the process: returning it to the OS every frame costs time here.
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  const char* threads = std::getenv("TRUELIGHT_THREADS");
+  const int count = threads ? std::atoi(threads) : 2;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, count);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
