@@ -95,7 +95,7 @@ std::vector<Candidate> candidateDisplays(std::string& problems) {
     EGLDeviceEXT devices[16];
     EGLint count = 0;
     if (eglQueryDevicesEXT(16, devices, &count) != EGL_TRUE) {
-      problems += "; eglQueryDevicesEXT " + failure("");
+      problems += "; " + failure("eglQueryDevicesEXT");
     }
     for (EGLint i = 0; i < count; ++i) {
       const char* deviceExtensions = eglQueryDeviceStringEXT(devices[i], EGL_EXTENSIONS);
@@ -257,6 +257,8 @@ void EglContext::release() noexcept {
 }
 
 void EglContext::makeCurrent() const {
+  // The bound API is per thread: a thread other than the creator's starts with OpenGL ES.
+  if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) throw EnvironmentError(failure("eglBindAPI"));
   if (eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) != EGL_TRUE) {
     throw EnvironmentError(failure("eglMakeCurrent"));
   }
