@@ -1,6 +1,12 @@
 # The truelight command: a thin layer over the libraries (argument parsing, exit codes).
-add_executable(truelight truelight_main.cpp commands.cpp)
-target_link_libraries(truelight PRIVATE scenes CLI11::CLI11 truelight_warnings)
+add_executable(truelight
+  truelight_main.cpp
+  render_command.cpp
+  render_gl.cpp
+  render_rt.cpp
+  scene_commands.cpp)
+target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference CLI11::CLI11
+                                        truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
 
 add_test(NAME apps.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh

@@ -8,8 +8,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "commands.hpp"
 #include "exit_codes.hpp"
+#include "render_command.hpp"
+#include "render_request.hpp"
+#include "scene_commands.hpp"
+#include "truelight/raster_gl/environment_error.hpp"
+#include "truelight/reports/layered_image.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 int main(int argc, char** argv) {
@@ -28,6 +32,7 @@ int main(int argc, char** argv) {
 
   std::function<int()> run;
   addSceneCommands(app, run);
+  addRenderCommand(app, run);
 
   try {
     app.parse(argc, argv);
@@ -37,10 +42,22 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : kExitBadInput;
+  } catch (const truelight::EnvironmentError& e) {
+    std::cerr << "truelight: cannot render here: " << e.what() << "\n";
+    return kExitEnvironment;
   } catch (const truelight::scenes::SceneError& e) {
     std::cerr << "truelight: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const truelight::apps::BadInput& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const truelight::reports::ImageIoError& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
+    // Anything else is still reported, never left to std::terminate; it is treated as input
+    // (an output folder that cannot be written, an unreadable file) since that is what reaches
+    // here in practice.
     std::cerr << "truelight: " << e.what() << "\n";
     return kExitBadInput;
   }

@@ -1,5 +1,5 @@
 # reports: EXR error maps, statistics, the diagnosis, the report files and the gate.
-add_library(reports STATIC src/layered_image.cpp)
+add_library(reports STATIC src/layered_image.cpp src/render_layers.cpp)
 target_include_directories(reports PUBLIC include)
 target_link_libraries(reports PUBLIC OpenImageIO::OpenImageIO PRIVATE truelight_warnings)
 

@@ -43,26 +43,17 @@ const std::vector<float>& LayeredImage::channel(const std::string& fullName) con
   return const_cast<LayeredImage*>(this)->channel(fullName);
 }
 
-void writeExr(const std::filesystem::path& file, const LayeredImage& image) {
-  const std::size_t channels = image.channelNames().size();
-  if (channels == 0) throw ImageIoError(file.string() + ": an image needs at least one channel");
-  const std::size_t pixels = static_cast<std::size_t>(image.width()) * image.height();
-  std::vector<float> interleaved(pixels * channels);
-  for (std::size_t c = 0; c < channels; ++c) {
-    const std::vector<float>& plane = image.channel(image.channelNames()[c]);
-    for (std::size_t p = 0; p < pixels; ++p) interleaved[p * channels + c] = plane[p];
-  }
+namespace {
 
-  OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(channels),
-                       OIIO::TypeDesc::FLOAT);
-  spec.channelnames = image.channelNames();
-  spec.attribute("compression", "piz");
+// Writes `pixels` (interleaved, of spec.format) to a temporary file beside `file`, then renames it.
+void writeAtomically(const std::filesystem::path& file, const char* format,
+                     const OIIO::ImageSpec& spec, const void* pixels) {
   const std::filesystem::path temporary =
       file.parent_path() / ("." + file.filename().string() + ".tmp" + std::to_string(getpid()));
-  auto out = OIIO::ImageOutput::create("exr");
-  if (!out) throw ImageIoError(file.string() + ": no EXR writer: " + OIIO::geterror());
-  if (!out->open(temporary.string(), spec) ||
-      !out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data()) || !out->close()) {
+  auto out = OIIO::ImageOutput::create(format);
+  if (!out) throw ImageIoError(file.string() + ": no " + format + " writer: " + OIIO::geterror());
+  if (!out->open(temporary.string(), spec) || !out->write_image(spec.format, pixels) ||
+      !out->close()) {
     const std::string reason = out->geterror();
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
@@ -76,6 +67,46 @@ void writeExr(const std::filesystem::path& file, const LayeredImage& image) {
     throw ImageIoError(file.string() +
                        ": cannot move the written file into place: " + ec.message());
   }
+}
+
+}  // namespace
+
+void writeExr(const std::filesystem::path& file, const LayeredImage& image) {
+  const std::size_t channels = image.channelNames().size();
+  if (channels == 0) throw ImageIoError(file.string() + ": an image needs at least one channel");
+  const std::size_t pixels = static_cast<std::size_t>(image.width()) * image.height();
+  std::vector<float> interleaved(pixels * channels);
+  for (std::size_t c = 0; c < channels; ++c) {
+    const std::vector<float>& plane = image.channel(image.channelNames()[c]);
+    for (std::size_t p = 0; p < pixels; ++p) interleaved[p * channels + c] = plane[p];
+  }
+  OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(channels),
+                       OIIO::TypeDesc::FLOAT);
+  spec.channelnames = image.channelNames();
+  spec.attribute("compression", "piz");
+  writeAtomically(file, "exr", spec, interleaved.data());
+}
+
+void writePngPreview(const std::filesystem::path& file, const LayeredImage& image,
+                     const std::string& layer) {
+  std::vector<const std::vector<float>*> planes;
+  for (const char* c : {"R", "G", "B", "A"}) {
+    const std::string name = layer + "." + c;
+    if (image.hasChannel(name)) planes.push_back(&image.channel(name));
+  }
+  if (planes.size() < 3) throw ImageIoError(file.string() + ": no RGB layer '" + layer + "'");
+  const std::size_t pixels = static_cast<std::size_t>(image.width()) * image.height();
+  std::vector<unsigned char> bytes(pixels * planes.size());
+  for (std::size_t p = 0; p < pixels; ++p) {
+    for (std::size_t c = 0; c < planes.size(); ++c) {
+      const float v = (*planes[c])[p];
+      const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // NaN -> 0
+      bytes[p * planes.size() + c] = static_cast<unsigned char>(clamped * 255.0f + 0.5f);
+    }
+  }
+  OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(planes.size()),
+                       OIIO::TypeDesc::UINT8);
+  writeAtomically(file, "png", spec, bytes.data());
 }
 
 LayeredImage readImage(const std::filesystem::path& file) {

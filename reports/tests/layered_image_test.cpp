@@ -1,9 +1,13 @@
 #include "truelight/reports/layered_image.hpp"
 
+#include <cmath>
+
 #include <filesystem>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+
+#include "truelight/reports/render_layers.hpp"
 
 namespace truelight::reports {
 namespace {
@@ -78,6 +82,30 @@ TEST_F(LayeredImageTest, RefusesDuplicateChannelsAndUnknownNames) {
   EXPECT_THROW(image.channel("diff.G"), std::out_of_range);
   EXPECT_THROW(LayeredImage(0, 4), std::invalid_argument);
   EXPECT_THROW(readImage(dir_ / "nope.exr"), ImageIoError);
+}
+
+TEST_F(LayeredImageTest, PngPreviewClampsTheColourLayer) {
+  LayeredImage image(2, 1);
+  image.addLayer("color", {"R", "G", "B"});
+  image.channel("color.R") = {-1.0f, 0.5f};
+  image.channel("color.G") = {2.0f, 0.25f};
+  image.channel("color.B") = {std::nanf(""), 1.0f};
+  const auto file = dir_ / "preview.png";
+  writePngPreview(file, image, "color");
+  const LayeredImage back = readImage(file);
+  EXPECT_EQ(back.channel("image.R"), (std::vector<float>{0.0f, 128.0f / 255.0f}));
+  EXPECT_EQ(back.channel("image.G"), (std::vector<float>{1.0f, 64.0f / 255.0f}));
+  EXPECT_EQ(back.channel("image.B"), (std::vector<float>{0.0f, 1.0f}));
+  EXPECT_THROW(writePngPreview(dir_ / "x.png", image, "normal"), ImageIoError);
+}
+
+TEST(RenderLayers, HoldTheLayersBothRenderersWrite) {
+  const LayeredImage image = layers::makeRenderImage(3, 2);
+  for (const char* name :
+       {"color.A", "position.Z", "normal.X", "uv.V", "object.id", "lighting.B"}) {
+    EXPECT_TRUE(image.hasChannel(name)) << name;
+  }
+  EXPECT_EQ(image.channel("object.id"), std::vector<float>(6, -1.0f));
 }
 
 }  // namespace

@@ -43,6 +43,12 @@ class LayeredImage {
 // folder and renamed into place, so a failure never leaves a half-written file.
 void writeExr(const std::filesystem::path& file, const LayeredImage& image);
 
+// Writes the colour channels `layer.R/G/B[/A]` as an 8-bit PNG preview: the linear values
+// clamped to [0, 1], without sRGB encoding (textures are used as linear too). Written under a
+// temporary name and renamed, like writeExr.
+void writePngPreview(const std::filesystem::path& file, const LayeredImage& image,
+                     const std::string& layer);
+
 // Reads every channel of an image file (any format OpenImageIO reads) as float.
 LayeredImage readImage(const std::filesystem::path& file);
 

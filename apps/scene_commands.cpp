@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "scene_commands.hpp"
 
 #include <unistd.h>
 #include <filesystem>

@@ -1,0 +1,108 @@
+#include "render_command.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "exit_codes.hpp"
+#include "render_gl.hpp"
+#include "render_rt.hpp"
+#include "truelight/reports/layered_image.hpp"
+#include "truelight/reports/render_layers.hpp"
+#include "truelight/scenes/scene_loader.hpp"
+
+namespace truelight::apps {
+
+std::pair<int, int> parseImageSize(const std::string& text) {
+  const auto x = text.find('x');
+  int width = 0, height = 0;
+  const auto parse = [](std::string_view digits, int& value) {
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    return ec == std::errc() && end == digits.data() + digits.size() && !digits.empty();
+  };
+  const std::string_view all(text);
+  if (x == std::string::npos || !parse(all.substr(0, x), width) ||
+      !parse(all.substr(x + 1), height)) {
+    throw BadInput("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+  }
+  if (width < 1 || height < 1 || width > 16384 || height > 16384) {
+    throw BadInput("--size '" + text + "': each side must be between 1 and 16384 pixels");
+  }
+  return {width, height};
+}
+
+namespace {
+
+struct RenderOptions {
+  std::string scene;
+  std::string renderer;
+  std::string variant = "default";
+  std::string camera;
+  std::string size = "1280x720";
+  std::string out;
+  GlRenderSettings gl;
+  RtRenderSettings rt;
+};
+
+int runRender(const RenderOptions& options) {
+  const auto [width, height] = parseImageSize(options.size);
+  RenderRequest request;
+  request.scene = scenes::loadScene(options.scene, options.variant);
+  request.width = width;
+  request.height = height;
+  if (!options.camera.empty()) {
+    request.camera = request.scene.findCamera(options.camera);
+    if (request.camera < 0) {
+      std::string names;
+      for (const scenes::Camera& c : request.scene.cameras) names += " " + c.name;
+      throw BadInput(options.scene + ": no camera '" + options.camera + "' (cameras:" + names +
+                     ")");
+    }
+  }
+  const std::filesystem::path outDir = options.out;
+  if (!std::filesystem::is_directory(outDir)) {
+    std::error_code ec;
+    std::filesystem::create_directories(outDir, ec);
+    if (ec) throw BadInput(options.out + ": cannot create the output folder: " + ec.message());
+  }
+
+  const reports::LayeredImage image = options.renderer == "gl"
+                                          ? renderWithGl(request, options.gl)
+                                          : renderWithReference(request, options.rt);
+  const std::string name = request.scene.name + "-" + request.scene.variant + "-" +
+                           request.scene.cameras[request.camera].name + "-" + options.renderer;
+  reports::writeExr(outDir / (name + ".exr"), image);
+  reports::writePngPreview(outDir / (name + ".png"), image, reports::layers::kColor);
+  std::cout << (outDir / (name + ".exr")).string() << "\n";
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* render = app.add_subcommand(
+      "render",
+      "Render one view with the rasterizer (gl) or the reference (rt): a multi-layer "
+      "EXR (colour and auxiliary layers) and a PNG preview");
+  render->add_option("SCENE", options->scene, "The scene file (JSON)")->required();
+  render
+      ->add_option("--renderer", options->renderer,
+                   "gl (the OpenGL rasterizer) or rt (the "
+                   "Embree reference)")
+      ->required()
+      ->check(CLI::IsMember({"gl", "rt"}));
+  render->add_option("--variant", options->variant, "The variant (default, night, ...)")
+      ->capture_default_str();
+  render->add_option("--camera", options->camera, "A camera of the scene (default: its first)");
+  render->add_option("--size", options->size, "The image size, WIDTHxHEIGHT")
+      ->capture_default_str();
+  render->add_option("--out", options->out, "The folder to write into")->required();
+  addGlRenderOptions(*render, options->gl);
+  addRtRenderOptions(*render, options->rt);
+  render->callback([options, &run] { run = [options] { return runRender(*options); }; });
+}
+
+}  // namespace truelight::apps

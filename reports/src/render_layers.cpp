@@ -1,0 +1,20 @@
+#include "truelight/reports/render_layers.hpp"
+
+#include <algorithm>
+
+namespace truelight::reports::layers {
+
+LayeredImage makeRenderImage(int width, int height) {
+  LayeredImage image(width, height);
+  image.addLayer(kColor, {"R", "G", "B", "A"});
+  image.addLayer(kPosition, {"X", "Y", "Z"});
+  image.addLayer(kNormal, {"X", "Y", "Z"});
+  image.addLayer(kUv, {"U", "V"});
+  image.addLayer(kObject, {"id"});
+  image.addLayer(kLighting, {"R", "G", "B"});
+  auto& ids = image.channel(std::string(kObject) + ".id");
+  std::fill(ids.begin(), ids.end(), -1.0f);
+  return image;
+}
+
+}  // namespace truelight::reports::layers
