@@ -1,13 +1,69 @@
 #include "render_gl.hpp"
 
-#include "truelight/raster_gl/environment_error.hpp"
+#include <malloc.h>
+
+#include <iostream>
+
+#include "truelight/raster_gl/egl_context.hpp"
+#include "truelight/raster_gl/framebuffer.hpp"
+#include "truelight/raster_gl/scene_renderer.hpp"
+#include "truelight/raster_gl/shader_program.hpp"
 
 namespace truelight::apps {
 
-void addGlRenderOptions(CLI::App&, GlRenderSettings&) {}
+void addGlRenderOptions(CLI::App& render, GlRenderSettings& settings) {
+  render.add_option("--shaders", settings.shaders,
+                    "gl: the TP2 shader folder (phong, edge, sky .vs.glsl/.fs.glsl; default: "
+                    "truelight's raster_gl/shaders)");
+  render
+      .add_option("--spot-angle-units", settings.spotAngleUnits,
+                  "gl: the unit of SpotLight.openingAngle handed to the shaders (truelight's "
+                  "shaders expect deg)")
+      ->check(CLI::IsMember({"deg", "rad"}))
+      ->capture_default_str();
+  render.add_flag("--stats", settings.stats,
+                  "gl: print the frame's state changes (programs, textures, vertex arrays, "
+                  "buffers, enables) and draw calls");
+  render.add_flag("--msaa", settings.msaa, "gl: 4x multisampling (leave off for comparisons)");
+  render.add_flag("--no-cel", settings.noCel, "gl: no cel bands");
+  render.add_flag("--no-outlines", settings.noOutlines, "gl: no stencil outlines");
+  render.add_option("--fault", settings.fault, "gl, for tests: render with a deliberate mistake")
+      ->check(CLI::IsMember(raster_gl::kFaultNames))
+      ->group("");
+}
 
-reports::LayeredImage renderWithGl(const RenderRequest&, const GlRenderSettings&) {
-  throw EnvironmentError("the gl renderer is not part of this build yet");
+reports::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSettings& settings) {
+  // llvmpipe allocates per frame; glibc handing that memory back to the OS each time is slow.
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  raster_gl::RendererOptions options;
+  if (!settings.shaders.empty()) options.shaderDir = settings.shaders;
+  options.spotAngleUnits = settings.spotAngleUnits == "rad" ? raster_gl::SpotAngleUnits::Radians
+                                                            : raster_gl::SpotAngleUnits::Degrees;
+  options.cel = !settings.noCel;
+  options.outlines = !settings.noOutlines;
+  options.fault = settings.fault;
+  if (!settings.shaders.empty() && !std::filesystem::is_directory(settings.shaders)) {
+    throw BadInput("--shaders " + settings.shaders + ": no such folder");
+  }
+
+  raster_gl::EglContext context;
+  try {
+    raster_gl::SceneRenderer renderer(request.scene, options);
+    for (const std::string& note : renderer.notes())
+      std::cerr << "truelight: note: " << note << "\n";
+    raster_gl::Framebuffer target(request.width, request.height, settings.msaa, "render target");
+    const raster_gl::FrameStats stats =
+        renderer.draw(target, raster_gl::CameraPose::from(request.scene.cameras[request.camera]));
+    if (settings.stats) {
+      std::cout << "state changes: " << raster_gl::describe(stats.counters) << "; draw calls "
+                << stats.drawCalls << "; clears " << stats.clears << "\n";
+    }
+    return raster_gl::readRenderLayers(target);
+  } catch (const raster_gl::ShaderError& e) {
+    throw BadInput(e.what());
+  } catch (const raster_gl::BlockLayoutError& e) {
+    throw BadInput(e.what());
+  }
 }
 
 }  // namespace truelight::apps

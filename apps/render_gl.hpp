@@ -3,13 +3,26 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 #include "render_request.hpp"
 
 namespace truelight::apps {
 
-struct GlRenderSettings {};
+struct GlRenderSettings {
+  std::string shaders;                 // --shaders DIR ("" : raster_gl/shaders)
+  std::string spotAngleUnits = "deg";  // --spot-angle-units deg|rad
+  bool stats = false;                  // --stats: print the frame's state changes
+  bool msaa = false;                   // --msaa: 4x MSAA (off for comparisons)
+  bool noCel = false;                  // --no-cel: no cel bands
+  bool noOutlines = false;             // --no-outlines
+  std::string fault;                   // --fault NAME (tests only: a deliberate mistake)
+};
 
 void addGlRenderOptions(CLI::App& render, GlRenderSettings& settings);
+
+// Renders request with a headless EGL context. Throws BadInput for shaders that are missing, do
+// not compile or link, or cannot hold the scene's data; EnvironmentError without EGL/GL 4.5.
 reports::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSettings& settings);
 
 }  // namespace truelight::apps
