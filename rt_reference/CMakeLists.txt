@@ -2,10 +2,16 @@
 add_library(rt_reference STATIC
   src/camera_model.cpp
   src/embree_device.cpp
+  src/hypothesis.cpp
+  src/light_rig.cpp
+  src/packet_tracer.cpp
   src/primary_visibility.cpp
-  src/ray_scene.cpp)
+  src/ray_scene.cpp
+  src/reference_renderer.cpp
+  src/texture_sampler.cpp)
 target_include_directories(rt_reference PUBLIC include)
-target_link_libraries(rt_reference PUBLIC scenes embree TBB::tbb glm::glm PRIVATE truelight_warnings)
+target_link_libraries(rt_reference PUBLIC scenes reports shared_shading embree TBB::tbb glm::glm
+                                   PRIVATE truelight_warnings)
 
 truelight_add_test(rt_reference_test LABEL cpu
   SOURCES tests/camera_model_test.cpp tests/primary_visibility_test.cpp

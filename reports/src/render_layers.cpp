@@ -17,4 +17,14 @@ LayeredImage makeRenderImage(int width, int height) {
   return image;
 }
 
+LayeredImage makeReferenceImage(int width, int height, bool supersampled) {
+  LayeredImage image = makeRenderImage(width, height);
+  image.addLayer(kMask, {"bits"});
+  image.addLayer(kGlassSorted, {"R", "G", "B", "A"});
+  image.addLayer(kColorLodMin, {"R", "G", "B", "A"});
+  image.addLayer(kColorLodMax, {"R", "G", "B", "A"});
+  if (supersampled) image.addLayer(kColorSupersampled, {"R", "G", "B", "A"});
+  return image;
+}
+
 }  // namespace truelight::reports::layers

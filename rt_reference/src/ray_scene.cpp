@@ -8,7 +8,21 @@ namespace truelight::rt {
 
 namespace {
 
-Surface flatten(const scenes::Scene& scene, int objectIndex) {
+bool belongs(const scenes::Object& object, SurfaceSet set) {
+  switch (set) {
+    case SurfaceSet::All:
+      return true;
+    case SurfaceSet::Opaque:
+      return !object.glass;
+    case SurfaceSet::Glass:
+      return object.glass;
+    case SurfaceSet::OutlineShells:
+      return object.outlined;
+  }
+  return false;
+}
+
+Surface flatten(const scenes::Scene& scene, int objectIndex, bool shell) {
   const scenes::Object& object = scene.objects[objectIndex];
   const scenes::Mesh& mesh = scene.meshes[object.mesh];
   Surface surface;
@@ -16,12 +30,14 @@ Surface flatten(const scenes::Scene& scene, int objectIndex) {
   surface.mesh = object.mesh;
   surface.glass = object.glass;
   surface.outlined = object.outlined;
+  surface.shell = shell;
   surface.worldFromObject = scenes::worldFromObject(scene, objectIndex);
   surface.normalFromObject = glm::transpose(glm::inverse(glm::dmat3(surface.worldFromObject)));
   surface.positions.reserve(mesh.vertices.size());
   for (const scenes::Vertex& v : mesh.vertices) {
-    surface.positions.push_back(
-        glm::dvec3(surface.worldFromObject * glm::dvec4(glm::dvec3(v.position), 1.0)));
+    glm::dvec3 p(v.position);
+    if (shell) p += kOutlineOffset * glm::dvec3(v.normal);
+    surface.positions.push_back(glm::dvec3(surface.worldFromObject * glm::dvec4(p, 1.0)));
   }
   return surface;
 }
@@ -52,19 +68,21 @@ void attach(const EmbreeDevice& device, RTCScene embreeScene, const Surface& sur
 
 }  // namespace
 
-RayScene::RayScene(const EmbreeDevice& device, const scenes::Scene& scene, RTCBuildQuality quality)
+RayScene::RayScene(const EmbreeDevice& device, const scenes::Scene& scene, RTCBuildQuality quality,
+                   SurfaceSet set)
     : scene_(&scene), embree_(device) {
   for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
     const scenes::Object& object = scene.objects[i];
     if (object.mesh == scenes::kNoIndex || !object.visible) continue;
-    if (scene.meshes[object.mesh].triangleCount() == 0) continue;
-    surfaces_.push_back(flatten(scene, i));
+    if (scene.meshes[object.mesh].triangleCount() == 0 || !belongs(object, set)) continue;
+    surfaces_.push_back(flatten(scene, i, set == SurfaceSet::OutlineShells));
     attach(device, embree_.handle(), surfaces_.back(), scene.meshes[object.mesh],
            static_cast<unsigned>(surfaces_.size() - 1));
     triangleCount_ += scene.meshes[object.mesh].triangleCount();
   }
   rtcSetSceneBuildQuality(embree_.handle(), quality);
-  rtcSetSceneFlags(embree_.handle(), RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(embree_.handle(),
+                   RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   rtcCommitScene(embree_.handle());
   device.check("rtcCommitScene");
 }

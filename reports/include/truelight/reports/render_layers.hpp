@@ -20,8 +20,34 @@ inline constexpr const char* kLighting = "lighting";  // R G B: the colour befor
 // Written by the reference only:
 inline constexpr const char* kMask = "mask";                // bits: conditioning mask (as float)
 inline constexpr const char* kGlassSorted = "glassSorted";  // R G B A: glass sorted per pixel
+// R G B A: the colour with every texture read at the lowest / highest level of detail that GL
+// lets an implementation use at that fragment (approximate scale factor, 2x2-quad derivatives);
+// a rasterizer's colour anywhere between the two (per channel) is right.
+inline constexpr const char* kColorLodMin = "colorLodMin";
+inline constexpr const char* kColorLodMax = "colorLodMax";
+// R G B A: the mean of N x N stratified samples per pixel (`--spp N`, N > 1 only).
+inline constexpr const char* kColorSupersampled = "colorSupersampled";
+
+// The bits of mask.bits: why the exact answer at a pixel is ill-conditioned (a tiny
+// perturbation changes it a lot). A pixel with no bit set is stable.
+namespace mask {
+inline constexpr unsigned kEdge = 1u << 0;          // centre within 0.01 px of an edge that
+                                                    // changes the visible surface
+inline constexpr unsigned kDepth = 1u << 1;         // two surfaces within 2 steps of a 24-bit
+                                                    // depth buffer of each other
+inline constexpr unsigned kSpotCone = 1u << 2;      // |cos gamma - cos delta| < 1e-4 (OpenGL spot)
+inline constexpr unsigned kCelBand = 1u << 3;       // a sun factor within tolerance of a cel band
+inline constexpr unsigned kNearestTexel = 1u << 4;  // a NEAREST lookup near a texel boundary
+inline constexpr unsigned kOutline = 1u << 5;       // near an edge of an outline shell
+inline constexpr unsigned kTerminator = 1u << 6;    // N.L within 1e-4 of 0 (specular switches)
+inline constexpr unsigned kGlass = 1u << 7;         // glass blended here (aux layers: opaque only)
+inline constexpr unsigned kCubeSeam = 1u << 8;      // sky within one texel of a cubemap face edge
+}  // namespace mask
 
 // An image of the given size with the layers both renderers write, all zero but object.id (-1).
 LayeredImage makeRenderImage(int width, int height);
+// makeRenderImage plus the reference's own layers (mask, glassSorted, colorLodMin/Max, and
+// colorSupersampled when `supersampled`).
+LayeredImage makeReferenceImage(int width, int height, bool supersampled);
 
 }  // namespace truelight::reports::layers

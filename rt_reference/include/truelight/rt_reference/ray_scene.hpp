@@ -13,6 +13,20 @@
 
 namespace truelight::rt {
 
+// Which objects a RayScene holds. The frame's passes trace each set on its own Embree scene:
+// the opaque objects (outlined ones included), the outline shells, the glass.
+enum class SurfaceSet {
+  All,            // every visible mesh object, as it is drawn
+  Opaque,         // every visible mesh object that is not glass
+  Glass,          // the visible glass objects
+  OutlineShells,  // each visible outlined object's shell (see kOutlineOffset)
+};
+
+// The outline's shell: the outlined object's mesh with every vertex pushed this far along its
+// normal in OBJECT space (position + 0.05 * normal, before the model matrix), as the course's
+// edge vertex shader does; the shell is then placed by the object's model matrix like the object.
+inline constexpr double kOutlineOffset = 0.05;
+
 // One Embree geometry: an object's triangles in world space. Its index in RayScene::surfaces()
 // is its Embree geometry id.
 struct Surface {
@@ -23,12 +37,15 @@ struct Surface {
   std::vector<glm::dvec3> positions;  // world space, one per mesh vertex
   bool glass = false;
   bool outlined = false;
+  bool shell = false;  // an outline shell (positions pushed along the normals)
 };
 
 class RayScene {
  public:
+  // The Embree scene accepts context filter functions (RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION),
+  // which packet_tracer.hpp uses to collect several hits along one ray.
   RayScene(const EmbreeDevice& device, const scenes::Scene& scene,
-           RTCBuildQuality quality = RTC_BUILD_QUALITY_HIGH);
+           RTCBuildQuality quality = RTC_BUILD_QUALITY_HIGH, SurfaceSet set = SurfaceSet::All);
 
   RTCScene handle() const { return embree_.handle(); }
   const std::vector<Surface>& surfaces() const { return surfaces_; }

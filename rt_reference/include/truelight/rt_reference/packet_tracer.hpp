@@ -1,0 +1,50 @@
+// Coherent 16-wide packets (rtcIntersect16, COHERENT context flag) over a RayScene, in two
+// modes: the nearest hit in a segment (optionally ignoring one surface), and every hit in a
+// segment, collected by a context filter function that records each candidate and rejects it so
+// that traversal goes on. Embree may report one triangle more than once (spatial splits); the
+// collected hits are deduplicated and sorted by distance.
+#pragma once
+
+#include <array>
+
+#include <glm/glm.hpp>
+
+#include "truelight/rt_reference/ray_scene.hpp"
+
+namespace truelight::rt {
+
+inline constexpr int kPacketSize = 16;
+// More hits than this along one ray (glass only) are an unmodelled scene state.
+inline constexpr int kMaxCollectedHits = 32;
+
+struct RaySegment {
+  glm::dvec3 origin{0.0};
+  glm::dvec3 direction{0.0, 0.0, -1.0};  // unit
+  double tnear = 0.0;
+  double tfar = 0.0;
+  bool active = false;
+  int excludeSurface = -1;  // nearest mode: hits on this surface are ignored
+};
+
+struct SurfaceHit {
+  int surface = -1;  // index into RayScene::surfaces(); -1: none
+  int triangle = -1;
+  double t = 0.0;  // Embree's distance (float precision)
+  float u = 0.0f;  // Embree's barycentrics: (1-u-v) p0 + u p1 + v p2
+  float v = 0.0f;
+};
+
+struct HitList {
+  int count = 0;
+  bool overflow = false;
+  std::array<SurfaceHit, kMaxCollectedHits> hits;
+};
+
+using SegmentPacket = std::array<RaySegment, kPacketSize>;
+
+void traceNearest(const RayScene& scene, const SegmentPacket& rays,
+                  std::array<SurfaceHit, kPacketSize>& out);
+void traceAll(const RayScene& scene, const SegmentPacket& rays,
+              std::array<HitList, kPacketSize>& out);
+
+}  // namespace truelight::rt

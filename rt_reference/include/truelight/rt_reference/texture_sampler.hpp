@@ -1,0 +1,60 @@
+// Texture lookups as the OpenGL 4.6 specification defines them (section 8.14 to 8.17), computed
+// in double precision on the scene's own texels and mip chain: wrap (REPEAT, CLAMP_TO_EDGE),
+// NEAREST and LINEAR filtering within a level, the level of detail from the screen-space
+// derivatives of the texture coordinates, LINEAR_MIPMAP_LINEAR / NEAREST_MIPMAP_LINEAR between
+// levels, the LOD bias and the level clamp; cubemap face selection (table 8.19).
+//
+// Texel convention (docs/SCENE_FORMAT.md): v = 0 is row 0 of the image, the row GL uploads
+// first, so the texture coordinate t addresses row floor(t * h - 0.5) and the next one under
+// LINEAR, floor(t * h) under NEAREST.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "truelight/scenes/scene.hpp"
+
+namespace truelight::rt {
+
+// One level, filtered with `filter`; (s, t) are normalized texture coordinates.
+glm::dvec4 sampleLevel(const scenes::Image& image, scenes::Wrap wrap, scenes::Filter filter,
+                       glm::dvec2 st);
+
+// The distance, in texels of `image`, from (s, t) to the nearest texel boundary that NEAREST
+// filtering switches at (after wrapping); large where the boundary cannot matter.
+double nearestTexelBoundaryDistance(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
+
+// The screen-space derivatives of (s, t) at a fragment, per pixel.
+struct UvDerivatives {
+  glm::dvec2 dx{0.0};
+  glm::dvec2 dy{0.0};
+};
+
+// The scale factor rho of GL's equation 8.7 (texels per pixel), exact form.
+double scaleFactor(const scenes::Image& level0, const UvDerivatives& d);
+// The bounds that GL (8.14.1) allows an implementation's approximate scale factor:
+// max(m_u, m_v) <= f <= m_u + m_v.
+double scaleFactorLowerBound(const scenes::Image& level0, const UvDerivatives& d);
+double scaleFactorUpperBound(const scenes::Image& level0, const UvDerivatives& d);
+
+// lambda = log2(rho) + bias, as equation 8.6 computes it (TEXTURE_MIN/MAX_LOD at their defaults).
+double levelOfDetail(const scenes::Texture& texture, double rho);
+
+// The texture at (s, t) with level of detail lambda: magnification for lambda <= 0 (the
+// magnification filter), minification otherwise (the level 0 filter without mipmaps, between
+// the two nearest levels with them).
+glm::dvec4 sampleTexture(const scenes::Texture& texture, glm::dvec2 st, double lambda);
+
+// The level whose texels a NEAREST-filtered lookup reads at lambda (0 without mipmaps), for the
+// texel-boundary test; with mipmaps both levels of the pair are tested by the caller.
+int nearestLevel(const scenes::Texture& texture, double lambda);
+
+// GL's cubemap lookup: the face by the major axis of `direction` (table 8.19), (s, t) on that
+// face, LINEAR filtering with CLAMP_TO_EDGE, no mipmaps (the scene format's cubemap sampler).
+struct CubeFaceCoordinates {
+  int face = 0;  // +X, -X, +Y, -Y, +Z, -Z
+  glm::dvec2 st{0.5};
+};
+CubeFaceCoordinates cubeFaceCoordinates(glm::dvec3 direction);
+glm::dvec4 sampleCubemap(const scenes::Cubemap& cubemap, glm::dvec3 direction);
+
+}  // namespace truelight::rt

@@ -1,0 +1,123 @@
+#include "truelight/rt_reference/packet_tracer.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include <embree3/rtcore.h>
+
+namespace truelight::rt {
+
+namespace {
+
+// Embree hands the filter the context pointer given to rtcIntersect16: the extension follows.
+struct TraceContext {
+  RTCIntersectContext base;
+  const SegmentPacket* rays = nullptr;
+  std::array<HitList, kPacketSize>* lists = nullptr;
+};
+static_assert(offsetof(TraceContext, base) == 0);
+
+void excludeFilter(const RTCFilterFunctionNArguments* args) {
+  const auto* context = reinterpret_cast<const TraceContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned id = RTCRayN_id(args->ray, args->N, i);
+    const int exclude = (*context->rays)[id].excludeSurface;
+    if (static_cast<int>(RTCHitN_geomID(args->hit, args->N, i)) == exclude) args->valid[i] = 0;
+  }
+}
+
+void collectFilter(const RTCFilterFunctionNArguments* args) {
+  const auto* context = reinterpret_cast<const TraceContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    args->valid[i] = 0;  // keep going
+    const unsigned id = RTCRayN_id(args->ray, args->N, i);
+    HitList& list = (*context->lists)[id];
+    const int surface = static_cast<int>(RTCHitN_geomID(args->hit, args->N, i));
+    const int triangle = static_cast<int>(RTCHitN_primID(args->hit, args->N, i));
+    const bool seen = std::any_of(
+        list.hits.begin(), list.hits.begin() + list.count,
+        [&](const SurfaceHit& h) { return h.surface == surface && h.triangle == triangle; });
+    if (seen) continue;
+    if (list.count == kMaxCollectedHits) {
+      list.overflow = true;
+      continue;
+    }
+    list.hits[list.count++] = {surface, triangle, RTCRayN_tfar(args->ray, args->N, i),
+                               RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)};
+  }
+}
+
+void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPacketSize]) {
+  for (int i = 0; i < kPacketSize; ++i) {
+    const RaySegment& r = rays[i];
+    valid[i] = r.active ? -1 : 0;
+    packet.ray.org_x[i] = static_cast<float>(r.origin.x);
+    packet.ray.org_y[i] = static_cast<float>(r.origin.y);
+    packet.ray.org_z[i] = static_cast<float>(r.origin.z);
+    packet.ray.dir_x[i] = static_cast<float>(r.direction.x);
+    packet.ray.dir_y[i] = static_cast<float>(r.direction.y);
+    packet.ray.dir_z[i] = static_cast<float>(r.direction.z);
+    packet.ray.tnear[i] = static_cast<float>(r.tnear);
+    packet.ray.tfar[i] = static_cast<float>(r.tfar);
+    packet.ray.time[i] = 0.0f;
+    packet.ray.mask[i] = 0xFFFFFFFFu;
+    packet.ray.id[i] = static_cast<unsigned>(i);
+    packet.ray.flags[i] = 0;
+    packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+}  // namespace
+
+void traceNearest(const RayScene& scene, const SegmentPacket& rays,
+                  std::array<SurfaceHit, kPacketSize>& out) {
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[kPacketSize];
+  fillPacket(rays, packet, valid);
+  TraceContext context;
+  rtcInitIntersectContext(&context.base);
+  context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.rays = &rays;
+  const bool excluding = std::any_of(rays.begin(), rays.end(), [](const RaySegment& r) {
+    return r.active && r.excludeSurface >= 0;
+  });
+  if (excluding) context.base.filter = excludeFilter;
+  rtcIntersect16(valid, scene.handle(), &context.base, &packet);
+  for (int i = 0; i < kPacketSize; ++i) {
+    out[i] = SurfaceHit{};
+    if (!rays[i].active || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+    out[i] = {static_cast<int>(packet.hit.geomID[i]), static_cast<int>(packet.hit.primID[i]),
+              packet.ray.tfar[i], packet.hit.u[i], packet.hit.v[i]};
+  }
+}
+
+void traceAll(const RayScene& scene, const SegmentPacket& rays,
+              std::array<HitList, kPacketSize>& out) {
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[kPacketSize];
+  fillPacket(rays, packet, valid);
+  for (HitList& list : out) {
+    list.count = 0;
+    list.overflow = false;
+  }
+  TraceContext context;
+  rtcInitIntersectContext(&context.base);
+  context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.base.filter = collectFilter;
+  context.rays = &rays;
+  context.lists = &out;
+  rtcIntersect16(valid, scene.handle(), &context.base, &packet);
+  for (HitList& list : out) {
+    std::sort(list.hits.begin(), list.hits.begin() + list.count,
+              [](const SurfaceHit& a, const SurfaceHit& b) {
+                return a.t < b.t ||
+                       (a.t == b.t && (a.surface < b.surface ||
+                                       (a.surface == b.surface && a.triangle < b.triangle)));
+              });
+  }
+}
+
+}  // namespace truelight::rt

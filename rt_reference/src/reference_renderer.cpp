@@ -1,0 +1,942 @@
+#include "truelight/rt_reference/reference_renderer.hpp"
+
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+
+#include "truelight/reports/render_layers.hpp"
+#include "truelight/rt_reference/camera_model.hpp"
+#include "truelight/rt_reference/embree_device.hpp"
+#include "truelight/rt_reference/light_rig.hpp"
+#include "truelight/rt_reference/packet_tracer.hpp"
+#include "truelight/rt_reference/ray_scene.hpp"
+#include "truelight/rt_reference/texture_sampler.hpp"
+#include "truelight/shading/lighting.hpp"
+
+namespace truelight::rt {
+
+namespace {
+
+namespace sh = shading;
+namespace layers = reports::layers;
+namespace mask = reports::layers::mask;
+
+constexpr int kTile = 4;  // 4x4 pixels: one 16-wide packet
+// GL rasterizers snap vertices to 1/256 pixel (8 sub-pixel bits, llvmpipe) or finer: an edge may
+// move by about 0.006 px, so a centre closer than this to an edge may be covered either way.
+constexpr double kEdgeDistancePixels = 0.01;
+constexpr double kDerivativeStep = 1.0 / 1024.0;  // pixels, for central differences
+constexpr double kDepthSteps = 2.0;               // of a 24-bit depth buffer
+constexpr double kConeTolerance = 1e-4;           // on cos gamma (docs/SHADING.md, parity test)
+constexpr double kCelTolerance = 1e-4;            // on a sun factor
+constexpr double kTerminatorTolerance = 1e-4;     // on N.L
+constexpr double kLodSlack = 1.0 / 256.0;         // GL computes lambda with limited precision
+const glm::dvec4 kClearColor(0.0, 0.0, 0.0, 1.0);
+const glm::dvec4 kOutlineColor(0.0, 0.0, 0.0, 1.0);
+
+glm::vec3 toFloat(const glm::dvec3& v) {
+  return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+}
+
+// How one surface is shaded: its material and texture (after the stale-* hypotheses) and the
+// matrix that takes its object-space normals to view space.
+struct SurfaceLook {
+  sh::Material material{};
+  const scenes::Texture* texture = nullptr;
+  glm::dmat3 normalView{1.0};
+  int drawRank = 0;  // glass: position in the back-to-front order
+};
+
+struct Frame {
+  const scenes::Scene& scene;
+  const CameraModel& camera;
+  const ReferenceSettings& settings;
+  const RayScene& opaque;
+  const RayScene& shells;
+  const RayScene& glass;
+  LightRig rig;
+  sh::ShadingConfig config{};
+  sh::ShadingConfig unbanded{};
+  std::vector<SurfaceLook> opaqueLooks;
+  std::vector<SurfaceLook> glassLooks;
+  glm::dvec3 eye{0.0};
+  glm::dmat3 worldFromViewLinear{1.0};
+  glm::dmat4 view{1.0};
+};
+
+Hypothesis hypothesisOf(const Frame& f) {
+  return f.settings.hypothesis.kind;
+}
+
+// ---- Geometry in double precision -----------------------------------------------------------
+
+struct PlaneHit {
+  bool ok = false;
+  double t = 0.0;
+  glm::dvec3 b{0.0};  // barycentrics (1-u-v, u, v), unbounded
+};
+
+// Moller-Trumbore without bounds: where the line meets the triangle's plane.
+PlaneHit intersectPlane(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& p0,
+                        const glm::dvec3& p1, const glm::dvec3& p2) {
+  const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
+  const glm::dvec3 pvec = glm::cross(direction, e2);
+  const double det = glm::dot(e1, pvec);
+  PlaneHit hit;
+  if (!(std::abs(det) > 1e-300)) return hit;
+  const double inv = 1.0 / det;
+  const glm::dvec3 tvec = origin - p0;
+  const double u = glm::dot(tvec, pvec) * inv;
+  const glm::dvec3 qvec = glm::cross(tvec, e1);
+  const double v = glm::dot(direction, qvec) * inv;
+  hit.t = glm::dot(e2, qvec) * inv;
+  hit.b = {1.0 - u - v, u, v};
+  hit.ok = std::isfinite(hit.t);
+  return hit;
+}
+
+struct TriangleRef {
+  const Surface* surface = nullptr;
+  const scenes::Mesh* mesh = nullptr;
+  int surfaceIndex = -1;
+  int triangle = -1;
+  std::uint32_t index[3] = {0, 0, 0};
+  const glm::dvec3& position(int k) const { return surface->positions[index[k]]; }
+};
+
+TriangleRef triangleOf(const Frame& f, const RayScene& set, int surfaceIndex, int triangle) {
+  TriangleRef ref;
+  ref.surface = &set.surfaces()[surfaceIndex];
+  ref.mesh = &f.scene.meshes[ref.surface->mesh];
+  ref.surfaceIndex = surfaceIndex;
+  ref.triangle = triangle;
+  for (int k = 0; k < 3; ++k) ref.index[k] = ref.mesh->indices[3 * triangle + k];
+  return ref;
+}
+
+glm::dvec3 worldDirectionThrough(const Frame& f, double sx, double sy) {
+  return f.worldFromViewLinear * f.camera.viewDirectionThrough(sx, sy);
+}
+
+PlaneHit planeAt(const Frame& f, const TriangleRef& tri, double sx, double sy) {
+  return intersectPlane(f.eye, worldDirectionThrough(f, sx, sy), tri.position(0), tri.position(1),
+                        tri.position(2));
+}
+
+// Signed screen-space distances (pixels, positive inside) from (sx, sy) to the lines of the
+// triangle's three edges (edge k is opposite vertex k); nullopt where the plane is not in front.
+std::optional<std::array<double, 3>> edgeDistances(const Frame& f, const TriangleRef& tri,
+                                                   double sx, double sy) {
+  const double h = kDerivativeStep;
+  const PlaneHit c = planeAt(f, tri, sx, sy);
+  const PlaneHit xp = planeAt(f, tri, sx + h, sy), xm = planeAt(f, tri, sx - h, sy);
+  const PlaneHit yp = planeAt(f, tri, sx, sy + h), ym = planeAt(f, tri, sx, sy - h);
+  if (!c.ok || !xp.ok || !xm.ok || !yp.ok || !ym.ok || c.t <= 0.0) return std::nullopt;
+  std::array<double, 3> d{};
+  for (int k = 0; k < 3; ++k) {
+    const double gx = (xp.b[k] - xm.b[k]) / (2.0 * h), gy = (yp.b[k] - ym.b[k]) / (2.0 * h);
+    const double g = std::hypot(gx, gy);
+    d[k] = g > 0.0 ? c.b[k] / g : std::numeric_limits<double>::infinity();
+  }
+  return d;
+}
+
+// Two triangles meet without a discontinuity when they are of one surface and share an edge's
+// two vertices (so every attribute interpolates identically along it).
+bool continuous(const TriangleRef& a, const TriangleRef& b) {
+  if (a.surface != b.surface) return false;
+  if (a.triangle == b.triangle) return true;
+  int shared = 0;
+  for (std::uint32_t i : a.index) {
+    for (std::uint32_t j : b.index) shared += (i == j) ? 1 : 0;
+  }
+  return shared >= 2;
+}
+
+// The view-space depth resolution of a 24-bit depth buffer at view depth d (> 0).
+double depthStep(const CameraModel& camera, double d) {
+  const double n = camera.near(), fa = camera.far();
+  return std::ldexp(1.0, -24) * (fa - n) * d * d / (fa * n);
+}
+
+// ---- Texturing ------------------------------------------------------------------------------
+
+struct TextureLookup {
+  glm::dvec4 color[3] = {glm::dvec4(1.0), glm::dvec4(1.0), glm::dvec4(1.0)};  // nominal, min, max
+  double lambda[3] = {0.0, 0.0, 0.0};
+};
+
+glm::dvec2 uvAt(const TriangleRef& tri, const glm::dvec3& b) {
+  glm::dvec2 uv(0.0);
+  for (int k = 0; k < 3; ++k) uv += b[k] * glm::dvec2(tri.mesh->vertices[tri.index[k]].uv);
+  return uv;
+}
+
+// The range of lambda GL allows: derivatives per 2x2 quad (fine: this row and column; coarse:
+// the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
+// is equation 8.7 with the exact derivatives at the sample.
+void levelsOfDetail(const Frame& f, const TriangleRef& tri, const scenes::Texture& texture,
+                    double sx, double sy, double (&lambda)[3]) {
+  const scenes::Image& level0 = texture.levels[0];
+  const auto uv = [&](double x, double y) {
+    const PlaneHit hit = planeAt(f, tri, x, y);
+    return hit.ok ? uvAt(tri, hit.b) : glm::dvec2(0.0);
+  };
+  const double h = kDerivativeStep;
+  UvDerivatives exact;
+  exact.dx = (uv(sx + h, sy) - uv(sx - h, sy)) / (2.0 * h);
+  exact.dy = (uv(sx, sy + h) - uv(sx, sy - h)) / (2.0 * h);
+  lambda[0] = levelOfDetail(texture, scaleFactor(level0, exact));
+
+  // Quads are aligned on even window coordinates; window y grows upwards (row 0 is the top).
+  const int column = static_cast<int>(std::floor(sx)), row = static_cast<int>(std::floor(sy));
+  const int windowY = f.camera.height() - 1 - row;
+  const double px = (column % 2 == 0) ? 1.0 : -1.0;   // the quad's other column
+  const double py = (windowY % 2 == 0) ? -1.0 : 1.0;  // the quad's other row (image rows)
+  const double cx = column + 0.5, cy = row + 0.5;
+  const glm::dvec2 c = uv(cx, cy), cxo = uv(cx + px, cy), cyo = uv(cx, cy + py);
+  const glm::dvec2 co = uv(cx + px, cy + py);
+  const glm::dvec2 dxFine = (cxo - c) * px, dxCoarse = (co - cyo) * px;
+  const glm::dvec2 dyFine = (cyo - c) * py, dyCoarse = (co - cxo) * py;
+  double low = scaleFactorLowerBound(level0, exact);
+  double high = scaleFactorUpperBound(level0, exact);
+  for (const glm::dvec2& dx : {dxFine, dxCoarse}) {
+    for (const glm::dvec2& dy : {dyFine, dyCoarse}) {
+      const UvDerivatives d{dx, dy};
+      low = std::min(low, scaleFactorLowerBound(level0, d));
+      high = std::max(high, scaleFactorUpperBound(level0, d));
+    }
+  }
+  lambda[1] = levelOfDetail(texture, low) - kLodSlack;
+  lambda[2] = levelOfDetail(texture, high) + kLodSlack;
+}
+
+// Where NEAREST filtering is near a texel boundary at any level it may read (in texels of that
+// level: 0.01 px worth of texels plus the float precision of the interpolated coordinate).
+bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, const double (&lambda)[3]) {
+  if (texture.sampler.filter != scenes::Filter::Nearest) return false;
+  const int first = nearestLevel(texture, lambda[1]);
+  const int last = std::min(static_cast<int>(texture.levels.size()) - 1,
+                            nearestLevel(texture, lambda[2]) + (texture.sampler.mipmaps ? 1 : 0));
+  for (int level = first; level <= last; ++level) {
+    const scenes::Image& image = texture.levels[level];
+    const double texelsPerPixel = std::exp2(std::max(lambda[2], 0.0) - level);
+    const double magnitude = std::max(std::abs(st.x) * image.width, std::abs(st.y) * image.height);
+    const double tolerance = kEdgeDistancePixels * texelsPerPixel + 4.0 * 0x1p-24 * magnitude;
+    if (nearestTexelBoundaryDistance(image, texture.sampler.wrap, st) < tolerance) return true;
+  }
+  return false;
+}
+
+// ---- Lighting -------------------------------------------------------------------------------
+
+// accumulateLighting's sum with N and O given (for the hypotheses that change them); the
+// per-light terms are the shared functions.
+sh::LightTerms sumWith(const Frame& f, const sh::Material& mat, const glm::vec3& positionView,
+                       const glm::vec3& N, const glm::vec3& O, const sh::ShadingConfig& cfg) {
+  sh::LightTerms sum = sh::noLight();
+  sum.ambient = f.rig.globalAmbient * mat.ambient;
+  sum = sh::addLightTerms(sum, sh::directionalLightContribution(mat, N, O, f.rig.sun, cfg));
+  for (int i = 0; i < f.rig.spotCount; ++i) {
+    sum = sh::addLightTerms(
+        sum, sh::spotLightContribution(mat, positionView, N, O, f.rig.spots[i], cfg));
+  }
+  return sum;
+}
+
+sh::LightTerms lightAt(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
+                       const glm::dvec3& positionWorld, const glm::dvec3& normalView,
+                       const sh::ShadingConfig& cfg) {
+  const glm::vec3 p = toFloat(positionView), n = toFloat(normalView);
+  switch (hypothesisOf(f)) {
+    case Hypothesis::ObserverWorldPosition:
+      return sumWith(f, mat, p, sh::surfaceNormal(n), sh::observerDirection(toFloat(positionWorld)),
+                     cfg);
+    case Hypothesis::NormalizedPerVertex:  // n: interpolated unit normals, not renormalized
+      return sumWith(f, mat, p, n, sh::observerDirection(p), cfg);
+    case Hypothesis::NoAttenuation: {
+      // Each spot farther than the attenuation start moved along L to distance 1: the same L,
+      // cone, Lambert and specular factors, attenuation 1.
+      sh::SpotLight spots[sh::kMaxSpotLights];
+      for (int i = 0; i < f.rig.spotCount; ++i) {
+        spots[i] = f.rig.spots[i];
+        const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
+        const double d = glm::length(toLight);
+        if (d > sh::kAttenuationStart) spots[i].position = toFloat(positionView + toLight / d);
+      }
+      return sh::accumulateLighting(mat, p, n, f.rig.sun, spots, f.rig.spotCount,
+                                    f.rig.globalAmbient, cfg);
+    }
+    default:
+      return sh::accumulateLighting(mat, p, n, f.rig.sun, f.rig.spots, f.rig.spotCount,
+                                    f.rig.globalAmbient, cfg);
+  }
+}
+
+bool nearBand(double x, int levels, double tolerance) {
+  if (levels <= 0) return false;
+  const double scaled = x * levels, k = std::round(scaled);
+  return k >= 1.0 && k <= levels && std::abs(scaled - k) < tolerance * levels;
+}
+
+unsigned lightingMask(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
+                      const glm::dvec3& normalView) {
+  unsigned bits = 0;
+  const glm::vec3 N = sh::surfaceNormal(toFloat(normalView));
+  const glm::vec3 O = sh::observerDirection(toFloat(positionView));
+  const sh::DirectionalLight& sun = f.rig.sun;
+  const glm::vec3 L = sh::safeNormalize(-sun.direction, glm::vec3(0.0f));
+  const bool sunLit = glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f;
+  if (sunLit) {
+    const int levels = f.config.celLevels;
+    const double specTolerance = kCelTolerance * (1.0 + 0.01 * mat.shininess);
+    if (nearBand(sh::lambertFactor(N, L), levels, kCelTolerance) ||
+        nearBand(sh::specularFactor(f.config.specularModel, N, L, O, mat.shininess), levels,
+                 specTolerance)) {
+      bits |= mask::kCelBand;
+    }
+    if (glm::length(sun.specular) > 0.0f && std::abs(glm::dot(N, L)) < kTerminatorTolerance) {
+      bits |= mask::kTerminator;
+    }
+  }
+  for (int i = 0; i < f.rig.spotCount; ++i) {
+    const sh::SpotLight& spot = f.rig.spots[i];
+    const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
+    if (!(glm::length(toLight) > 0.0)) continue;
+    const glm::dvec3 Ld = glm::normalize(toLight);
+    if (f.config.spotModel == sh::SPOT_OPENGL) {
+      const glm::dvec3 spotDir = -glm::normalize(glm::dvec3(spot.direction));
+      const double cosDelta = std::max(
+          std::cos(static_cast<double>(spot.openingAngle) * std::numbers::pi / 180.0), 0.0);
+      if (std::abs(glm::dot(Ld, spotDir) - cosDelta) < kConeTolerance) bits |= mask::kSpotCone;
+    }
+    if (glm::length(spot.specular) > 0.0f &&
+        std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
+      bits |= mask::kTerminator;
+    }
+  }
+  return bits;
+}
+
+// ---- Fragments ------------------------------------------------------------------------------
+
+struct Shaded {
+  glm::dvec4 color[3];  // nominal, lowest LOD, highest LOD
+  glm::dvec3 lighting{0.0};
+  glm::dvec3 positionView{0.0};
+  glm::dvec3 normalView{0.0};
+  glm::dvec2 uv{0.0};
+  unsigned mask = 0;
+};
+
+glm::dvec4 compose(const sh::Material& mat, const sh::LightTerms& terms, const glm::dvec4& tex) {
+  const glm::vec4 texture(static_cast<float>(tex.r), static_cast<float>(tex.g),
+                          static_cast<float>(tex.b), static_cast<float>(tex.a));
+  return glm::dvec4(sh::composeColor(mat, terms, texture));
+}
+
+sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
+  sh::LightTerms out;
+  const auto mix = [&](auto member) {
+    glm::dvec3 sum(0.0);
+    for (int k = 0; k < 3; ++k) sum += b[k] * glm::dvec3(t[k].*member);
+    return toFloat(sum);
+  };
+  out.ambient = mix(&sh::LightTerms::ambient);
+  out.diffuse = mix(&sh::LightTerms::diffuse);
+  out.specular = mix(&sh::LightTerms::specular);
+  return out;
+}
+
+void shade(const Frame& f, const SurfaceLook& look, const TriangleRef& tri, const glm::dvec3& b,
+           double sx, double sy, bool full, Shaded& out) {
+  const Hypothesis h = hypothesisOf(f);
+  glm::dvec3 normalObject[3], normalViewVertex[3];
+  glm::dvec3 positionWorld(0.0), normalView(0.0);
+  for (int k = 0; k < 3; ++k) {
+    const scenes::Vertex& v = tri.mesh->vertices[tri.index[k]];
+    normalObject[k] = glm::dvec3(v.normal);
+    normalViewVertex[k] = look.normalView * normalObject[k];
+    if (h == Hypothesis::NormalizedPerVertex) {
+      const double length = glm::length(normalViewVertex[k]);
+      if (length > 0.0) normalViewVertex[k] /= length;
+    }
+    positionWorld += b[k] * tri.position(k);
+    normalView += b[k] * normalViewVertex[k];
+  }
+  const glm::dvec3 positionView = glm::dvec3(f.view * glm::dvec4(positionWorld, 1.0));
+  out.positionView = positionView;
+  out.normalView = normalView;
+  out.uv = uvAt(tri, b);
+
+  TextureLookup tex;
+  const scenes::Texture* texture = h == Hypothesis::NoTexture ? nullptr : look.texture;
+  if (texture) {
+    levelsOfDetail(f, tri, *texture, sx, sy, tex.lambda);
+    tex.color[0] = sampleTexture(*texture, out.uv, tex.lambda[0]);
+    const bool constantLod = !texture->sampler.mipmaps;  // one filter, level 0, at every lambda
+    for (int i = 1; i < 3; ++i) {
+      tex.color[i] = constantLod ? tex.color[0] : sampleTexture(*texture, out.uv, tex.lambda[i]);
+    }
+    if (full && nearNearestBoundary(*texture, out.uv, tex.lambda)) out.mask |= mask::kNearestTexel;
+  }
+
+  sh::LightTerms terms, unbanded;
+  if (h == Hypothesis::Gouraud) {
+    sh::LightTerms vertexTerms[3], vertexUnbanded[3];
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 pv = glm::dvec3(f.view * glm::dvec4(tri.position(k), 1.0));
+      vertexTerms[k] =
+          lightAt(f, look.material, pv, tri.position(k), normalViewVertex[k], f.config);
+      vertexUnbanded[k] =
+          lightAt(f, look.material, pv, tri.position(k), normalViewVertex[k], f.unbanded);
+    }
+    terms = mixTerms(vertexTerms, b);
+    unbanded = mixTerms(vertexUnbanded, b);
+  } else {
+    terms = lightAt(f, look.material, positionView, positionWorld, normalView, f.config);
+    unbanded = lightAt(f, look.material, positionView, positionWorld, normalView, f.unbanded);
+  }
+  for (int i = 0; i < 3; ++i) out.color[i] = compose(look.material, terms, tex.color[i]);
+  out.lighting = glm::dvec3(compose(look.material, unbanded, tex.color[0]));
+  if (full) out.mask |= lightingMask(f, look.material, positionView, normalView);
+}
+
+glm::dvec4 blend(const glm::dvec4& src, const glm::dvec4& dst) {
+  // SRC_ALPHA, ONE_MINUS_SRC_ALPHA on every channel, alpha included; GL's blend inputs are the
+  // float fragment colour (an RGBA32F target: no clamping).
+  const double a = src.a;
+  return a * src + (1.0 - a) * dst;
+}
+
+// ---- One packet of samples ------------------------------------------------------------------
+
+struct PixelResult {
+  glm::dvec4 color[3];
+  glm::dvec4 glassSorted{0.0};
+  glm::dvec3 positionView{0.0};
+  glm::dvec3 normalView{0.0};
+  glm::dvec3 lighting{0.0};
+  glm::dvec2 uv{0.0};
+  int object = -1;
+  unsigned mask = 0;
+  // For the edge pass: the nearest opaque, the drawn shell and the nearest drawn glass triangle.
+  int opaqueSurface = -1, opaqueTriangle = -1;
+  int shellSurface = -1, shellTriangle = -1;
+  int glassSurface = -1, glassTriangle = -1;
+};
+
+struct GlassFragment {
+  TriangleRef tri;
+  glm::dvec3 b{0.0};
+  double t = 0.0;
+  int rank = 0;
+  Shaded shaded;
+};
+
+glm::dvec4 skyColor(const Frame& f, const glm::dvec3& direction, unsigned& bits, bool full) {
+  if (f.scene.skybox == scenes::kNoIndex) return kClearColor;
+  const scenes::Cubemap& cube = f.scene.cubemaps[f.scene.skybox];
+  if (full) {
+    const CubeFaceCoordinates c = cubeFaceCoordinates(direction);
+    const double texel = 1.0 / cube.faces[c.face].width;
+    if (std::min({c.st.x, c.st.y, 1.0 - c.st.x, 1.0 - c.st.y}) < texel) bits |= mask::kCubeSeam;
+  }
+  return sampleCubemap(cube, direction);
+}
+
+void shadeGlass(const Frame& f, const RaySegment& ray, const HitList& hits, double depth, double sx,
+                double sy, bool full, PixelResult& r) {
+  std::array<GlassFragment, kMaxCollectedHits> fragments;
+  int count = 0;
+  for (int k = 0; k < hits.count; ++k) {
+    GlassFragment& g = fragments[count];
+    g.tri = triangleOf(f, f.glass, hits.hits[k].surface, hits.hits[k].triangle);
+    const PlaneHit hit = intersectPlane(ray.origin, ray.direction, g.tri.position(0),
+                                        g.tri.position(1), g.tri.position(2));
+    if (!hit.ok) continue;
+    g.b = hit.b;
+    g.t = hit.t;
+    if (!(g.t < depth) || g.t < ray.tnear) continue;
+    g.rank = f.glassLooks[g.tri.surfaceIndex].drawRank;
+    shade(f, f.glassLooks[g.tri.surfaceIndex], g.tri, g.b, sx, sy, full, g.shaded);
+    if (full && std::abs(g.t - depth) < kDepthSteps * depthStep(f.camera, g.t) * 2.0) {
+      r.mask |= mask::kDepth;
+    }
+    ++count;
+  }
+  if (count == 0) return;
+  r.mask |= mask::kGlass;
+  for (int k = 0; k < count; ++k) r.mask |= fragments[k].shaded.mask;
+
+  // Per pixel, back to front by depth: what sorting cannot get wrong.
+  std::array<int, kMaxCollectedHits> order;
+  for (int k = 0; k < count; ++k) order[k] = k;
+  std::sort(order.begin(), order.begin() + count,
+            [&](int a, int b) { return fragments[a].t > fragments[b].t; });
+  r.glassSorted = r.color[0];
+  for (int k = 0; k < count; ++k)
+    r.glassSorted = blend(fragments[order[k]].shaded.color[0], r.glassSorted);
+
+  // As drawn: objects in rank order, each object's triangles in index order, depth test LESS.
+  std::sort(order.begin(), order.begin() + count, [&](int a, int b) {
+    const GlassFragment &x = fragments[a], &y = fragments[b];
+    return x.rank < y.rank || (x.rank == y.rank && x.tri.triangle < y.tri.triangle);
+  });
+  double current = depth;
+  double nearestDrawn = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < count; ++k) {
+    const GlassFragment& g = fragments[order[k]];
+    if (!(g.t < current)) continue;
+    for (int i = 0; i < 3; ++i) r.color[i] = blend(g.shaded.color[i], r.color[i]);
+    if (f.settings.glassDepthWrites) current = g.t;
+    if (g.t < nearestDrawn) {
+      nearestDrawn = g.t;
+      r.glassSurface = g.tri.surfaceIndex;
+      r.glassTriangle = g.tri.triangle;
+    }
+  }
+}
+
+void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
+                  std::array<PixelResult, kPacketSize>& out) {
+  const CameraModel& camera = f.camera;
+  SegmentPacket rays;
+  std::array<double, kPacketSize> sampleX{}, sampleY{};
+  for (int i = 0; i < kPacketSize; ++i) {
+    const int x = x0 + i % kTile, y = y0 + i / kTile;
+    RaySegment& ray = rays[i];
+    ray.active = x < camera.width() && y < camera.height();
+    sampleX[i] = x + offset.x;
+    sampleY[i] = y + offset.y;
+    const glm::dvec3 view = camera.viewDirectionThrough(sampleX[i], sampleY[i]);
+    const double length = glm::length(view);  // view.z = -1: depth 1 at distance `length`
+    ray.origin = f.eye;
+    ray.direction = f.worldFromViewLinear * (view / length);
+    ray.tnear = camera.near() * length;
+    ray.tfar = camera.far() * length;
+    out[i] = PixelResult{};
+  }
+
+  std::array<SurfaceHit, kPacketSize> opaqueHits, shellHits, fightHits;
+  traceNearest(f.opaque, rays, opaqueHits);
+
+  // Exact distances and barycentrics in double; the stencil and the shells' segments.
+  std::array<PlaneHit, kPacketSize> exact;
+  std::array<TriangleRef, kPacketSize> opaqueTri;
+  SegmentPacket shellRays = rays, fightRays = rays;
+  for (int i = 0; i < kPacketSize; ++i) {
+    fightRays[i].active = false;
+    if (!rays[i].active || opaqueHits[i].surface < 0) continue;
+    opaqueTri[i] = triangleOf(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle);
+    exact[i] = intersectPlane(rays[i].origin, rays[i].direction, opaqueTri[i].position(0),
+                              opaqueTri[i].position(1), opaqueTri[i].position(2));
+    if (!exact[i].ok) {
+      const double u = opaqueHits[i].u, v = opaqueHits[i].v;
+      exact[i] = {true, opaqueHits[i].t, {1.0 - u - v, u, v}};
+    }
+    shellRays[i].active = !opaqueTri[i].surface->outlined;  // stencil 1: no shell drawn here
+    shellRays[i].tfar = opaqueHits[i].t;
+    const double depth = exact[i].t / (rays[i].tnear / camera.near());
+    const double window = kDepthSteps * depthStep(camera, depth) * (rays[i].tnear / camera.near());
+    fightRays[i].active = full;
+    fightRays[i].tnear = std::max(rays[i].tnear, exact[i].t - window);
+    fightRays[i].tfar = exact[i].t + window;
+    fightRays[i].excludeSurface = opaqueHits[i].surface;
+  }
+  if (f.shells.surfaces().empty()) {
+    for (SurfaceHit& hit : shellHits) hit = SurfaceHit{};
+  } else {
+    traceNearest(f.shells, shellRays, shellHits);
+  }
+  if (full) traceNearest(f.opaque, fightRays, fightHits);
+
+  std::array<double, kPacketSize> depth{};
+  SegmentPacket glassRays = rays;
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (!rays[i].active) continue;
+    PixelResult& r = out[i];
+    const double sx = sampleX[i], sy = sampleY[i];
+    depth[i] = std::numeric_limits<double>::infinity();
+    bool drawn = false;
+    if (opaqueHits[i].surface >= 0) {
+      Shaded s;
+      shade(f, f.opaqueLooks[opaqueHits[i].surface], opaqueTri[i], exact[i].b, sx, sy, full, s);
+      for (int k = 0; k < 3; ++k) r.color[k] = s.color[k];
+      r.positionView = s.positionView;
+      r.normalView = s.normalView;
+      r.lighting = s.lighting;
+      r.uv = s.uv;
+      r.object = opaqueTri[i].surface->object;
+      r.mask |= s.mask;
+      r.opaqueSurface = opaqueHits[i].surface;
+      r.opaqueTriangle = opaqueHits[i].triangle;
+      depth[i] = exact[i].t;
+      drawn = true;
+      if (full && fightHits[i].surface >= 0) r.mask |= mask::kDepth;
+    }
+    if (shellRays[i].active && shellHits[i].surface >= 0) {
+      const TriangleRef shell =
+          triangleOf(f, f.shells, shellHits[i].surface, shellHits[i].triangle);
+      const PlaneHit hit = intersectPlane(rays[i].origin, rays[i].direction, shell.position(0),
+                                          shell.position(1), shell.position(2));
+      const double t = hit.ok ? hit.t : shellHits[i].t;
+      if (t < depth[i]) {
+        if (full && std::abs(t - depth[i]) < 2.0 * kDepthSteps * depthStep(camera, t)) {
+          r.mask |= mask::kDepth;
+        }
+        for (glm::dvec4& c : r.color) c = kOutlineColor;
+        depth[i] = t;
+        drawn = true;
+        r.shellSurface = shellHits[i].surface;
+        r.shellTriangle = shellHits[i].triangle;
+      }
+    }
+    if (!drawn) {
+      const glm::dvec4 sky = skyColor(f, rays[i].direction, r.mask, full);
+      for (glm::dvec4& c : r.color) c = sky;
+    }
+    r.glassSorted = r.color[0];
+    glassRays[i].tfar = std::min(rays[i].tfar, depth[i]);
+  }
+
+  if (f.glass.surfaces().empty()) return;
+  std::array<HitList, kPacketSize> glassHits;
+  traceAll(f.glass, glassRays, glassHits);
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (!rays[i].active || glassHits[i].count == 0) continue;
+    if (glassHits[i].overflow) {
+      throw UnsupportedScene("more than " + std::to_string(kMaxCollectedHits) +
+                             " glass surfaces along one ray: not modelled");
+    }
+    shadeGlass(f, rays[i], glassHits[i], depth[i], sampleX[i], sampleY[i], full, out[i]);
+  }
+}
+
+// ---- Setting up -----------------------------------------------------------------------------
+
+sh::Material toShading(const scenes::Material& m) {
+  sh::Material out{};
+  out.emission = m.emission;
+  out.ambient = m.ambient;
+  out.diffuse = m.diffuse;
+  out.specular = m.specular;
+  out.shininess = m.shininess;
+  return out;
+}
+
+// The material and texture each object is drawn with: its own, or under stale-material /
+// stale-texture the previous mesh object's in scene order (the first keeps its own).
+struct ObjectLook {
+  int material = scenes::kNoIndex;
+  int texture = scenes::kNoIndex;
+};
+
+std::vector<ObjectLook> objectLooks(const scenes::Scene& scene, Hypothesis h) {
+  std::vector<ObjectLook> looks(scene.objects.size());
+  int previous = scenes::kNoIndex;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    const scenes::Object& o = scene.objects[i];
+    looks[i] = {o.material, o.texture};
+    if (o.mesh == scenes::kNoIndex || !o.visible) continue;
+    if (previous != scenes::kNoIndex) {
+      if (h == Hypothesis::StaleMaterial) looks[i].material = scene.objects[previous].material;
+      if (h == Hypothesis::StaleTexture) looks[i].texture = scene.objects[previous].texture;
+    }
+    previous = i;
+  }
+  return looks;
+}
+
+std::vector<SurfaceLook> surfaceLooks(const Frame& f, const RayScene& set,
+                                      const std::vector<ObjectLook>& objects) {
+  std::vector<SurfaceLook> looks;
+  const glm::dmat3 viewLinear(f.view);
+  for (const Surface& s : set.surfaces()) {
+    SurfaceLook look;
+    const ObjectLook& o = objects[s.object];
+    look.material = toShading(f.scene.materials[o.material]);
+    look.texture = o.texture == scenes::kNoIndex ? nullptr : &f.scene.textures[o.texture];
+    // The inverse transpose of mat3(modelView); view's linear part is a rotation, so that is
+    // mat3(view) * inverse transpose of mat3(model).
+    look.normalView = hypothesisOf(f) == Hypothesis::NoNormalMatrix
+                          ? viewLinear * glm::dmat3(s.worldFromObject)
+                          : viewLinear * s.normalFromObject;
+    looks.push_back(look);
+  }
+  return looks;
+}
+
+// Back to front by the view-space distance of each glass object's centre (its mesh's
+// bounding-box centre through its model matrix); ties keep scene order.
+void rankGlass(const Frame& f, std::vector<SurfaceLook>& looks) {
+  const auto& surfaces = f.glass.surfaces();
+  std::vector<std::pair<double, int>> order;
+  for (int i = 0; i < static_cast<int>(surfaces.size()); ++i) {
+    const scenes::Mesh& mesh = f.scene.meshes[surfaces[i].mesh];
+    glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
+    for (const scenes::Vertex& v : mesh.vertices) {
+      low = glm::min(low, glm::dvec3(v.position));
+      high = glm::max(high, glm::dvec3(v.position));
+    }
+    const glm::dvec4 centre = surfaces[i].worldFromObject * glm::dvec4(0.5 * (low + high), 1.0);
+    const double distance = glm::length(glm::dvec3(f.view * centre));
+    order.emplace_back(-distance, surfaces[i].object);
+  }
+  std::vector<int> index(surfaces.size());
+  for (int i = 0; i < static_cast<int>(index.size()); ++i) index[i] = i;
+  std::stable_sort(index.begin(), index.end(), [&](int a, int b) { return order[a] < order[b]; });
+  for (int rank = 0; rank < static_cast<int>(index.size()); ++rank)
+    looks[index[rank]].drawRank = rank;
+}
+
+void validate(const scenes::Scene& scene, int camera, const ReferenceSettings& settings) {
+  if (camera < 0 || camera >= static_cast<int>(scene.cameras.size())) {
+    throw std::invalid_argument("camera index " + std::to_string(camera) + " is not one of the " +
+                                std::to_string(scene.cameras.size()) + " cameras of the scene");
+  }
+  if (settings.samplesPerAxis < 1 || settings.samplesPerAxis > kMaxSamplesPerAxis) {
+    throw std::invalid_argument("--spp " + std::to_string(settings.samplesPerAxis) +
+                                ": samples per axis must be in 1.." +
+                                std::to_string(kMaxSamplesPerAxis));
+  }
+  for (const scenes::Object& o : scene.objects) {
+    if (o.visible && o.mesh != scenes::kNoIndex && o.glass && o.outlined) {
+      throw UnsupportedScene("object '" + o.name +
+                             "' is both glass and outlined: blending under the stencil outline "
+                             "is not a state the reference models");
+    }
+  }
+  for (const scenes::Texture& t : scene.textures) {
+    if (t.levels.empty() || t.levels[0].width < 1 || t.levels[0].height < 1) {
+      throw UnsupportedScene("texture '" + t.name + "' has no image");
+    }
+  }
+}
+
+// ---- The edge pass --------------------------------------------------------------------------
+
+struct IdPlane {
+  const std::vector<PixelResult>* pixels;
+  int PixelResult::*surface;
+  int PixelResult::*triangle;
+  const RayScene* set;
+};
+
+// Pixel p is near an edge that changes what this layer shows when its centre is within
+// kEdgeDistancePixels of the boundary of its own triangle on the side of a neighbour q showing
+// something discontinuous, or within that distance outside q's triangle.
+bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
+  const int w = f.camera.width(), hgt = f.camera.height();
+  const PixelResult& p = (*plane.pixels)[static_cast<std::size_t>(y) * w + x];
+  const double cx = x + 0.5, cy = y + 0.5;
+  std::optional<TriangleRef> own;
+  std::optional<std::array<double, 3>> ownDistances;
+  if (p.*plane.surface >= 0) {
+    own = triangleOf(f, *plane.set, p.*plane.surface, p.*plane.triangle);
+    ownDistances = edgeDistances(f, *own, cx, cy);
+  }
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int qx = x + dx, qy = y + dy;
+      if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= hgt) continue;
+      const PixelResult& q = (*plane.pixels)[static_cast<std::size_t>(qy) * w + qx];
+      if (q.*plane.surface == p.*plane.surface && q.*plane.triangle == p.*plane.triangle) continue;
+      std::optional<TriangleRef> other;
+      if (q.*plane.surface >= 0) {
+        other = triangleOf(f, *plane.set, q.*plane.surface, q.*plane.triangle);
+        if (own && continuous(*own, *other)) continue;
+        const auto d = edgeDistances(f, *other, cx, cy);
+        if (d && std::min({(*d)[0], (*d)[1], (*d)[2]}) > -kEdgeDistancePixels) return true;
+      }
+      if (own && ownDistances) {
+        const auto dq = edgeDistances(f, *own, qx + 0.5, qy + 0.5);
+        for (int k = 0; k < 3; ++k) {
+          const bool towardsQ = !dq || (*dq)[k] < 0.0;
+          if (towardsQ && (*ownDistances)[k] < kEdgeDistancePixels) return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+void markEdges(const Frame& f, std::vector<PixelResult>& pixels) {
+  const int w = f.camera.width(), h = f.camera.height();
+  const IdPlane opaque{&pixels, &PixelResult::opaqueSurface, &PixelResult::opaqueTriangle,
+                       &f.opaque};
+  const IdPlane shells{&pixels, &PixelResult::shellSurface, &PixelResult::shellTriangle, &f.shells};
+  const IdPlane glass{&pixels, &PixelResult::glassSurface, &PixelResult::glassTriangle, &f.glass};
+  std::vector<unsigned> bits(pixels.size(), 0u);
+  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
+    _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      for (int x = 0; x < w; ++x) {
+        unsigned b = 0;
+        if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
+        if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
+        bits[static_cast<std::size_t>(y) * w + x] = b;
+      }
+    }
+  });
+  for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i].mask |= bits[i];
+}
+
+// ---- Output ---------------------------------------------------------------------------------
+
+struct Planes {
+  float* color[4];
+  float* lodMin[4];
+  float* lodMax[4];
+  float* glassSorted[4];
+  float* position[3];
+  float* normal[3];
+  float* uv[2];
+  float* object;
+  float* lighting[3];
+  float* mask;
+  float* supersampled[4];
+};
+
+float* plane(reports::LayeredImage& image, const char* layer, const char* channel) {
+  return image.channel(std::string(layer) + "." + channel).data();
+}
+
+Planes planesOf(reports::LayeredImage& image, bool supersampled) {
+  Planes p{};
+  const char* rgba[4] = {"R", "G", "B", "A"};
+  const char* xyz[3] = {"X", "Y", "Z"};
+  for (int c = 0; c < 4; ++c) {
+    p.color[c] = plane(image, layers::kColor, rgba[c]);
+    p.lodMin[c] = plane(image, layers::kColorLodMin, rgba[c]);
+    p.lodMax[c] = plane(image, layers::kColorLodMax, rgba[c]);
+    p.glassSorted[c] = plane(image, layers::kGlassSorted, rgba[c]);
+    p.supersampled[c] = supersampled ? plane(image, layers::kColorSupersampled, rgba[c]) : nullptr;
+  }
+  for (int c = 0; c < 3; ++c) {
+    p.position[c] = plane(image, layers::kPosition, xyz[c]);
+    p.normal[c] = plane(image, layers::kNormal, xyz[c]);
+    p.lighting[c] = plane(image, layers::kLighting, rgba[c]);
+  }
+  p.uv[0] = plane(image, layers::kUv, "U");
+  p.uv[1] = plane(image, layers::kUv, "V");
+  p.object = plane(image, layers::kObject, "id");
+  p.mask = plane(image, layers::kMask, "bits");
+  return p;
+}
+
+void write(const Planes& p, std::size_t i, const PixelResult& r) {
+  for (int c = 0; c < 4; ++c) {
+    p.color[c][i] = static_cast<float>(r.color[0][c]);
+    p.lodMin[c][i] = static_cast<float>(r.color[1][c]);
+    p.lodMax[c][i] = static_cast<float>(r.color[2][c]);
+    p.glassSorted[c][i] = static_cast<float>(r.glassSorted[c]);
+  }
+  if (r.object >= 0) {
+    const double length = glm::length(r.normalView);
+    const glm::dvec3 n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
+    for (int c = 0; c < 3; ++c) {
+      p.position[c][i] = static_cast<float>(r.positionView[c]);
+      p.normal[c][i] = static_cast<float>(n[c]);
+      p.lighting[c][i] = static_cast<float>(r.lighting[c]);
+    }
+    p.uv[0][i] = static_cast<float>(r.uv.x);
+    p.uv[1][i] = static_cast<float>(r.uv.y);
+  }
+  p.object[i] = static_cast<float>(r.object);
+  p.mask[i] = static_cast<float>(r.mask);
+}
+
+}  // namespace
+
+reports::LayeredImage renderReference(const scenes::Scene& scene, int cameraIndex, int width,
+                                      int height, const ReferenceSettings& settings) {
+  validate(scene, cameraIndex, settings);
+  const CameraModel camera(scene.cameras[cameraIndex], width, height);
+  const EmbreeDevice device;
+  const RayScene opaque(device, scene, RTC_BUILD_QUALITY_HIGH, SurfaceSet::Opaque);
+  const RayScene shells(device, scene, RTC_BUILD_QUALITY_HIGH, SurfaceSet::OutlineShells);
+  const RayScene glass(device, scene, RTC_BUILD_QUALITY_HIGH, SurfaceSet::Glass);
+
+  Frame f{scene, camera, settings, opaque, shells, glass, {}, {}, {}, {}, {}, {}, {}, {}};
+  f.view = camera.viewFromWorld();
+  f.eye = glm::dvec3(camera.worldFromView()[3]);
+  f.worldFromViewLinear = glm::dmat3(camera.worldFromView());
+  f.rig = makeLightRig(scene, f.view, settings.hypothesis);
+  f.config.specularModel =
+      settings.hypothesis.kind == Hypothesis::Blinn ? sh::SPECULAR_BLINN : settings.specularModel;
+  f.config.spotModel = settings.spotModel;
+  f.config.celLevels = settings.celLevels;
+  if (settings.hypothesis.kind == Hypothesis::NoCel) f.config.celLevels = 0;
+  if (settings.hypothesis.kind == Hypothesis::CelLevels) {
+    f.config.celLevels = settings.hypothesis.celLevels;
+  }
+  f.unbanded = f.config;
+  f.unbanded.celLevels = 0;
+  const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);
+  f.opaqueLooks = surfaceLooks(f, opaque, objects);
+  f.glassLooks = surfaceLooks(f, glass, objects);
+  rankGlass(f, f.glassLooks);
+
+  const bool supersampled = settings.samplesPerAxis > 1;
+  reports::LayeredImage image = layers::makeReferenceImage(width, height, supersampled);
+  const Planes planes = planesOf(image, supersampled);
+  std::vector<PixelResult> pixels(static_cast<std::size_t>(width) * height);
+
+  const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
+  const int n = settings.samplesPerAxis;
+  tbb::parallel_for(
+      tbb::blocked_range2d<int>(0, tilesY, 0, tilesX), [&](const tbb::blocked_range2d<int>& r) {
+        _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
+        std::array<PixelResult, kPacketSize> results, samples;
+        std::array<glm::dvec4, kPacketSize> sum;
+        for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty) {
+          for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
+            const int x0 = tx * kTile, y0 = ty * kTile;
+            renderPacket(f, x0, y0, {0.5, 0.5}, true, results);
+            for (int i = 0; i < kPacketSize; ++i) {
+              const int x = x0 + i % kTile, y = y0 + i / kTile;
+              if (x < width && y < height)
+                pixels[static_cast<std::size_t>(y) * width + x] = results[i];
+            }
+            if (!supersampled) continue;
+            sum.fill(glm::dvec4(0.0));
+            for (int sy = 0; sy < n; ++sy) {
+              for (int sx = 0; sx < n; ++sx) {
+                renderPacket(f, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
+                for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
+              }
+            }
+            for (int i = 0; i < kPacketSize; ++i) {
+              const int x = x0 + i % kTile, y = y0 + i / kTile;
+              if (x >= width || y >= height) continue;
+              const std::size_t index = static_cast<std::size_t>(y) * width + x;
+              for (int c = 0; c < 4; ++c) {
+                planes.supersampled[c][index] = static_cast<float>(sum[i][c] / (n * n));
+              }
+            }
+          }
+        }
+      });
+  markEdges(f, pixels);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size()),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        write(planes, i, pixels[i]);
+                    });
+  return image;
+}
+
+}  // namespace truelight::rt
