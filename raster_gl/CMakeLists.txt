@@ -17,3 +17,26 @@ target_link_libraries(raster_gl PUBLIC PkgConfig::EGL PkgConfig::EPOXY shared_sh
                                 PRIVATE truelight_warnings)
 target_compile_definitions(raster_gl
                            PRIVATE TRUELIGHT_RASTER_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+
+truelight_add_test(raster_gl_test LABEL gl
+                   SOURCES tests/frame_test.cpp tests/interface_test.cpp
+                   LIBS raster_gl)
+
+# Every shader of our set is valid GLSL for the reference front end (glslangValidator), once
+# flattened by the loader (the stage comes from the flattened file's extension).
+foreach(shader phong edge sky)
+  foreach(stage vs fs)
+    set(ext vert)
+    if(stage STREQUAL "fs")
+      set(ext frag)
+    endif()
+    add_test(NAME raster_gl.glslang.${shader}.${stage}
+             COMMAND ${CMAKE_COMMAND} -DFLATTEN=$<TARGET_FILE:truelight_glsl_flatten>
+                     -DVALIDATOR=${GLSLANG_VALIDATOR}
+                     -DSHADER=${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader}.${stage}.glsl
+                     -DINCLUDE_DIRS=${PROJECT_SOURCE_DIR}/shared_shading/glsl
+                     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${shader}.${ext}
+                     -P ${PROJECT_SOURCE_DIR}/shared_shading/cmake/check_glsl.cmake)
+    set_tests_properties(raster_gl.glslang.${shader}.${stage} PROPERTIES LABELS cpu)
+  endforeach()
+endforeach()

@@ -255,8 +255,23 @@ void sortDrawLists(SceneRenderer::Impl& r) {
     return std::make_tuple(r.textureOf(o), o.mesh, o.material, i);
   };
   const auto byState = [&key](int a, int b) { return key(a) < key(b); };
-  std::sort(r.opaque.begin(), r.opaque.end(), byState);
-  std::sort(r.outlined.begin(), r.outlined.end(), byState);
+  for (std::vector<int>* list : {&r.opaque, &r.outlined}) {
+    std::sort(list->begin(), list->end(), byState);
+    // Each texture's group starts with the mesh the previous group ended with, if it has it:
+    // A1 A2 B1 B2 becomes A1 A2 B2 B1, one vertex array change fewer.
+    int lastMesh = scenes::kNoIndex;
+    for (auto group = list->begin(); group != list->end();) {
+      const GLuint texture = r.textureOf(r.scene->objects[static_cast<std::size_t>(*group)]);
+      const auto end = std::find_if(group, list->end(), [&](int i) {
+        return r.textureOf(r.scene->objects[static_cast<std::size_t>(i)]) != texture;
+      });
+      std::stable_partition(group, end, [&](int i) {
+        return r.scene->objects[static_cast<std::size_t>(i)].mesh == lastMesh;
+      });
+      lastMesh = r.scene->objects[static_cast<std::size_t>(*(end - 1))].mesh;
+      group = end;
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,197 @@
+// The shader interface: our phong program's blocks match the C++ std140 structs; foreign TP2
+// shader sets are filled at the offsets their own linked program reports; what cannot work is
+// refused with a message naming the member or the file and line.
+#include <cstddef>
+
+#include "gl_test_support.hpp"
+#include "truelight/raster_gl/block_layout.hpp"
+#include "truelight/raster_gl/shader_program.hpp"
+#include "truelight/shading/uniforms.hpp"
+
+namespace truelight::raster_gl::testing {
+namespace {
+
+class InterfaceTest : public GlTest {};
+
+GLint memberOffset(GLuint program, const std::string& name) {
+  const char* names[] = {name.c_str()};
+  GLuint index = GL_INVALID_INDEX;
+  glGetUniformIndices(program, 1, names, &index);
+  EXPECT_NE(index, GL_INVALID_INDEX) << name;
+  GLint offset = -1;
+  if (index != GL_INVALID_INDEX)
+    glGetActiveUniformsiv(program, 1, &index, GL_UNIFORM_OFFSET, &offset);
+  return offset;
+}
+
+GLint blockSize(GLuint program, const char* block) {
+  GLint size = 0;
+  glGetActiveUniformBlockiv(program, glGetUniformBlockIndex(program, block),
+                            GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+  return size;
+}
+
+TEST_F(InterfaceTest, PhongBlockOffsetsEqualTheCppStructs) {
+  const ShaderProgram phong(defaultShaderDir(), "phong");
+  using shading::LightingBlock;
+  using shading::Material;
+  using shading::SpotLight;
+  EXPECT_EQ(blockSize(phong.id(), "MaterialBlock"),
+            static_cast<GLint>(sizeof(shading::MaterialBlock)));
+  EXPECT_EQ(blockSize(phong.id(), "LightingBlock"), static_cast<GLint>(sizeof(LightingBlock)));
+  EXPECT_EQ(memberOffset(phong.id(), "mat.emission"),
+            static_cast<GLint>(offsetof(Material, emission)));
+  EXPECT_EQ(memberOffset(phong.id(), "mat.ambient"),
+            static_cast<GLint>(offsetof(Material, ambient)));
+  EXPECT_EQ(memberOffset(phong.id(), "mat.diffuse"),
+            static_cast<GLint>(offsetof(Material, diffuse)));
+  EXPECT_EQ(memberOffset(phong.id(), "mat.specular"),
+            static_cast<GLint>(offsetof(Material, specular)));
+  EXPECT_EQ(memberOffset(phong.id(), "mat.shininess"),
+            static_cast<GLint>(offsetof(Material, shininess)));
+  EXPECT_EQ(memberOffset(phong.id(), "dirLight.direction"),
+            static_cast<GLint>(offsetof(shading::DirectionalLight, direction)));
+  const auto spots = static_cast<GLint>(offsetof(LightingBlock, spotLights));
+  for (int k : {0, 1, 15}) {
+    const std::string spot = "spotLights[" + std::to_string(k) + "].";
+    const GLint base = spots + k * static_cast<GLint>(sizeof(SpotLight));
+    EXPECT_EQ(memberOffset(phong.id(), spot + "ambient"),
+              base + static_cast<GLint>(offsetof(SpotLight, ambient)));
+    EXPECT_EQ(memberOffset(phong.id(), spot + "position"),
+              base + static_cast<GLint>(offsetof(SpotLight, position)));
+    EXPECT_EQ(memberOffset(phong.id(), spot + "direction"),
+              base + static_cast<GLint>(offsetof(SpotLight, direction)));
+    EXPECT_EQ(memberOffset(phong.id(), spot + "exponent"),
+              base + static_cast<GLint>(offsetof(SpotLight, exponent)));
+    EXPECT_EQ(memberOffset(phong.id(), spot + "openingAngle"),
+              base + static_cast<GLint>(offsetof(SpotLight, openingAngle)));
+  }
+}
+
+// A student's TP2 set, written without truelight's includes: SLOTS spot slots, the exponent of
+// type EXPONENT_TYPE; the fragment shows spotLights[2].diffuse and spotLights[1].openingAngle so
+// that the test can see what landed where.
+std::filesystem::path foreignSet(const std::string& name, int slots,
+                                 const std::string& exponentType) {
+  const std::string vs = R"(#version 450
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+  const std::string fs =
+      "#version 450\n"
+      "struct Material { vec3 emission; vec3 ambient; vec3 diffuse; vec3 specular; "
+      "float shininess; };\n"
+      "struct DirectionalLight { vec3 ambient; vec3 diffuse; vec3 specular; vec3 direction; };\n"
+      "struct SpotLight { vec3 ambient; vec3 diffuse; vec3 specular; vec3 position;\n"
+      "  vec3 direction; " +
+      exponentType +
+      " exponent; float openingAngle; };\n"
+      "layout(std140, binding = 0) uniform MaterialBlock { Material mat; };\n"
+      "layout(std140, binding = 1) uniform LightingBlock {\n"
+      "  DirectionalLight dirLight; SpotLight spotLights[" +
+      std::to_string(slots) +
+      "]; };\n"
+      "uniform int nSpotLights;\n"
+      "out vec4 FragColor;\n"
+      "void main() {\n"
+      "  FragColor = vec4(spotLights[" +
+      std::to_string(std::min(slots - 1, 2)) +
+      "].diffuse + mat.emission, spotLights[1].openingAngle);\n"
+      "}\n";
+  return writeShaderSet(name, {{"phong.vs.glsl", vs}, {"phong.fs.glsl", fs}});
+}
+
+scenes::Scene threeSpotScene() {
+  scenes::Scene scene;
+  scene.meshes.push_back(scenes::makePlane({4.0f, 4.0f}));
+  scene.materials.push_back(material("m", glm::vec3(0.0f, 0.0f, 0.25f), glm::vec3(1.0f),
+                                     glm::vec3(1.0f), glm::vec3(0.0f)));
+  scene.objects.push_back(facingPlane("plane", 0, 0, 0.0));
+  for (int k = 0; k < 3; ++k) {
+    scenes::SpotLight spot;
+    spot.name = "s" + std::to_string(k);
+    spot.diffuse = glm::vec3(0.25f * k, 0.5f, 0.0f);
+    spot.openingAngleDegrees = 30.0f + 10.0f * k;
+    scene.lights.spots.push_back(spot);
+  }
+  scene.cameras.push_back(frontCamera());
+  return scene;
+}
+
+TEST_F(InterfaceTest, NineSlotSpotArrayWorks) {
+  RendererOptions options;
+  options.shaderDir = foreignSet("nine", 9, "float");
+  options.spotAngleUnits = SpotAngleUnits::Radians;
+  const scenes::Scene scene = threeSpotScene();
+  SceneRenderer renderer(scene, options);
+  // The foreign set reads no modelView, normalMatrix... : notes, not errors.
+  bool noted = false;
+  for (const std::string& note : renderer.notes())
+    noted |= note.find("normalMatrix") != std::string::npos;
+  EXPECT_TRUE(noted);
+  Framebuffer target(16, 16, false, "nine");
+  renderer.draw(target, CameraPose::from(scene.cameras[0]));
+  image_.emplace(readRenderLayers(target));
+  const glm::vec4 c = pixel(*image_, "color", 8, 8);
+  EXPECT_FLOAT_EQ(c.r, 0.5f);
+  EXPECT_FLOAT_EQ(c.g, 0.5f);
+  EXPECT_FLOAT_EQ(c.b, 0.25f);
+  EXPECT_FLOAT_EQ(c.a, glm::radians(40.0f)) << "--spot-angle-units rad converts";
+  // A foreign set writes no auxiliary outputs: they keep their clear value.
+  EXPECT_EQ(objectId(*image_, 8, 8), -1.0f);
+}
+
+TEST_F(InterfaceTest, TooFewSlotsFailsNamingTheMember) {
+  RendererOptions options;
+  options.shaderDir = foreignSet("two", 2, "float");
+  try {
+    SceneRenderer renderer(threeSpotScene(), options);
+    FAIL() << "a 2-slot block accepted 3 spots";
+  } catch (const BlockLayoutError& e) {
+    EXPECT_NE(std::string(e.what()).find("spotLights has 2 slots, the scene has 3"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(InterfaceTest, WronglyTypedMemberFailsNamingTheMember) {
+  RendererOptions options;
+  options.shaderDir = foreignSet("int_exponent", 9, "int");
+  try {
+    SceneRenderer renderer(threeSpotScene(), options);
+    FAIL() << "an int exponent was accepted";
+  } catch (const BlockLayoutError& e) {
+    EXPECT_NE(std::string(e.what()).find("member spotLights[0].exponent is int, expected float"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(InterfaceTest, MissingShaderFileIsNamed) {
+  const auto dir = writeShaderSet("missing", {{"phong.vs.glsl", "#version 450\nvoid main() {}\n"}});
+  try {
+    ShaderProgram program(dir, "phong");
+    FAIL();
+  } catch (const ShaderError& e) {
+    EXPECT_NE(std::string(e.what()).find("phong.fs.glsl: no such shader file"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(InterfaceTest, CompileErrorIsReportedAtFileAndLine) {
+  const auto dir = writeShaderSet(
+      "broken",
+      {{"phong.vs.glsl", "#version 450\nvoid main() { gl_Position = vec4(0.0); }\n"},
+       {"phong.fs.glsl", "#version 450\nout vec4 c;\nvoid main() {\n  c = vec4(1.0) +;\n}\n"}});
+  try {
+    expectDriverErrors_ = true;
+    ShaderProgram program(dir, "phong");
+    FAIL();
+  } catch (const ShaderError& e) {
+    EXPECT_NE(std::string(e.what()).find("phong.fs.glsl:4"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace truelight::raster_gl::testing
