@@ -40,3 +40,9 @@ foreach(shader phong edge sky)
     set_tests_properties(raster_gl.glslang.${shader}.${stage} PROPERTIES LABELS cpu)
   endforeach()
 endforeach()
+
+# The command from the outside: outputs, exit codes 2 and 3, no file on failure.
+add_test(NAME raster_gl.render_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_cli_test.sh $<TARGET_FILE:truelight>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(raster_gl.render_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
