@@ -148,7 +148,8 @@ Rgba checker(int x, int y, int size) {
   return {v, v, v, 1};
 }
 
-// Sky faces: a vertical gradient by face row, with a horizon band on the side faces. The same
+// Sky faces: a gradient by elevation, from the ground colour below the horizon to the zenith.
+// (No stars: at a few texels per face, linear filtering smears a star into a blob.) The same
 // direction gives the same colour on every face that meets at an edge (by elevation only).
 Pattern skyFace(int face, bool night) {
   return [face, night](int x, int y, int size) -> Rgba {
@@ -166,11 +167,7 @@ Pattern skyFace(int face, bool night) {
     const Rgba horizon = night ? Rgba{0.05f, 0.05f, 0.12f, 1} : Rgba{0.75f, 0.85f, 0.95f, 1};
     const Rgba earth = night ? Rgba{0.02f, 0.02f, 0.02f, 1} : Rgba{0.35f, 0.33f, 0.30f, 1};
     if (elevation < 0.0f) return mixColor(horizon, earth, std::fmin(-elevation * 4.0f, 1.0f));
-    Rgba c = mixColor(horizon, zenith, std::sqrt(elevation));
-    if (night && hashNoise(x, y + 97 * face, 8) > 0.985f && elevation > 0.15f) {
-      c = {0.9f, 0.9f, 0.8f, 1};  // stars
-    }
-    return c;
+    return mixColor(horizon, zenith, std::sqrt(elevation));
   };
 }
 
