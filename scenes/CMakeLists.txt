@@ -3,6 +3,7 @@
 add_library(scenes STATIC
   src/json_document.cpp
   src/meshes.cpp
+  src/ply_check.cpp
   src/scene.cpp
   src/scene_info.cpp
   src/scene_loader.cpp

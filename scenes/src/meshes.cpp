@@ -1,7 +1,9 @@
 #include "truelight/scenes/meshes.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <numbers>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -9,6 +11,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "ply_check.hpp"
 #include "truelight/scenes/scene_error.hpp"
 
 namespace truelight::scenes {
@@ -90,34 +93,60 @@ glm::dmat4 toGlm(const aiMatrix4x4& m) {
   return result;
 }
 
+Vertex importedVertex(const aiMesh& source, unsigned i, const glm::dmat4& transform) {
+  Vertex vertex;
+  const aiVector3D& p = source.mVertices[i];
+  vertex.position = glm::vec3(transform * glm::dvec4(p.x, p.y, p.z, 1.0));
+  if (source.mColors[0] != nullptr) {
+    const aiColor4D& c = source.mColors[0][i];
+    vertex.color = {c.r, c.g, c.b, c.a};
+  }
+  if (source.mTextureCoords[0] != nullptr) {
+    const aiVector3D& uv = source.mTextureCoords[0][i];
+    vertex.uv = {uv.x, uv.y};
+  }
+  return vertex;
+}
+
+glm::vec3 unitOrZero(glm::dvec3 v) {
+  const double length = glm::length(v);
+  return length > 0.0 ? glm::vec3(v / length) : glm::vec3(0.0f);
+}
+
+// Normals as in the file (transformed by the normal matrix under a node transform), or, for a
+// mesh without them, flat ones: each triangle gets its own three vertices. (assimp's
+// aiProcess_GenNormals writes face normals onto shared vertices, so the last face wins.)
 void appendAssimpMesh(Mesh& mesh, const aiMesh& source, const glm::dmat4& transform) {
-  const glm::dmat3 linear(transform);
-  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+  const bool identity = transform == glm::dmat4(1.0);
+  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
   const Index base = nextIndex(mesh);
-  for (unsigned i = 0; i < source.mNumVertices; ++i) {
-    Vertex vertex;
-    const aiVector3D& p = source.mVertices[i];
-    vertex.position = glm::vec3(transform * glm::dvec4(p.x, p.y, p.z, 1.0));
-    if (source.mNormals != nullptr) {
+  const bool hasNormals = source.mNormals != nullptr;
+  if (hasNormals) {
+    for (unsigned i = 0; i < source.mNumVertices; ++i) {
+      Vertex vertex = importedVertex(source, i, transform);
       const aiVector3D& n = source.mNormals[i];
-      const glm::dvec3 normal = normalMatrix * glm::dvec3(n.x, n.y, n.z);
-      const double length = glm::length(normal);
-      vertex.normal = length > 0.0 ? glm::vec3(normal / length) : glm::vec3(0.0f);
+      vertex.normal = identity ? glm::vec3(n.x, n.y, n.z)
+                               : unitOrZero(normalMatrix * glm::dvec3(n.x, n.y, n.z));
+      mesh.vertices.push_back(vertex);
     }
-    if (source.mColors[0] != nullptr) {
-      const aiColor4D& c = source.mColors[0][i];
-      vertex.color = {c.r, c.g, c.b, c.a};
-    }
-    if (source.mTextureCoords[0] != nullptr) {
-      const aiVector3D& uv = source.mTextureCoords[0][i];
-      vertex.uv = {uv.x, uv.y};
-    }
-    mesh.vertices.push_back(vertex);
   }
   for (unsigned f = 0; f < source.mNumFaces; ++f) {
     const aiFace& face = source.mFaces[f];
     if (face.mNumIndices != 3) continue;  // points and lines left over by triangulation
-    addTriangle(mesh, base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]);
+    if (hasNormals) {
+      addTriangle(mesh, base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]);
+      continue;
+    }
+    Vertex corners[3];
+    for (int c = 0; c < 3; ++c) corners[c] = importedVertex(source, face.mIndices[c], transform);
+    const glm::vec3 normal = unitOrZero(glm::cross(glm::dvec3(corners[1].position - corners[0].position),
+                                                   glm::dvec3(corners[2].position - corners[0].position)));
+    const Index first = nextIndex(mesh);
+    for (Vertex& corner : corners) {
+      corner.normal = normal;
+      mesh.vertices.push_back(corner);
+    }
+    addTriangle(mesh, first, first + 1, first + 2);
   }
 }
 
@@ -253,9 +282,17 @@ Mesh makeSphere(float radius, int segments, int rings, glm::vec4 color) {
 }
 
 Mesh importMesh(const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    throw AssetError(file.string() + ": no such model file");
+  }
+  if (extension == ".ply") detail::checkPlyFile(file);
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals);
+  // No aiProcess_GenNormals: appendAssimpMesh makes flat normals itself (see there).
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr ||
       (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     throw AssetError(file.string() + ": cannot import the model: " + importer.GetErrorString());

@@ -23,7 +23,11 @@ std::string sizeText(const Image& image) {
 Image loadImage(const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) fail(file, "no such image file");
-  auto input = OIIO::ImageInput::open(file.string());
+  // Texel values as stored: OpenImageIO would otherwise multiply colour by alpha on reading
+  // PNG (it holds images with associated alpha).
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto input = OIIO::ImageInput::open(file.string(), &config);
   if (!input) fail(file, "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {

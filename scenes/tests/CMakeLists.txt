@@ -1,1 +1,13 @@
-# scenes tests: see below.
+truelight_add_test(scenes_test LABEL cpu
+  SOURCES
+    loader_test.cpp
+    meshes_test.cpp
+    project_scenes_test.cpp
+    robustness_test.cpp
+    scene_info_test.cpp
+    test_scenes.cpp
+    texture_io_test.cpp
+    world_transform_test.cpp
+  LIBS scenes OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+target_include_directories(scenes_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                               ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz)
