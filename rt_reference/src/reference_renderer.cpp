@@ -43,7 +43,7 @@ constexpr double kConeTolerance = 1e-4;           // on cos gamma (docs/SHADING.
 constexpr double kCelTolerance = 1e-4;            // on a sun factor
 constexpr double kTerminatorTolerance = 1e-4;     // on N.L
 constexpr double kLodSlack = 1.0 / 256.0;         // GL computes lambda with limited precision
-const glm::dvec4 kClearColor(0.0, 0.0, 0.0, 1.0);
+const glm::dvec4 kClearColor(0.0, 0.0, 0.0, 0.0);
 const glm::dvec4 kOutlineColor(0.0, 0.0, 0.0, 1.0);
 
 glm::vec3 toFloat(const glm::dvec3& v) {
@@ -431,6 +431,7 @@ struct PixelResult {
   glm::dvec3 lighting{0.0};
   glm::dvec2 uv{0.0};
   int object = -1;
+  bool zeroNormal = false;  // written as 0 (outline shells), not normalized
   unsigned mask = 0;
   // For the edge pass: the nearest opaque, the drawn shell and the nearest drawn glass triangle.
   int opaqueSurface = -1, opaqueTriangle = -1;
@@ -470,6 +471,16 @@ void shadeGlass(const Frame& f, const RaySegment& ray, const HitList& hits, doub
     g.b = hit.b;
     g.t = hit.t;
     if (!(g.t < depth) || g.t < ray.tnear) continue;
+    // A ray along an edge shared by two triangles of one object meets it twice at one point;
+    // the rasterizer makes one fragment there (and the pixel is on an edge).
+    const bool duplicate =
+        std::any_of(fragments.begin(), fragments.begin() + count, [&](const GlassFragment& other) {
+          return other.tri.surface == g.tri.surface && std::abs(other.t - g.t) <= 1e-9 * g.t;
+        });
+    if (duplicate) {
+      r.mask |= mask::kEdge;
+      continue;
+    }
     g.rank = f.glassLooks[g.tri.surfaceIndex].drawRank;
     shade(f, f.glassLooks[g.tri.surfaceIndex], g.tri, g.b, sx, sy, full, g.shaded);
     if (full && std::abs(g.t - depth) < kDepthSteps * depthStep(f.camera, g.t) * 2.0) {
@@ -502,6 +513,13 @@ void shadeGlass(const Frame& f, const RaySegment& ray, const HitList& hits, doub
     if (!(g.t < current)) continue;
     for (int i = 0; i < 3; ++i) r.color[i] = blend(g.shaded.color[i], r.color[i]);
     if (f.settings.glassDepthWrites) current = g.t;
+    // Blending is on for the colour target only: the auxiliary targets take the fragment as is.
+    r.positionView = g.shaded.positionView;
+    r.normalView = g.shaded.normalView;
+    r.lighting = g.shaded.lighting;
+    r.uv = g.shaded.uv;
+    r.object = g.tri.surface->object;
+    r.zeroNormal = false;
     if (g.t < nearestDrawn) {
       nearestDrawn = g.t;
       r.glassSurface = g.tri.surfaceIndex;
@@ -598,6 +616,11 @@ void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
           r.mask |= mask::kDepth;
         }
         for (glm::dvec4& c : r.color) c = kOutlineColor;
+        // The edge shader writes the outlined object's id and zero surface values.
+        r.object = shell.surface->object;
+        r.positionView = r.normalView = r.lighting = glm::dvec3(0.0);
+        r.uv = glm::dvec2(0.0);
+        r.zeroNormal = true;
         depth[i] = t;
         drawn = true;
         r.shellSurface = shellHits[i].surface;
@@ -846,7 +869,8 @@ void write(const Planes& p, std::size_t i, const PixelResult& r) {
   }
   if (r.object >= 0) {
     const double length = glm::length(r.normalView);
-    const glm::dvec3 n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
+    glm::dvec3 n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
+    if (r.zeroNormal) n = glm::dvec3(0.0);
     for (int c = 0; c < 3; ++c) {
       p.position[c][i] = static_cast<float>(r.positionView[c]);
       p.normal[c][i] = static_cast<float>(n[c]);

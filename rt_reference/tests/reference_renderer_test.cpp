@@ -1,0 +1,340 @@
+#include "truelight/rt_reference/reference_renderer.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "test_scenes.hpp"
+#include "truelight/reports/render_layers.hpp"
+#include "truelight/rt_reference/camera_model.hpp"
+#include "truelight/scenes/scene_loader.hpp"
+#include "truelight/scenes/texture_io.hpp"
+
+namespace truelight::rt {
+namespace {
+
+using namespace testing;
+namespace layers = reports::layers;
+
+constexpr double kExact = 2e-6;  // float outputs of order 1
+
+// A square of side 4 at z = -5 facing the camera, lit by a sun travelling along -Z (head on).
+scenes::Scene headOnSquare(glm::vec3 ambient, glm::vec3 diffuse) {
+  scenes::Scene scene = emptyScene();
+  const int mesh = addMesh(scene, scenes::makePlane({4.0f, 4.0f}));
+  const int mat = addMaterial(scene, material(ambient, diffuse, glm::vec3(0.0f)));
+  addObject(scene, "square", mesh, mat, facingCamera(-5.0));
+  scene.lights.globalAmbient = {0.05f, 0.1f, 0.15f};
+  scenes::DirectionalLight sun;
+  sun.ambient = glm::vec3(0.2f);
+  sun.diffuse = glm::vec3(0.7f);
+  sun.specular = glm::vec3(0.0f);
+  sun.direction = {0.0f, 0.0f, -1.0f};
+  scene.lights.sun = sun;
+  return scene;
+}
+
+TEST(ReferenceRenderer, PlaneLitHeadOnBySunHasItsExactColour) {
+  const glm::vec3 ka(0.3f, 0.5f, 0.7f), kd(0.9f, 0.6f, 0.2f);
+  const scenes::Scene scene = headOnSquare(ka, kd);
+  const reports::LayeredImage image = renderReference(scene, 0, 33, 33, {});
+  // N.L = 1 lands on the top cel band (floor(4) / 4 = 1): ga ka + sun.ambient ka + sun.diffuse kd.
+  const glm::dvec3 expected = glm::dvec3(scene.lights.globalAmbient) * glm::dvec3(ka) +
+                              0.2 * glm::dvec3(ka) + 0.7 * glm::dvec3(kd);
+  int covered = 0;
+  for (int y = 0; y < 33; ++y) {
+    for (int x = 0; x < 33; ++x) {
+      if (value(image, "object.id", x, y) < 0) continue;
+      ++covered;
+      const glm::dvec4 c = pixel(image, layers::kColor, x, y);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], expected[k], kExact) << x << "," << y;
+      EXPECT_EQ(c.a, 1.0);
+      EXPECT_NEAR(value(image, "normal.Z", x, y), 1.0, 1e-7);
+      EXPECT_NEAR(value(image, "position.Z", x, y), -5.0, 1e-6);
+    }
+  }
+  // fovY 90 at depth 5: the square spans |ndc| < 0.4 of 33 pixels, 13 columns and rows.
+  EXPECT_EQ(covered, 13 * 13);
+}
+
+TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {
+  scenes::Scene scene = headOnSquare(glm::vec3(0.4f), glm::vec3(1.0f));
+  scene.lights.sun.reset();
+  scenes::SpotLight spot;
+  spot.name = "away";
+  spot.ambient = glm::vec3(0.5f);
+  spot.diffuse = glm::vec3(1.0f);
+  spot.specular = glm::vec3(1.0f);
+  spot.position = {0.0f, 0.0f, -1.0f};
+  spot.direction = {0.0f, 1.0f, 0.0f};  // up, away from the square
+  spot.openingAngleDegrees = 30.0f;
+  spot.exponent = 2.0f;
+  scene.lights.spots.push_back(spot);
+  const reports::LayeredImage image = renderReference(scene, 0, 17, 17, {});
+  const glm::dvec4 c = pixel(image, layers::kColor, 8, 8);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], 0.4 * scene.lights.globalAmbient[k], kExact);
+}
+
+scenes::Texture constantTexture(glm::vec4 value) {
+  scenes::Texture texture;
+  texture.name = "constant";
+  scenes::Image img;
+  img.width = img.height = 1;
+  img.texels = {value.r, value.g, value.b, value.a};
+  texture.levels = {img};
+  return texture;
+}
+
+// Ambient light only (global ambient 1): a surface's colour is its ambient times its texture.
+scenes::Scene glassScene() {
+  scenes::Scene scene = emptyScene();
+  scene.lights.globalAmbient = glm::vec3(1.0f);
+  const int plane = addMesh(scene, scenes::makePlane({4.0f, 4.0f}));
+  const int behind = addMaterial(scene, material({0.2f, 0.4f, 0.6f}, glm::vec3(0.0f), {}));
+  addObject(scene, "behind", plane, behind, facingCamera(-6.0));
+  scene.textures.push_back(constantTexture({1.0f, 1.0f, 1.0f, 0.25f}));
+  scene.textures.push_back(constantTexture({1.0f, 1.0f, 1.0f, 0.5f}));
+  const int red = addMaterial(scene, material({0.9f, 0.1f, 0.1f}, glm::vec3(0.0f), {}));
+  const int blue = addMaterial(scene, material({0.1f, 0.1f, 0.9f}, glm::vec3(0.0f), {}));
+  // Added nearest first: the frame must still draw the far one first.
+  const int nearGlass = addObject(scene, "near", plane, red, facingCamera(-3.0));
+  const int farGlass = addObject(scene, "far", plane, blue, facingCamera(-4.0));
+  scene.objects[nearGlass].glass = scene.objects[farGlass].glass = true;
+  scene.objects[nearGlass].texture = 0;
+  scene.objects[farGlass].texture = 1;
+  return scene;
+}
+
+glm::dvec4 blendOver(glm::dvec4 src, glm::dvec4 dst) {
+  return src.a * src + (1.0 - src.a) * dst;
+}
+
+TEST(ReferenceRenderer, GlassPixelIsTheBlendFormulaOverWhatLiesBehind) {
+  const scenes::Scene scene = glassScene();
+  const reports::LayeredImage image = renderReference(scene, 0, 17, 17, {});
+  const glm::dvec4 behind(0.2, 0.4, 0.6, 1.0);
+  const glm::dvec4 far(0.1, 0.1, 0.9, 0.5), near(0.9, 0.1, 0.1, 0.25);
+  const glm::dvec4 expected = blendOver(near, blendOver(far, behind));
+  // (8, 8) looks along the squares' diagonals, shared by their two triangles: still one
+  // fragment per square.
+  for (auto [x, y] : {std::pair{8, 8}, {6, 9}}) {
+    const glm::dvec4 c = pixel(image, layers::kColor, x, y);
+    const glm::dvec4 sorted = pixel(image, layers::kGlassSorted, x, y);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(c[k], expected[k], kExact) << x << "," << y << " channel " << k;
+      EXPECT_NEAR(sorted[k], expected[k], kExact) << x << "," << y << " channel " << k;
+    }
+  }
+  EXPECT_TRUE(static_cast<unsigned>(value(image, "mask.bits", 8, 8)) & layers::mask::kGlass);
+  // The auxiliary layers take the last glass drawn, the near one (blending is colour only).
+  EXPECT_EQ(value(image, "object.id", 8, 8), 1.0f);
+}
+
+TEST(ReferenceRenderer, GlassSortedByObjectCentreCanDifferFromPerPixelSorting) {
+  scenes::Scene scene = glassScene();
+  // Tilt the far pane by 60 degrees: its centre stays farther, so it is drawn first, but its top
+  // comes in front of the near pane, which then fails the depth test there (depth writes on);
+  // sorted per pixel, the near pane would have been blended under it.
+  scene.objects[2].transform = {rotate({1.0, 0.0, 0.0}, 90.0), rotate({1.0, 0.0, 0.0}, 60.0),
+                                translate({0.0, 0.0, -4.0})};
+  const reports::LayeredImage image = renderReference(scene, 0, 33, 33, {});
+  int differing = 0;
+  for (int y = 0; y < 33; ++y) {
+    for (int x = 0; x < 33; ++x) {
+      const glm::dvec4 c = pixel(image, layers::kColor, x, y);
+      const glm::dvec4 s = pixel(image, layers::kGlassSorted, x, y);
+      if (glm::length(c - s) > 1e-6) ++differing;
+    }
+  }
+  EXPECT_GT(differing, 0);
+}
+
+// A sphere of radius 1 at depth 4, outlined, in front of a wall; and a second, not outlined.
+scenes::Scene outlineScene() {
+  scenes::Scene scene = emptyScene();
+  scene.lights.globalAmbient = glm::vec3(1.0f);
+  const int sphere = addMesh(scene, scenes::makeSphere(1.0f, 48, 24));
+  const int wall = addMesh(scene, scenes::makePlane({40.0f, 40.0f}));
+  const int white = addMaterial(scene, material(glm::vec3(1.0f), glm::vec3(0.0f), {}));
+  addObject(scene, "wall", wall, white, facingCamera(-12.0));
+  const int outlined = addObject(scene, "outlined", sphere, white, {translate({-1.5, 0.0, -4.0})});
+  scene.objects[outlined].outlined = true;
+  addObject(scene, "plain", sphere, white, {translate({1.5, 0.0, -4.0})});
+  return scene;
+}
+
+// The distance from `centre` to the ray through pixel (x, y).
+double rayDistance(const CameraModel& camera, int x, int y, glm::dvec3 centre) {
+  const glm::dvec3 d = glm::normalize(camera.rayThroughPixelCentre(x, y).direction);
+  return glm::length(centre - glm::dot(centre, d) * d);
+}
+
+TEST(ReferenceRenderer, OutlinePixelsAreBlackAndOnlyAroundOutlinedObjects) {
+  const scenes::Scene scene = outlineScene();
+  const int size = 256;
+  const reports::LayeredImage image = renderReference(scene, 0, size, size, {});
+  const CameraModel camera(scene.cameras[0], size, size);
+  int ring = 0;
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const glm::dvec4 c = pixel(image, layers::kColor, x, y);
+      const bool black = c.r == 0.0 && c.g == 0.0 && c.b == 0.0 && c.a == 1.0;
+      const double outlinedDistance = rayDistance(camera, x, y, {-1.5, 0.0, -4.0});
+      // The 48-segment shell (radius 1.05) lies between 1.05 cos(7.5 deg) and 1.05.
+      if (outlinedDistance > 1.002 && outlinedDistance < 1.04) {
+        EXPECT_TRUE(black) << x << "," << y;
+        EXPECT_EQ(value(image, "object.id", x, y), 1.0f);
+        ++ring;
+      } else if (outlinedDistance < 0.98 || outlinedDistance > 1.06) {
+        EXPECT_FALSE(black) << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(ring, 200);
+}
+
+TEST(ReferenceRenderer, SkyPixelsAreTheCubemapTexel) {
+  scenes::Scene scene = emptyScene();
+  scenes::Cubemap cube;
+  cube.name = "sky";
+  for (int face = 0; face < 6; ++face) {
+    cube.faces[face] = image(2, 2, [](int, int) { return glm::vec4(0.0f); });
+    for (int i = 0; i < 4; ++i) {
+      const float texel = static_cast<float>(face) + 0.1f * static_cast<float>(i);
+      for (int c = 0; c < 3; ++c) cube.faces[face].texels[4 * i + c] = texel;
+      cube.faces[face].texels[4 * i + 3] = 1.0f;
+    }
+  }
+  scene.cubemaps.push_back(cube);
+  scene.skybox = 0;
+  // Looking down -Z the image centre is the -Z face's centre, where its four texels meet; a
+  // ray through the centre of the -Z face's texel (0, 0), i.e. s = t = 0.25, reads it alone.
+  const reports::LayeredImage image = renderReference(scene, 0, 2, 2, {});
+  // fovY 90, 2x2: pixel (0, 0) looks along (-0.5, 0.5, -1): -Z face, sc = -rx -> s = 0.75,
+  // tc = -ry -> t = 0.25: texel (1, 0), read alone.
+  const glm::dvec4 c = pixel(image, layers::kColor, 0, 0);
+  EXPECT_NEAR(c.r, 5.1, 1e-6);
+  EXPECT_EQ(value(image, "object.id", 0, 0), -1.0f);
+}
+
+TEST(ReferenceRenderer, MipmappedPlaneReadsTheLevelItsScaleFactorNames) {
+  // A 64x64 one-texel checker on a square of side 2 facing the camera (fovY 90, 64x64): at
+  // depth d every pixel covers d texels, so lambda = log2(d) exactly (affine uv).
+  scenes::Scene scene = emptyScene();
+  scene.lights.globalAmbient = glm::vec3(1.0f);
+  scenes::Texture checker;
+  checker.name = "checker";
+  checker.sampler = {scenes::Wrap::Repeat, scenes::Filter::Linear, true, 0.0f};
+  checker.levels = scenes::buildMipChain(
+      image(64, 64, [](int x, int y) { return glm::vec4(static_cast<float>((x + y) % 2)); }));
+  scene.textures.push_back(checker);
+  const int mesh = addMesh(scene, scenes::makePlane({2.0f, 2.0f}));
+  const int flat = addMaterial(scene, material(glm::vec3(1.0f), glm::vec3(0.0f), {}));
+  const int o = addObject(scene, "square", mesh, flat, facingCamera(-1.0));
+  scene.objects[o].texture = 0;
+  // Depth 1: lambda 0, pixel centres on texel centres: the checker itself.
+  {
+    const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+    for (int y = 0; y < 64; y += 7) {
+      for (int x = 0; x < 64; x += 5) {
+        EXPECT_NEAR(pixel(image, layers::kColor, x, y).r, (x + y) % 2, 1e-6) << x << "," << y;
+      }
+    }
+  }
+  // Depth 1 with bias 1, and depth 2: lambda 1, level 1 is uniform grey.
+  scene.textures[0].sampler.lodBias = 1.0f;
+  for (double depth : {1.0, 2.0}) {
+    scene.objects[o].transform = facingCamera(-depth);
+    if (depth == 2.0) scene.textures[0].sampler.lodBias = 0.0f;
+    const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+    for (int x = 16; x < 48; x += 3) {
+      EXPECT_NEAR(pixel(image, layers::kColor, x, 32).r, 0.5, 1e-6) << x << " depth " << depth;
+    }
+  }
+  // Depth 1.5: lambda = log2(1.5), a blend of the checker and grey; the LOD layers straddle it.
+  scene.objects[o].transform = facingCamera(-1.5);
+  const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+  const double low = pixel(image, layers::kColorLodMin, 32, 32).r;
+  const double high = pixel(image, layers::kColorLodMax, 32, 32).r;
+  const double nominal = pixel(image, layers::kColor, 32, 32).r;
+  EXPECT_LE(std::min(low, high), nominal + 1e-7);
+  EXPECT_GE(std::max(low, high), nominal - 1e-7);
+}
+
+TEST(ReferenceRenderer, EveryHitProjectsBackOntoItsPixelCentre) {
+  const scenes::Scene scene = scenes::loadScene(
+      std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "default");
+  const int w = 160, h = 90;
+  const int cameraIndex = scene.findCamera("close");
+  const reports::LayeredImage image = renderReference(scene, cameraIndex, w, h, {});
+  // The rasterizer's projection (GLM, as a TP2 student builds it).
+  const scenes::Camera& c = scene.cameras[cameraIndex];
+  const glm::dmat4 projection =
+      glm::perspective(glm::radians(c.fovYDegrees), double(w) / h, c.near, c.far);
+  int checked = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const glm::dvec3 n(value(image, "normal.X", x, y), value(image, "normal.Y", x, y),
+                         value(image, "normal.Z", x, y));
+      if (value(image, "object.id", x, y) < 0 || glm::length(n) < 0.5) continue;  // outlines
+      const glm::dvec4 p(value(image, "position.X", x, y), value(image, "position.Y", x, y),
+                         value(image, "position.Z", x, y), 1.0);
+      const glm::dvec4 clip = projection * p;
+      const double wx = (clip.x / clip.w + 1.0) * 0.5 * w;
+      const double wy = (1.0 - clip.y / clip.w) * 0.5 * h;
+      EXPECT_NEAR(wx, x + 0.5, 1e-3) << x << "," << y;
+      EXPECT_NEAR(wy, y + 0.5, 1e-3) << x << "," << y;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, w * h / 2);
+}
+
+TEST(ReferenceRenderer, IdenticalBytesOnOneAndTwoThreads) {
+  const scenes::Scene scene =
+      scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
+  ReferenceSettings settings;
+  settings.samplesPerAxis = 2;
+  const auto render = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return renderReference(scene, 0, 203, 101, settings);  // not multiples of the tile
+  };
+  const reports::LayeredImage one = render(1), two = render(2);
+  ASSERT_EQ(one.channelNames(), two.channelNames());
+  for (const std::string& name : one.channelNames()) {
+    const auto& a = one.channel(name);
+    const auto& b = two.channel(name);
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << name;
+  }
+}
+
+TEST(ReferenceRenderer, RefusesBadInputWithAClearMessage) {
+  scenes::Scene scene = headOnSquare(glm::vec3(1.0f), glm::vec3(1.0f));
+  EXPECT_THROW(renderReference(scene, 0, 0, 10, {}), std::invalid_argument);
+  EXPECT_THROW(renderReference(scene, 0, 10, 16385, {}), std::invalid_argument);
+  EXPECT_THROW(renderReference(scene, 3, 10, 10, {}), std::invalid_argument);
+  ReferenceSettings spp;
+  spp.samplesPerAxis = 0;
+  EXPECT_THROW(renderReference(scene, 0, 10, 10, spp), std::invalid_argument);
+  scene.cameras[0].fovYDegrees = 0.0;
+  EXPECT_THROW(renderReference(scene, 0, 10, 10, {}), std::invalid_argument);
+  scene.cameras[0].fovYDegrees = 90.0;
+  scene.cameras[0].position.y = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(renderReference(scene, 0, 10, 10, {}), std::invalid_argument);
+  scene.cameras[0].position.y = 0.0;
+  scene.objects[0].glass = scene.objects[0].outlined = true;
+  try {
+    renderReference(scene, 0, 10, 10, {});
+    ADD_FAILURE() << "a glass outlined object was accepted";
+  } catch (const UnsupportedScene& e) {
+    EXPECT_NE(std::string(e.what()).find("square"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace truelight::rt

@@ -1,0 +1,119 @@
+#include "truelight/rt_reference/texture_sampler.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_scenes.hpp"
+#include "truelight/scenes/texture_io.hpp"
+
+namespace truelight::rt {
+namespace {
+
+using testing::image;
+
+// Texel (x, y) of a 4x2 image holds (x, y, 10x + y, 1), so every lookup names its texels.
+glm::vec4 numbered(int x, int y) {
+  return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(10 * x + y), 1.0f};
+}
+
+void expectNear(const glm::dvec4& a, const glm::dvec4& b, double tolerance = 1e-12) {
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(a[c], b[c], tolerance) << "channel " << c;
+}
+
+TEST(TextureSampler, NearestReadsTheTexelUnderTheCoordinate) {
+  const scenes::Image img = image(4, 2, numbered);
+  // s = 0.3 -> u = 1.2 -> column 1; t = 0.8 -> v = 1.6 -> row 1 (v = 0 is row 0).
+  expectNear(sampleLevel(img, scenes::Wrap::ClampToEdge, scenes::Filter::Nearest, {0.3, 0.8}),
+             {1, 1, 11, 1});
+  // REPEAT: s = -0.1 -> u = -0.4 -> column -1 = 3; CLAMP: s = 1.2 -> column 3.
+  expectNear(sampleLevel(img, scenes::Wrap::Repeat, scenes::Filter::Nearest, {-0.1, 0.1}),
+             {3, 0, 30, 1});
+  expectNear(sampleLevel(img, scenes::Wrap::ClampToEdge, scenes::Filter::Nearest, {1.2, 0.1}),
+             {3, 0, 30, 1});
+}
+
+TEST(TextureSampler, LinearWeighsTheFourTexelsAroundTheCoordinate) {
+  const scenes::Image img = image(4, 2, numbered);
+  // At a texel centre: the texel itself.
+  expectNear(sampleLevel(img, scenes::Wrap::Repeat, scenes::Filter::Linear, {1.5 / 4, 0.5 / 2}),
+             {1, 0, 10, 1});
+  // u = 2.0, v = 1.0: halfway between columns 1, 2 and rows 0, 1.
+  expectNear(sampleLevel(img, scenes::Wrap::ClampToEdge, scenes::Filter::Linear, {0.5, 0.5}),
+             {1.5, 0.5, 15.5, 1});
+  // REPEAT at s = 0: halfway between columns 3 and 0.
+  expectNear(sampleLevel(img, scenes::Wrap::Repeat, scenes::Filter::Linear, {0.0, 0.25}),
+             {1.5, 0, 15, 1});
+  // CLAMP_TO_EDGE at s = 0: column 0 only.
+  expectNear(sampleLevel(img, scenes::Wrap::ClampToEdge, scenes::Filter::Linear, {0.0, 0.25}),
+             {0, 0, 0, 1});
+}
+
+TEST(TextureSampler, TrilinearBetweenLevelsAndClampedAtTheLast) {
+  scenes::Texture texture;
+  texture.sampler = {scenes::Wrap::Repeat, scenes::Filter::Linear, true, 0.0f};
+  texture.levels = scenes::buildMipChain(image(4, 2, numbered));
+  ASSERT_EQ(texture.levels.size(), 3u);  // 4x2, 2x1, 1x1
+  const glm::dvec2 st{0.125, 0.25};      // level 0: the centre of texel (0, 0)
+  const glm::dvec4 level0 =
+      sampleLevel(texture.levels[0], texture.sampler.wrap, texture.sampler.filter, st);
+  const glm::dvec4 level1 =
+      sampleLevel(texture.levels[1], texture.sampler.wrap, texture.sampler.filter, st);
+  expectNear(level0, {0, 0, 0, 1});
+  // Level 1 texel 0 = mean of columns 0-1 = (0.5, 0.5, 5.5); at u = 0.25 it blends with texel 1
+  // (2.5, 0.5, 25.5) by 0.75/0.25 under REPEAT (u - 0.5 = -0.25).
+  expectNear(level1, 0.75 * glm::dvec4(0.5, 0.5, 5.5, 1) + 0.25 * glm::dvec4(2.5, 0.5, 25.5, 1),
+             1e-6);
+  expectNear(sampleTexture(texture, st, -2.0), level0);  // magnification: level 0
+  expectNear(sampleTexture(texture, st, 0.25), 0.75 * level0 + 0.25 * level1, 1e-6);
+  expectNear(sampleTexture(texture, st, 1.0), level1, 1e-6);
+  expectNear(sampleTexture(texture, st, 7.0), glm::dvec4(texture.levels[2].texel(0, 0)), 1e-6);
+}
+
+TEST(TextureSampler, LevelOfDetailFollowsEquation8Point7AndTheBias) {
+  scenes::Texture texture;
+  texture.levels = {image(64, 32, numbered)};
+  // 1/16 of s per pixel along x: 4 texels per pixel; along y 1/32 of t: 1 texel.
+  const UvDerivatives d{{1.0 / 16, 0.0}, {0.0, 1.0 / 32}};
+  EXPECT_DOUBLE_EQ(scaleFactor(texture.levels[0], d), 4.0);
+  EXPECT_DOUBLE_EQ(levelOfDetail(texture, 4.0), 2.0);
+  texture.sampler.lodBias = -0.5f;
+  EXPECT_DOUBLE_EQ(levelOfDetail(texture, 4.0), 1.5);
+  // Diagonal derivatives: exact sqrt(2) * 2, bounds max = 2 and sum = 4.
+  const UvDerivatives diagonal{{2.0 / 64, 2.0 / 32}, {0.0, 0.0}};
+  EXPECT_DOUBLE_EQ(scaleFactor(texture.levels[0], diagonal), std::sqrt(8.0));
+  EXPECT_DOUBLE_EQ(scaleFactorLowerBound(texture.levels[0], diagonal), 2.0);
+  EXPECT_DOUBLE_EQ(scaleFactorUpperBound(texture.levels[0], diagonal), 4.0);
+}
+
+TEST(TextureSampler, CubemapFacesFollowTable8Point19) {
+  struct Case {
+    glm::dvec3 direction;
+    int face;
+    glm::dvec2 st;
+  };
+  // (s, t) = ((sc/|ma| + 1)/2, (tc/|ma| + 1)/2) with the table's sc, tc per face.
+  const Case cases[] = {
+      {{1, 0.5, 0.25}, 0, {0.375, 0.25}},   // +X: sc = -rz, tc = -ry
+      {{-1, 0.5, 0.25}, 1, {0.625, 0.25}},  // -X: sc = +rz, tc = -ry
+      {{0.5, 1, 0.25}, 2, {0.75, 0.625}},   // +Y: sc = +rx, tc = +rz
+      {{0.5, -1, 0.25}, 3, {0.75, 0.375}},  // -Y: sc = +rx, tc = -rz
+      {{0.5, 0.25, 1}, 4, {0.75, 0.375}},   // +Z: sc = +rx, tc = -ry
+      {{0.5, 0.25, -1}, 5, {0.25, 0.375}},  // -Z: sc = -rx, tc = -ry
+  };
+  for (const Case& c : cases) {
+    const CubeFaceCoordinates got = cubeFaceCoordinates(c.direction);
+    EXPECT_EQ(got.face, c.face);
+    EXPECT_DOUBLE_EQ(got.st.x, c.st.x) << "face " << c.face;
+    EXPECT_DOUBLE_EQ(got.st.y, c.st.y) << "face " << c.face;
+  }
+}
+
+TEST(TextureSampler, NearestBoundaryDistanceInTexels) {
+  const scenes::Image img = image(4, 2, numbered);
+  EXPECT_NEAR(nearestTexelBoundaryDistance(img, scenes::Wrap::Repeat, {0.26, 0.25}), 0.04, 1e-12);
+  // Under CLAMP_TO_EDGE the image border is no boundary: the nearest one is u = 1.
+  EXPECT_NEAR(nearestTexelBoundaryDistance(img, scenes::Wrap::ClampToEdge, {0.01, 0.25}), 0.5,
+              1e-12);
+}
+
+}  // namespace
+}  // namespace truelight::rt
