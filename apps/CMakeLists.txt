@@ -4,7 +4,8 @@ add_executable(truelight
   render_command.cpp
   render_gl.cpp
   render_rt.cpp
-  scene_commands.cpp)
+  scene_commands.cpp
+  view_command.cpp)
 target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference CLI11::CLI11
                                         truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")

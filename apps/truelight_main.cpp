@@ -12,6 +12,7 @@
 #include "render_command.hpp"
 #include "render_request.hpp"
 #include "scene_commands.hpp"
+#include "view_command.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
 #include "truelight/reports/layered_image.hpp"
 #include "truelight/scenes/scene_loader.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   addSceneCommands(app, run);
   addRenderCommand(app, run);
+  addViewCommand(app, run);
 
   try {
     app.parse(argc, argv);

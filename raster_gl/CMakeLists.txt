@@ -11,10 +11,12 @@ add_library(raster_gl STATIC
   src/framebuffer.cpp
   src/state_cache.cpp
   src/block_layout.cpp
-  src/scene_renderer.cpp)
+  src/scene_renderer.cpp
+  src/viewer.cpp)
 target_include_directories(raster_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# GLFW and Dear ImGui are for the window (viewer.cpp) only; the headless path never calls them.
 target_link_libraries(raster_gl PUBLIC PkgConfig::EGL PkgConfig::EPOXY shared_shading scenes reports
-                                PRIVATE truelight_warnings)
+                                PRIVATE PkgConfig::GLFW PkgConfig::IMGUI truelight_warnings)
 target_compile_definitions(raster_gl
                            PRIVATE TRUELIGHT_RASTER_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
