@@ -96,8 +96,8 @@ class StrictDomBuilder {
     std::string pointer = frames_.empty() ? std::string() : childPointer();
     if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
       errorPointer_ = pointer;
-      errorProblem_ = "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) +
-                      " levels";
+      errorProblem_ =
+          "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
       return false;
     }
     Json* node = add(std::move(container));
@@ -160,8 +160,8 @@ Json parseJson(const std::string& text, const std::string& file) {
   StrictDomBuilder builder(root);
   if (Json::sax_parse(text, &builder)) return root;
   if (builder.syntaxError()) {
-    throw SceneError(file + ":" + lineColumn(text, builder.errorPosition()),
-                     builder.errorPointer(), builder.errorProblem());
+    throw SceneError(file + ":" + lineColumn(text, builder.errorPosition()), builder.errorPointer(),
+                     builder.errorProblem());
   }
   throw SceneError(file, builder.errorPointer(), builder.errorProblem());
 }
@@ -234,7 +234,9 @@ void Node::requireKeys(std::initializer_list<std::string_view> required,
   }
 }
 
-bool Node::has(std::string_view key) const { return json_->contains(key); }
+bool Node::has(std::string_view key) const {
+  return json_->contains(key);
+}
 
 Node Node::at(std::string_view key) const {
   return Node(json_->at(std::string(key)), pointer_ + "/" + pointerToken(key), *location_);

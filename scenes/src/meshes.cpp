@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "ply_check.hpp"
 #include "truelight/scenes/scene_error.hpp"
@@ -19,10 +19,11 @@ namespace {
 
 using Index = std::uint32_t;
 
-Index nextIndex(const Mesh& mesh) { return static_cast<Index>(mesh.vertices.size()); }
+Index nextIndex(const Mesh& mesh) {
+  return static_cast<Index>(mesh.vertices.size());
+}
 
-void addVertex(Mesh& mesh, glm::dvec3 position, glm::dvec3 normal, glm::dvec2 uv,
-               glm::vec4 color) {
+void addVertex(Mesh& mesh, glm::dvec3 position, glm::dvec3 normal, glm::dvec2 uv, glm::vec4 color) {
   mesh.vertices.push_back(
       {glm::vec3(position), color, glm::vec3(glm::normalize(normal)), glm::vec2(uv)});
 }
@@ -139,8 +140,9 @@ void appendAssimpMesh(Mesh& mesh, const aiMesh& source, const glm::dmat4& transf
     }
     Vertex corners[3];
     for (int c = 0; c < 3; ++c) corners[c] = importedVertex(source, face.mIndices[c], transform);
-    const glm::vec3 normal = unitOrZero(glm::cross(glm::dvec3(corners[1].position - corners[0].position),
-                                                   glm::dvec3(corners[2].position - corners[0].position)));
+    const glm::vec3 normal =
+        unitOrZero(glm::cross(glm::dvec3(corners[1].position - corners[0].position),
+                              glm::dvec3(corners[2].position - corners[0].position)));
     const Index first = nextIndex(mesh);
     for (Vertex& corner : corners) {
       corner.normal = normal;
@@ -196,12 +198,12 @@ Mesh makeBox(glm::vec3 size, int subdivisions, glm::vec4 color) {
   const glm::dvec3 z(0.0, 0.0, size.z);
   const int s = subdivisions;
   const glm::dvec2 unit(1.0);
-  addGrid(mesh, {h.x, -h.y, h.z}, -z, y, s, s, unit, color);     // +X
-  addGrid(mesh, {-h.x, -h.y, -h.z}, z, y, s, s, unit, color);    // -X
-  addGrid(mesh, {-h.x, h.y, h.z}, x, -z, s, s, unit, color);     // +Y
-  addGrid(mesh, {-h.x, -h.y, -h.z}, x, z, s, s, unit, color);    // -Y
-  addGrid(mesh, {-h.x, -h.y, h.z}, x, y, s, s, unit, color);     // +Z
-  addGrid(mesh, {h.x, -h.y, -h.z}, -x, y, s, s, unit, color);    // -Z
+  addGrid(mesh, {h.x, -h.y, h.z}, -z, y, s, s, unit, color);   // +X
+  addGrid(mesh, {-h.x, -h.y, -h.z}, z, y, s, s, unit, color);  // -X
+  addGrid(mesh, {-h.x, h.y, h.z}, x, -z, s, s, unit, color);   // +Y
+  addGrid(mesh, {-h.x, -h.y, -h.z}, x, z, s, s, unit, color);  // -Y
+  addGrid(mesh, {-h.x, -h.y, h.z}, x, y, s, s, unit, color);   // +Z
+  addGrid(mesh, {h.x, -h.y, -h.z}, -x, y, s, s, unit, color);  // -Z
   return mesh;
 }
 
@@ -265,8 +267,8 @@ Mesh makeSphere(float radius, int segments, int rings, glm::vec4 color) {
     for (int k = 0; k <= n; ++k) {
       const glm::dvec3 d = around(k, n);
       const glm::dvec3 normal(sinPolar * d.x, cosPolar, sinPolar * d.z);
-      addVertex(mesh, r * normal, normal,
-                {static_cast<double>(k) / n, static_cast<double>(j) / m}, color);
+      addVertex(mesh, r * normal, normal, {static_cast<double>(k) / n, static_cast<double>(j) / m},
+                color);
     }
   }
   const auto at = [&](int j, int k) { return static_cast<Index>(j * (n + 1) + k); };

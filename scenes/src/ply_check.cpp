@@ -190,16 +190,16 @@ void checkPlyFile(const std::filesystem::path& file) {
     if (element.properties.empty()) continue;  // items of no bytes: nothing to read
     for (std::uint64_t item = 0; item < element.count; ++item) {
       for (const Property& property : element.properties) {
-        const std::string what = where + std::to_string(item) + " (of " +
-                                 std::to_string(element.count) + ")";
+        const std::string what =
+            where + std::to_string(item) + " (of " + std::to_string(element.count) + ")";
         if (!property.isList) {
           if (!body.skip(sizeOf(property.type))) fail("truncated: the file ends in " + what);
           continue;
         }
         const auto count = body.read(property.countType);
         if (!count || *count < 0) fail("truncated or bad list length in " + what);
-        const bool indices = isFace && (property.name == "vertex_indices" ||
-                                        property.name == "vertex_index");
+        const bool indices =
+            isFace && (property.name == "vertex_indices" || property.name == "vertex_index");
         if (!indices) {
           if (!body.skip(static_cast<std::uint64_t>(*count) * sizeOf(property.type))) {
             fail("truncated: the file ends in " + what);

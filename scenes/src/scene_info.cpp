@@ -96,8 +96,8 @@ void describeCameras(const Scene& scene, std::ostream& out) {
   out << "cameras (" << scene.cameras.size() << ", the first is the default):\n";
   for (const Camera& camera : scene.cameras) {
     out << "  " << camera.name << ": position " << vectorText(camera.position) << ", yaw "
-        << camera.yawDegrees << ", pitch " << camera.pitchDegrees << ", fovY "
-        << camera.fovYDegrees << ", near " << camera.near << ", far " << camera.far << "\n";
+        << camera.yawDegrees << ", pitch " << camera.pitchDegrees << ", fovY " << camera.fovYDegrees
+        << ", near " << camera.near << ", far " << camera.far << "\n";
   }
 }
 

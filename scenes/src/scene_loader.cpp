@@ -14,8 +14,8 @@
 namespace truelight::scenes {
 namespace {
 
-using detail::Json;
 using detail::joinNames;
+using detail::Json;
 using detail::Node;
 
 std::string formatNumber(double value) {
@@ -161,19 +161,18 @@ class SceneReader {
       Texture texture;
       texture.name = name;
       texture.file = resolvePath(folder_, def.at("file"));
-      texture.sampler.wrap = readEnum(def, "wrap", {{"repeat", Wrap::Repeat},
-                                                    {"clamp", Wrap::ClampToEdge}},
-                                      Wrap::ClampToEdge);
-      texture.sampler.filter = readEnum(def, "filter", {{"nearest", Filter::Nearest},
-                                                        {"linear", Filter::Linear}},
-                                        Filter::Linear);
+      texture.sampler.wrap = readEnum(
+          def, "wrap", {{"repeat", Wrap::Repeat}, {"clamp", Wrap::ClampToEdge}}, Wrap::ClampToEdge);
+      texture.sampler.filter =
+          readEnum(def, "filter", {{"nearest", Filter::Nearest}, {"linear", Filter::Linear}},
+                   Filter::Linear);
       texture.sampler.mipmaps = def.booleanOr("mipmaps", false);
       texture.sampler.lodBias = numberOr(def, "lodBias", 0.0f, -16.0, 16.0);
       if (options_.loadImages) {
         try {
           Image image = loadImage(texture.file);
-          texture.levels = texture.sampler.mipmaps ? buildMipChain(image)
-                                                   : std::vector<Image>{std::move(image)};
+          texture.levels =
+              texture.sampler.mipmaps ? buildMipChain(image) : std::vector<Image>{std::move(image)};
         } catch (const AssetError& error) {
           def.at("file").fail(error.what());
         }
@@ -198,8 +197,7 @@ class SceneReader {
   }
 
   void readCubemaps(const Node& node, Scene& scene) {
-    static constexpr std::array<std::string_view, 6> kFaces = {"+x", "-x", "+y",
-                                                               "-y", "+z", "-z"};
+    static constexpr std::array<std::string_view, 6> kFaces = {"+x", "-x", "+y", "-y", "+z", "-z"};
     for (const auto& [name, def] : namedMembers(node)) {
       def.requireKeys({"faces"}, {});
       const Node faces = def.at("faces");
@@ -438,7 +436,8 @@ class SceneReader {
     order.reserve(pending.size());
     for (std::size_t i = 0; i < pending.size(); ++i) {
       std::vector<int> chain;
-      for (int current = static_cast<int>(i); current != kNoIndex && sceneIndex[current] == kNoIndex;
+      for (int current = static_cast<int>(i);
+           current != kNoIndex && sceneIndex[current] == kNoIndex;
            current = pending[current].parent) {
         chain.push_back(current);
       }
@@ -449,7 +448,8 @@ class SceneReader {
     }
     for (const int index : order) {
       Object object = std::move(pending[index].object);
-      object.parent = pending[index].parent == kNoIndex ? kNoIndex : sceneIndex[pending[index].parent];
+      object.parent =
+          pending[index].parent == kNoIndex ? kNoIndex : sceneIndex[pending[index].parent];
       scene.objects.push_back(std::move(object));
     }
   }
@@ -464,9 +464,10 @@ class SceneReader {
   static TransformStep readStep(const Node& node) {
     node.requireObject();
     if (node.size() != 1) {
-      node.fail("a transform step has exactly one key, \"scale\", \"rotate\" or \"translate\" "
-                "(got " +
-                std::to_string(node.size()) + ")");
+      node.fail(
+          "a transform step has exactly one key, \"scale\", \"rotate\" or \"translate\" "
+          "(got " +
+          std::to_string(node.size()) + ")");
     }
     node.requireKeys({}, {"scale", "rotate", "translate"});
     TransformStep step;
@@ -477,7 +478,8 @@ class SceneReader {
         step.value = glm::dvec3(nonZeroScale(scale));
       } else {
         scale.dvec3();
-        for (std::size_t i = 0; i < 3; ++i) step.value[static_cast<int>(i)] = nonZeroScale(scale.at(i));
+        for (std::size_t i = 0; i < 3; ++i)
+          step.value[static_cast<int>(i)] = nonZeroScale(scale.at(i));
       }
     } else if (node.has("rotate")) {
       const Node rotate = node.at("rotate");
@@ -534,8 +536,7 @@ class SceneReader {
         const Node angle = def.at("openingAngle");
         const double degrees = angle.number();
         if (!(degrees > 0.0) || degrees > 90.0) {
-          angle.fail("openingAngle must be in (0, 90] degrees (got " + formatNumber(degrees) +
-                     ")");
+          angle.fail("openingAngle must be in (0, 90] degrees (got " + formatNumber(degrees) + ")");
         }
         spot.openingAngleDegrees = static_cast<float>(degrees);
       }
@@ -624,8 +625,7 @@ Scene loadSceneFromString(const std::string& text, const std::filesystem::path& 
   scene.variants = readVariantNames(document, file);
   std::string location = file;
   if (variant != "default") {
-    if (std::find(scene.variants.begin(), scene.variants.end(), variant) ==
-        scene.variants.end()) {
+    if (std::find(scene.variants.begin(), scene.variants.end(), variant) == scene.variants.end()) {
       std::vector<std::string> available{"default"};
       available.insert(available.end(), scene.variants.begin(), scene.variants.end());
       throw SceneError(file, "/variants",

@@ -32,7 +32,8 @@ glm::dmat4 worldFromObject(const Scene& scene, int objectIndex) {
   // Walk up the parent chain: each ancestor's steps act after its child's.
   std::size_t steps = 0;
   for (int index = objectIndex; index != kNoIndex; index = scene.objects.at(index).parent) {
-    if (++steps > scene.objects.size()) throw std::invalid_argument("worldFromObject: parent cycle");
+    if (++steps > scene.objects.size())
+      throw std::invalid_argument("worldFromObject: parent cycle");
     world = objectFromSteps(scene.objects.at(index).transform) * world;
   }
   return world;

@@ -130,9 +130,8 @@ TEST(SceneLoader, DisabledSpotsAreValidatedButDropped) {
 TEST(SceneLoader, SixteenSpotsAreAllowedAndDisabledOnesDoNotCount) {
   nlohmann::ordered_json scene = baseScene();
   for (int i = 0; i < 16; ++i) {
-    scene["lights"]["spots"]["s" + std::to_string(i)] = {{"position", {0, 1, 0}},
-                                                         {"direction", {0, -1, 0}},
-                                                         {"enabled", i != 0}};
+    scene["lights"]["spots"]["s" + std::to_string(i)] = {
+        {"position", {0, 1, 0}}, {"direction", {0, -1, 0}}, {"enabled", i != 0}};
   }
   EXPECT_EQ(loadText(scene.dump()).lights.spots.size(), 16u);
   scene["lights"]["spots"]["s0"]["enabled"] = true;
@@ -215,7 +214,9 @@ struct RuleCase {
   const char* problem;  // a part of the problem text
 };
 
-void PrintTo(const RuleCase& rule, std::ostream* out) { *out << rule.name; }
+void PrintTo(const RuleCase& rule, std::ostream* out) {
+  *out << rule.name;
+}
 
 class ValidationRule : public ::testing::TestWithParam<RuleCase> {};
 
@@ -241,8 +242,7 @@ const RuleCase kRules[] = {
      "allowed: primitive, size, subdivisions, color"},
     {"UnknownTextureKey", R"({"textures": {"grass": {"wrapS": "repeat"}}})",
      "/textures/grass/wrapS", "unknown key"},
-    {"UnknownSunKey", R"({"lights": {"sun": {"colour": 1}}})", "/lights/sun/colour",
-     "unknown key"},
+    {"UnknownSunKey", R"({"lights": {"sun": {"colour": 1}}})", "/lights/sun/colour", "unknown key"},
     {"UnknownSpotKey", R"({"lights": {"spots": {"lampSpot": {"cutoff": 1}}}})",
      "/lights/spots/lampSpot/cutoff", "unknown key"},
     {"UnknownLightsKey", R"({"lights": {"point": {}}})", "/lights/point",
@@ -279,8 +279,8 @@ const RuleCase kRules[] = {
      "/cubemaps/sky/faces/-z", "missing required key"},
     {"MissingSpotPosition", R"({"lights": {"spots": {"lampSpot": {"position": null}}}})",
      "/lights/spots/lampSpot/position", "missing required key"},
-    {"MissingSunDirection", R"({"lights": {"sun": {"direction": null}}})",
-     "/lights/sun/direction", "missing required key"},
+    {"MissingSunDirection", R"({"lights": {"sun": {"direction": null}}})", "/lights/sun/direction",
+     "missing required key"},
     {"MissingCameraPosition", R"({"cameras": {"main": {"position": null}}})",
      "/cameras/main/position", "missing required key"},
     {"MissingRotateDegrees",
@@ -288,20 +288,20 @@ const RuleCase kRules[] = {
      "/objects/crate/transform/0/rotate/degrees", "missing required key"},
     {"MeshWithNeitherPrimitiveNorFile", R"({"meshes": {"crate": {"primitive": null}}})",
      "/meshes/crate", "exactly one of \"primitive\" or \"file\", got neither"},
-    {"MeshWithBothPrimitiveAndFile", R"({"meshes": {"crate": {"file": "a.ply"}}})",
-     "/meshes/crate", "got both"},
+    {"MeshWithBothPrimitiveAndFile", R"({"meshes": {"crate": {"file": "a.ply"}}})", "/meshes/crate",
+     "got both"},
     // Wrong types.
     {"FormatNotString", R"({"format": 1})", "/format", "expected a string, got 1"},
     {"WrongFormat", R"({"format": "truelight-scene/2"})", "/format", "unsupported format"},
-    {"OutlinedNotBool", R"({"objects": {"crate": {"outlined": "yes"}}})",
-     "/objects/crate/outlined", "expected true or false, got string \"yes\""},
+    {"OutlinedNotBool", R"({"objects": {"crate": {"outlined": "yes"}}})", "/objects/crate/outlined",
+     "expected true or false, got string \"yes\""},
     {"MeshesNotObject", R"({"meshes": [1]})", "/meshes", "expected an object, got array"},
     {"SizeWrongLength", R"({"meshes": {"crate": {"size": [1, 1]}}})", "/meshes/crate/size",
      "expected an array of 3 numbers"},
     {"SizeComponentNotNumber", R"({"meshes": {"crate": {"size": [1, "1", 1]}}})",
      "/meshes/crate/size/1", "expected a number, got string"},
-    {"SegmentsNotInteger", R"({"meshes": {"pole": {"segments": 3.5}}})",
-     "/meshes/pole/segments", "expected an integer"},
+    {"SegmentsNotInteger", R"({"meshes": {"pole": {"segments": 3.5}}})", "/meshes/pole/segments",
+     "expected an integer"},
     {"TransformNotArray", R"({"objects": {"crate": {"transform": {}}}})",
      "/objects/crate/transform", "expected an array"},
     {"ColourWrongLength", R"({"materials": {"matte": {"diffuse": [1, 1]}}})",
@@ -310,8 +310,8 @@ const RuleCase kRules[] = {
      "/meshes/ball/color", "[r, g, b, a]"},
     {"WrapUnknown", R"({"textures": {"grass": {"wrap": "mirror"}}})", "/textures/grass/wrap",
      "unknown value \"mirror\"; allowed: \"repeat\", \"clamp\""},
-    {"FilterUnknown", R"({"textures": {"grass": {"filter": "cubic"}}})",
-     "/textures/grass/filter", "allowed: \"nearest\", \"linear\""},
+    {"FilterUnknown", R"({"textures": {"grass": {"filter": "cubic"}}})", "/textures/grass/filter",
+     "allowed: \"nearest\", \"linear\""},
     {"UnknownPrimitive", R"({"meshes": {"crate": {"primitive": "torus"}}})",
      "/meshes/crate/primitive", "unknown primitive \"torus\""},
     {"VariantNotObject", R"({"variants": {"night": 3}})", "/variants/night",
@@ -326,18 +326,17 @@ const RuleCase kRules[] = {
      "no mesh named \"crates\"; defined: ground, crate, pole, ball"},
     {"UnknownMaterial", R"({"objects": {"crate": {"material": "gold"}}})",
      "/objects/crate/material", "no material named \"gold\"; defined: matte, shiny"},
-    {"UnknownTexture", R"({"objects": {"crate": {"texture": "wood"}}})",
-     "/objects/crate/texture", "no texture named \"wood\"; defined: grass"},
+    {"UnknownTexture", R"({"objects": {"crate": {"texture": "wood"}}})", "/objects/crate/texture",
+     "no texture named \"wood\"; defined: grass"},
     {"UnknownParent", R"({"objects": {"crate": {"parent": "lamp2"}}})", "/objects/crate/parent",
      "no object named \"lamp2\"; defined: ground, lamp, crate"},
     {"UnknownSpotParent", R"({"lights": {"spots": {"lampSpot": {"parent": "pole"}}}})",
      "/lights/spots/lampSpot/parent", "no object named \"pole\""},
     {"UnknownSkybox", R"({"skybox": "night"})", "/skybox", "no cubemap named \"night\""},
-    {"MaterialOnGroupNode", R"({"objects": {"crate": {"mesh": null}}})",
-     "/objects/crate/material", "a group node"},
+    {"MaterialOnGroupNode", R"({"objects": {"crate": {"mesh": null}}})", "/objects/crate/material",
+     "a group node"},
     // Parent cycles.
-    {"ParentCycle",
-     R"({"objects": {"lamp": {"parent": "crate"}, "crate": {"parent": "lamp"}}})",
+    {"ParentCycle", R"({"objects": {"lamp": {"parent": "crate"}, "crate": {"parent": "lamp"}}})",
      "/objects/lamp/parent", "parent cycle: lamp -> crate -> lamp"},
     {"SelfParent", R"({"objects": {"ground": {"parent": "ground"}}})", "/objects/ground/parent",
      "parent cycle: ground -> ground"},
@@ -358,16 +357,15 @@ const RuleCase kRules[] = {
      "/lights/sun/direction", "must be non-zero"},
     {"ZeroSpotDirection", R"({"lights": {"spots": {"lampSpot": {"direction": [0, 0, 0]}}}})",
      "/lights/spots/lampSpot/direction", "must be non-zero"},
-    {"NegativePlaneSize", R"({"meshes": {"ground": {"size": [-1, 10]}}})",
-     "/meshes/ground/size/0", "must be > 0 (got -1)"},
+    {"NegativePlaneSize", R"({"meshes": {"ground": {"size": [-1, 10]}}})", "/meshes/ground/size/0",
+     "must be > 0 (got -1)"},
     {"ZeroBoxSize", R"({"meshes": {"crate": {"size": [1, 0, 1]}}})", "/meshes/crate/size/1",
      "must be > 0 (got 0)"},
-    {"ZeroRadius", R"({"meshes": {"ball": {"radius": 0}}})", "/meshes/ball/radius",
-     "must be > 0"},
+    {"ZeroRadius", R"({"meshes": {"ball": {"radius": 0}}})", "/meshes/ball/radius", "must be > 0"},
     {"NegativeHeight", R"({"meshes": {"pole": {"height": -3}}})", "/meshes/pole/height",
      "must be > 0"},
-    {"ZeroUvRepeat", R"({"meshes": {"ground": {"uvRepeat": [0, 1]}}})",
-     "/meshes/ground/uvRepeat/0", "must be > 0"},
+    {"ZeroUvRepeat", R"({"meshes": {"ground": {"uvRepeat": [0, 1]}}})", "/meshes/ground/uvRepeat/0",
+     "must be > 0"},
     {"TooFewSegments", R"({"meshes": {"pole": {"segments": 2}}})", "/meshes/pole/segments",
      "expected an integer in [3, 4096] (got 2)"},
     {"TooManySegments", R"({"meshes": {"pole": {"segments": 4097}}})", "/meshes/pole/segments",
@@ -382,23 +380,23 @@ const RuleCase kRules[] = {
      "/meshes/ground/subdivisions/1", "in [1, 4096] (got 0)"},
     {"TooManyVertices", R"({"meshes": {"ball": {"segments": 4096, "rings": 4096}}})",
      "/meshes/ball", "past their limit"},
-    {"ZeroShininess", R"({"materials": {"matte": {"shininess": 0}}})",
-     "/materials/matte/shininess", "shininess must be in (0, 10000] (got 0)"},
+    {"ZeroShininess", R"({"materials": {"matte": {"shininess": 0}}})", "/materials/matte/shininess",
+     "shininess must be in (0, 10000] (got 0)"},
     {"HugeShininess", R"({"materials": {"matte": {"shininess": 10001}}})",
      "/materials/matte/shininess", "(got 10001)"},
     {"NegativeColour", R"({"materials": {"matte": {"diffuse": [1, -0.5, 1]}}})",
      "/materials/matte/diffuse/1", "colours must be >= 0 (got -0.5)"},
     {"NegativeGreyAmbient", R"({"lights": {"globalAmbient": -1}})", "/lights/globalAmbient",
      "colours must be >= 0"},
-    {"LodBiasTooLarge", R"({"textures": {"grass": {"lodBias": 17}}})",
-     "/textures/grass/lodBias", "must be in [-16, 16] (got 17)"},
+    {"LodBiasTooLarge", R"({"textures": {"grass": {"lodBias": 17}}})", "/textures/grass/lodBias",
+     "must be in [-16, 16] (got 17)"},
     {"ZeroFovY", R"({"cameras": {"main": {"fovY": 0}}})", "/cameras/main/fovY",
      "fovY must be in (0, 180) degrees (got 0)"},
     {"FovY180", R"({"cameras": {"main": {"fovY": 180}}})", "/cameras/main/fovY", "(got 180)"},
     {"ZeroNear", R"({"cameras": {"main": {"near": 0}}})", "/cameras/main/near",
      "near must be > 0 (got 0)"},
-    {"FarNotBeyondNear", R"({"cameras": {"main": {"near": 5, "far": 5}}})",
-     "/cameras/main/far", "far must be greater than near (got near 5, far 5)"},
+    {"FarNotBeyondNear", R"({"cameras": {"main": {"near": 5, "far": 5}}})", "/cameras/main/far",
+     "far must be greater than near (got near 5, far 5)"},
     {"NoCameras", R"({"cameras": {"main": null, "top": null}})", "/cameras",
      "at least one camera is required"},
     {"ZeroOpeningAngle", R"({"lights": {"spots": {"lampSpot": {"openingAngle": 0}}}})",
@@ -422,8 +420,9 @@ TEST(SceneLoader, OpeningAngleOf90IsAllowed) {
 TEST(SceneLoader, VariantCannotDefineVariants) {
   // Checked once the variant is chosen.
   const std::string text = patchedScene(R"({"variants": {"nested": {"variants": {"x": {}}}}})");
-  EXPECT_EQ(loadError(text, "nested"),
-            std::string(kTestFile) + " (variant nested): /variants: a variant cannot define variants");
+  EXPECT_EQ(
+      loadError(text, "nested"),
+      std::string(kTestFile) + " (variant nested): /variants: a variant cannot define variants");
 }
 
 }  // namespace

@@ -54,6 +54,18 @@ TEST(Robustness, SeedsLoad) {
   EXPECT_EQ(fuzzing::loadAllVariants(seeds.back()), 2);
 }
 
+TEST(Robustness, CorpusSeedsAreValidScenes) {
+  const std::filesystem::path dir =
+      std::filesystem::path(TRUELIGHT_SOURCE_DIR) / "scenes/fuzz/corpus";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    SCOPED_TRACE(entry.path().string());
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    EXPECT_GE(fuzzing::loadAllVariants(text.str()), 1);
+  }
+}
+
 TEST(Robustness, TruncationsOnlyThrowSceneErrors) {
   for (const std::string& text : seedTexts()) {
     for (std::size_t length = 0; length < text.size(); length += 7) {

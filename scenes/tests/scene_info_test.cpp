@@ -21,7 +21,8 @@ TEST(SceneInfo, SummarizesObjectsLightsAndCameras) {
 }
 
 TEST(SceneInfo, SunOffInVariant) {
-  const std::string text = describeScene(test_scenes::loadText(test_scenes::baseScene().dump(), "night"));
+  const std::string text =
+      describeScene(test_scenes::loadText(test_scenes::baseScene().dump(), "night"));
   EXPECT_NE(text.find("sun: off"), std::string::npos) << text;
   EXPECT_NE(text.find("variant night"), std::string::npos) << text;
 }

@@ -52,7 +52,9 @@ Image solidImage(int width, int height, const std::vector<float>& values) {
 }
 
 // OpenImageIO's uint8 -> float conversion, which the loader keeps.
-float fromByte(int v) { return static_cast<float>(v) * (1.0f / 255.0f); }
+float fromByte(int v) {
+  return static_cast<float>(v) * (1.0f / 255.0f);
+}
 
 TEST(LoadImage, Rgba8PngIsLinearOver255) {
   // 3x2, row 0 on top; each texel's channels are distinct.
@@ -156,19 +158,20 @@ TEST(Cubemap, RefusesNonSquareAndMismatchedFaces) {
     files[i] = writeImage("cube" + std::to_string(i) + ".png", 2, 2, 1, OIIO::TypeDesc::UINT8,
                           std::vector<unsigned char>(4, 0));
   }
-  files[3] = writeImage("wide.png", 4, 2, 1, OIIO::TypeDesc::UINT8,
-                        std::vector<unsigned char>(8, 0));
+  files[3] =
+      writeImage("wide.png", 4, 2, 1, OIIO::TypeDesc::UINT8, std::vector<unsigned char>(8, 0));
   try {
     loadCubemapFaces(files);
     FAIL() << "expected an AssetError";
   } catch (const AssetError& error) {
-    EXPECT_NE(std::string(error.what()).find("wide.png: cubemap face -y is 4x2; cubemap faces "
-                                             "must be square"),
+    EXPECT_NE(std::string(error.what())
+                  .find("wide.png: cubemap face -y is 4x2; cubemap faces "
+                        "must be square"),
               std::string::npos)
         << error.what();
   }
-  files[3] = writeImage("big.png", 4, 4, 1, OIIO::TypeDesc::UINT8,
-                        std::vector<unsigned char>(16, 0));
+  files[3] =
+      writeImage("big.png", 4, 4, 1, OIIO::TypeDesc::UINT8, std::vector<unsigned char>(16, 0));
   try {
     loadCubemapFaces(files);
     FAIL() << "expected an AssetError";

@@ -7,13 +7,19 @@
 namespace truelight::scenes {
 namespace {
 
-TransformStep scale(glm::dvec3 s) { return {TransformStep::Kind::Scale, s, 0.0}; }
+TransformStep scale(glm::dvec3 s) {
+  return {TransformStep::Kind::Scale, s, 0.0};
+}
 TransformStep rotate(glm::dvec3 axis, double degrees) {
   return {TransformStep::Kind::Rotate, axis, degrees};
 }
-TransformStep translate(glm::dvec3 t) { return {TransformStep::Kind::Translate, t, 0.0}; }
+TransformStep translate(glm::dvec3 t) {
+  return {TransformStep::Kind::Translate, t, 0.0};
+}
 
-glm::dvec3 apply(const glm::dmat4& m, glm::dvec3 p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
+glm::dvec3 apply(const glm::dmat4& m, glm::dvec3 p) {
+  return glm::dvec3(m * glm::dvec4(p, 1.0));
+}
 
 void expectNear(glm::dvec3 actual, glm::dvec3 expected) {
   EXPECT_NEAR(glm::distance(actual, expected), 0.0, 1e-12)
@@ -22,10 +28,8 @@ void expectNear(glm::dvec3 actual, glm::dvec3 expected) {
 }
 
 TEST(WorldTransform, StepsActInTheOrderWritten) {
-  const auto rotateThenScale =
-      objectFromSteps({rotate({0, 0, 1}, 90), scale({4, 1, 0.5})});
-  const auto scaleThenRotate =
-      objectFromSteps({scale({4, 1, 0.5}), rotate({0, 0, 1}, 90)});
+  const auto rotateThenScale = objectFromSteps({rotate({0, 0, 1}, 90), scale({4, 1, 0.5})});
+  const auto scaleThenRotate = objectFromSteps({scale({4, 1, 0.5}), rotate({0, 0, 1}, 90)});
   // (1, 0, 0) rotated to (0, 1, 0), then scaled: y is kept.
   expectNear(apply(rotateThenScale, {1, 0, 0}), {0, 1, 0});
   // (1, 0, 0) scaled to (4, 0, 0), then rotated to (0, 4, 0).
@@ -59,8 +63,7 @@ TEST(WorldTransform, ChildrenFollowTheirParents) {
 TEST(WorldTransform, SpotOnAParent) {
   Scene scene;
   scene.objects.resize(1);
-  scene.objects[0].transform = {rotate({0, 0, 1}, 90), scale({1, 3, 1}),
-                                translate({5, 0, 0})};
+  scene.objects[0].transform = {rotate({0, 0, 1}, 90), scale({1, 3, 1}), translate({5, 0, 0})};
   SpotLight spot;
   spot.parent = 0;
   spot.position = {1, 0, 0};

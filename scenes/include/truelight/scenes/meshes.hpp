@@ -53,8 +53,7 @@ Mesh makeCylinder(float radius, float height, int segments = 24, bool caps = tru
                   glm::vec4 color = glm::vec4(1.0f));
 Mesh makeCone(float radius, float height, int segments = 24, bool cap = true,
               glm::vec4 color = glm::vec4(1.0f));
-Mesh makeSphere(float radius, int segments = 24, int rings = 12,
-                glm::vec4 color = glm::vec4(1.0f));
+Mesh makeSphere(float radius, int segments = 24, int rings = 12, glm::vec4 color = glm::vec4(1.0f));
 
 // Imports a model file with assimp (triangulated, identical vertices joined, flat normals where
 // the file has none). All its meshes are merged, each placed by its node's transform. Colours

@@ -34,8 +34,8 @@
 namespace truelight::scenes {
 
 inline constexpr const char* kSceneFormat = "truelight-scene/1";
-inline constexpr int kMaxCount = 4096;      // segments, rings, subdivisions
-inline constexpr int kMaxJsonDepth = 64;    // nesting of arrays and objects
+inline constexpr int kMaxCount = 4096;    // segments, rings, subdivisions
+inline constexpr int kMaxJsonDepth = 64;  // nesting of arrays and objects
 inline constexpr std::size_t kDefaultMaxPrimitiveVertices = std::size_t{1} << 23;
 
 struct LoadOptions {

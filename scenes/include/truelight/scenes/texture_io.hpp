@@ -15,9 +15,9 @@ inline constexpr int kMaxImageSize = 16384;
 // Reads subimage 0 of a PNG, JPEG, BMP or EXR file as linear RGBA float, rows from top to
 // bottom. Values are taken as stored (no sRGB decoding, no premultiplication by alpha); integer
 // formats are scaled to [0, 1] as OpenImageIO converts them: 8-bit v -> v * (1.0f / 255.0f),
-// which is within one ulp of v / 255 and exact for 0 and 255. One channel is grey (copied to RGB), two are
-// grey and alpha; a missing alpha is 1; channels past the fourth are ignored. Throws AssetError
-// naming the file: missing, unreadable, empty, or wider or taller than kMaxImageSize.
+// which is within one ulp of v / 255 and exact for 0 and 255. One channel is grey (copied to RGB),
+// two are grey and alpha; a missing alpha is 1; channels past the fourth are ignored. Throws
+// AssetError naming the file: missing, unreadable, empty, or wider or taller than kMaxImageSize.
 Image loadImage(const std::filesystem::path& file);
 
 // The mip chain of level0, level0 first, down to 1x1. Each level is floor(w/2) x floor(h/2)
