@@ -48,3 +48,8 @@ add_test(NAME raster_gl.render_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_cli_test.sh $<TARGET_FILE:truelight>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(raster_gl.render_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
+
+# The window under Xvfb (needs the truelight command).
+truelight_add_test(raster_gl_view_test LABEL gl SOURCES tests/view_test.cpp LIBS reports)
+target_compile_definitions(raster_gl_view_test PRIVATE TRUELIGHT_BINARY="$<TARGET_FILE:truelight>")
+add_dependencies(raster_gl_view_test truelight)
