@@ -30,11 +30,13 @@ layout(location = 4) out vec4 objectOut;  // object index + 1: 0 (the clear valu
 layout(location = 5) out vec4 lightingOut;
 
 void main() {
-  // Lights are given in world space; the annex's view-space copies.
+  // Lights are given in world space; the annex's view-space copies (of the spots in use only:
+  // the shared code reads no more).
   DirectionalLight sunView = dirLight;
   sunView.direction = mat3(view) * dirLight.direction;
   SpotLight spotsView[kMaxSpotLights];
-  for (int i = 0; i < kMaxSpotLights; ++i) {
+  int spotCount = min(nSpotLights, kMaxSpotLights);
+  for (int i = 0; i < spotCount; ++i) {
     spotsView[i] = spotLights[i];
     spotsView[i].position = (view * vec4(spotLights[i].position, 1.0f)).xyz;
     spotsView[i].direction = mat3(view) * spotLights[i].direction;
@@ -45,10 +47,14 @@ void main() {
   fragColor = shadeFragment(mat, texColor, attribs.positionView, attribs.normalView, sunView,
                             spotsView, nSpotLights, globalAmbient, cfg);
 
-  ShadingConfig unbanded = cfg;
-  unbanded.celLevels = 0;
-  vec4 lighting = shadeFragment(mat, texColor, attribs.positionView, attribs.normalView, sunView,
-                                spotsView, nSpotLights, globalAmbient, unbanded);
+  // The lighting before cel bands: without bands it is the colour itself.
+  vec4 lighting = fragColor;
+  if (celLevels > 0) {
+    ShadingConfig unbanded = cfg;
+    unbanded.celLevels = 0;
+    lighting = shadeFragment(mat, texColor, attribs.positionView, attribs.normalView, sunView,
+                             spotsView, nSpotLights, globalAmbient, unbanded);
+  }
   positionOut = vec4(attribs.positionView, 1.0f);
   normalOut = vec4(surfaceNormal(attribs.normalView), 0.0f);
   uvOut = vec4(attribs.texCoords, 0.0f, 0.0f);
