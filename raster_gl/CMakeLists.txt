@@ -21,7 +21,8 @@ target_compile_definitions(raster_gl
                            PRIVATE TRUELIGHT_RASTER_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
 truelight_add_test(raster_gl_test LABEL gl
-                   SOURCES tests/frame_test.cpp tests/interface_test.cpp
+                   SOURCES tests/frame_test.cpp tests/interface_test.cpp tests/texture_test.cpp
+                           tests/scenes_test.cpp
                    LIBS raster_gl)
 
 # Every shader of our set is valid GLSL for the reference front end (glslangValidator), once

@@ -1,0 +1,84 @@
+// Every focused scene and the street, from every camera, through the whole frame: no GL error,
+// ids within the scene, finite values; plus the normal matrix on a non-uniformly scaled plane,
+// and the MSAA path.
+#include <cmath>
+
+#include "gl_test_support.hpp"
+#include "truelight/scenes/scene_loader.hpp"
+
+namespace truelight::raster_gl::testing {
+namespace {
+
+class ScenesTest : public GlTest {};
+
+TEST_F(ScenesTest, EveryFocusedSceneRendersFromEveryCamera) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(TRUELIGHT_SOURCE_DIR "/scenes/focused")) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  files.push_back(TRUELIGHT_SOURCE_DIR "/scenes/street/street.json");
+  ASSERT_FALSE(files.empty());
+  for (const auto& file : files) {
+    scenes::Scene scene = scenes::loadScene(file);
+    SceneRenderer renderer(scene, {});
+    Framebuffer target(48, 32, false, file.stem().string());
+    for (const scenes::Camera& camera : scene.cameras) {
+      renderer.draw(target, CameraPose::from(camera));
+      image_.emplace(readRenderLayers(target));
+      int drawn = 0;
+      for (float id : image_->channel("object.id")) {
+        ASSERT_GE(id, -1.0f) << file << " camera " << camera.name;
+        ASSERT_LT(id, static_cast<float>(scene.objects.size())) << file;
+        drawn += id >= 0.0f;
+      }
+      EXPECT_GT(drawn, 0) << file << " camera " << camera.name << " shows nothing";
+      for (const std::string& name : image_->channelNames()) {
+        for (float v : image_->channel(name)) ASSERT_TRUE(std::isfinite(v)) << file << " " << name;
+      }
+    }
+  }
+}
+
+// A plane turned 45 degrees about X, then stretched 3x along Z: its normal is M^-T n, here
+// (0, 3, 1)/sqrt(10) (the tangents (1, 0, 0) and (0, -1, 3)/sqrt(2) stay on the surface); the
+// mistake mat3(M) n would give (0, 1, 3)/sqrt(10). The camera's view has no rotation, so the
+// view-space normal is the world one.
+TEST_F(ScenesTest, NormalMatrixIsTheInverseTranspose) {
+  scenes::Scene scene;
+  scene.meshes.push_back(scenes::makePlane({1.0f, 1.0f}));
+  scene.materials.push_back(
+      material("m", glm::vec3(0.5f), glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f)));
+  scenes::TransformStep stretch;
+  stretch.kind = scenes::TransformStep::Kind::Scale;
+  stretch.value = {1.0, 1.0, 3.0};
+  scene.objects.push_back(object("plane", 0, 0, {rotate({1, 0, 0}, 45.0), stretch}));
+  scene.cameras.push_back(frontCamera(6.0, 40.0));
+  const glm::vec3 expected = glm::vec3(0.0f, 3.0f, 1.0f) / std::sqrt(10.0f);
+  {
+    const auto& image = render(scene, 32, 32);
+    const glm::vec4 n = pixel(image, "normal", 16, 16, 3);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(n[c], expected[c], 1e-5f) << "component " << c;
+  }
+  RendererOptions faulty;
+  faulty.fault = "normal-matrix";
+  const auto& image = render(scene, 32, 32, faulty);
+  EXPECT_GT(std::abs(pixel(image, "normal", 16, 16, 3).y - expected.y), 0.1f)
+      << "the normal-matrix fault does not show in the normal layer";
+}
+
+TEST_F(ScenesTest, MultisampledFrameResolves) {
+  const scenes::Scene scene =
+      scenes::loadScene(TRUELIGHT_SOURCE_DIR "/scenes/focused/outlines.json");
+  SceneRenderer renderer(scene, {});
+  Framebuffer target(64, 48, true, "msaa");
+  const FrameStats stats = renderer.draw(target, CameraPose::from(scene.cameras.at(0)));
+  EXPECT_EQ(stats.clears, 1);
+  image_.emplace(readRenderLayers(target));
+  float sum = 0.0f;
+  for (float v : image_->channel("color.G")) sum += v;
+  EXPECT_GT(sum, 0.0f);
+}
+
+}  // namespace
+}  // namespace truelight::raster_gl::testing

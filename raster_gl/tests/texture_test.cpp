@@ -1,0 +1,81 @@
+// Texture2D as the scene set-up uses it (E2, E3): level 0 at construction, then the sampler's
+// filtering, wrapping and the CPU-built mip chain, texel for texel.
+#include "gl_test_support.hpp"
+#include "truelight/raster_gl/texture_2d.hpp"
+#include "truelight/scenes/texture_io.hpp"
+
+namespace truelight::raster_gl::testing {
+namespace {
+
+class TextureTest : public GlTest {};
+
+GLint parameter(GLuint texture, GLenum name) {
+  GLint value = 0;
+  glGetTextureParameteriv(texture, name, &value);
+  return value;
+}
+
+scenes::Image gradient(int width, int height) {
+  scenes::Image image;
+  image.width = width;
+  image.height = height;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      image.texels.insert(image.texels.end(),
+                          {x / float(width), y / float(height), 0.25f, 1.0f - x * 0.01f});
+    }
+  }
+  return image;
+}
+
+TEST_F(TextureTest, ConstructorUploadsLevelZeroOnly) {
+  const scenes::Image image = gradient(8, 4);
+  const Texture2D texture(image, "gradient");
+  EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_MAX_LEVEL), 0);
+  std::vector<float> back(image.texels.size());
+  glGetTextureImage(texture.id(), 0, GL_RGBA, GL_FLOAT,
+                    static_cast<GLsizei>(back.size() * sizeof(float)), back.data());
+  EXPECT_EQ(back, image.texels) << "RGBA32F keeps the texels exactly, row 0 first";
+}
+
+TEST_F(TextureTest, SamplerSettingsAndMipChain) {
+  const std::vector<scenes::Image> chain = scenes::buildMipChain(gradient(8, 4));
+  Texture2D texture(chain[0], "mipmapped");
+  texture.setFiltering(scenes::Filter::Nearest);
+  texture.setWrap(scenes::Wrap::Repeat);
+  texture.enableMipmap(chain);
+  texture.setLodBias(-0.5f);
+  EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_MAG_FILTER), GL_NEAREST);
+  EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_MIN_FILTER), GL_NEAREST_MIPMAP_LINEAR);
+  EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_WRAP_S), GL_REPEAT);
+  EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_WRAP_T), GL_REPEAT);
+  EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_MAX_LEVEL), static_cast<GLint>(chain.size() - 1));
+  GLfloat bias = 0.0f;
+  glGetTextureParameterfv(texture.id(), GL_TEXTURE_LOD_BIAS, &bias);
+  EXPECT_EQ(bias, -0.5f);
+  for (std::size_t level = 1; level < chain.size(); ++level) {
+    std::vector<float> back(chain[level].texels.size());
+    glGetTextureImage(texture.id(), static_cast<GLint>(level), GL_RGBA, GL_FLOAT,
+                      static_cast<GLsizei>(back.size() * sizeof(float)), back.data());
+    EXPECT_EQ(back, chain[level].texels) << "level " << level << " is not the CPU chain's";
+  }
+
+  Texture2D linear(chain[0], "linear");
+  linear.setFiltering(scenes::Filter::Linear);
+  linear.setWrap(scenes::Wrap::ClampToEdge);
+  linear.enableMipmap(chain);
+  EXPECT_EQ(parameter(linear.id(), GL_TEXTURE_MIN_FILTER), GL_LINEAR_MIPMAP_LINEAR);
+  EXPECT_EQ(parameter(linear.id(), GL_TEXTURE_WRAP_S), GL_CLAMP_TO_EDGE);
+}
+
+TEST_F(TextureTest, MovedTextureKeepsItsObject) {
+  Texture2D a(gradient(2, 2), "a");
+  const GLuint id = a.id();
+  Texture2D b(std::move(a));
+  EXPECT_EQ(b.id(), id);
+  EXPECT_EQ(a.id(), 0u);  // NOLINT(bugprone-use-after-move): the moved-from state is the test
+  EXPECT_EQ(glIsTexture(id), GL_TRUE);
+}
+
+}  // namespace
+}  // namespace truelight::raster_gl::testing
