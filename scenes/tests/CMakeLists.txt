@@ -4,6 +4,7 @@ truelight_add_test(scenes_test LABEL cpu
     meshes_test.cpp
     project_scenes_test.cpp
     robustness_test.cpp
+    scene_files_test.cpp
     scene_info_test.cpp
     test_scenes.cpp
     texture_io_test.cpp
