@@ -34,10 +34,14 @@ namespace layers = reports::layers;
 namespace mask = reports::layers::mask;
 
 constexpr int kTile = 4;  // 4x4 pixels: one 16-wide packet
+// Measured on the street (docs/PERFORMANCE.md): HIGH builds more slowly and traces no faster
+// here; the frame is dominated by shading.
+constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 // GL rasterizers snap vertices to 1/256 pixel (8 sub-pixel bits, llvmpipe) or finer: an edge may
 // move by about 0.006 px, so a centre closer than this to an edge may be covered either way.
 constexpr double kEdgeDistancePixels = 0.01;
 constexpr double kDerivativeStep = 1.0 / 1024.0;  // pixels, for central differences
+constexpr double kLodStep = 1e-5;                 // pixels, for the uv derivatives
 constexpr double kDepthSteps = 2.0;               // of a 24-bit depth buffer
 constexpr double kConeTolerance = 1e-4;           // on cos gamma (docs/SHADING.md, parity test)
 constexpr double kCelTolerance = 1e-4;            // on a sun factor
@@ -69,6 +73,8 @@ struct Frame {
   LightRig rig;
   sh::ShadingConfig config{};
   sh::ShadingConfig unbanded{};
+  bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
+  double spotCullCosine[sh::kMaxSpotLights]{};  // cos of each spot's outer cone edge
   std::vector<SurfaceLook> opaqueLooks;
   std::vector<SurfaceLook> glassLooks;
   glm::dvec3 eye{0.0};
@@ -188,17 +194,23 @@ glm::dvec2 uvAt(const TriangleRef& tri, const glm::dvec3& b) {
 // the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
 // is equation 8.7 with the exact derivatives at the sample.
 void levelsOfDetail(const Frame& f, const TriangleRef& tri, const scenes::Texture& texture,
-                    double sx, double sy, double (&lambda)[3]) {
+                    double sx, double sy, glm::dvec2 uvSample, bool quad, double (&lambda)[3]) {
   const scenes::Image& level0 = texture.levels[0];
   const auto uv = [&](double x, double y) {
     const PlaneHit hit = planeAt(f, tri, x, y);
     return hit.ok ? uvAt(tri, hit.b) : glm::dvec2(0.0);
   };
-  const double h = kDerivativeStep;
+  // One-sided differences over 1e-5 px: truncation and cancellation both near 1e-7 relative.
+  const double h = kLodStep;
   UvDerivatives exact;
-  exact.dx = (uv(sx + h, sy) - uv(sx - h, sy)) / (2.0 * h);
-  exact.dy = (uv(sx, sy + h) - uv(sx, sy - h)) / (2.0 * h);
+  exact.dx = (uv(sx + h, sy) - uvSample) / h;
+  exact.dy = (uv(sx, sy + h) - uvSample) / h;
   lambda[0] = levelOfDetail(texture, scaleFactor(level0, exact));
+  if (!quad) {
+    lambda[1] = lambda[0] - kLodSlack;
+    lambda[2] = lambda[0] + kLodSlack;
+    return;
+  }
 
   // Quads are aligned on even window coordinates; window y grows upwards (row 0 is the top).
   const int column = static_cast<int>(std::floor(sx)), row = static_cast<int>(std::floor(sy));
@@ -242,47 +254,77 @@ bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, const do
 
 // ---- Lighting -------------------------------------------------------------------------------
 
+// The spots that may reach a point, in scene order. A conservative cull, not a formula: a spot
+// left out is at least kCullMargin in cosine outside its (outer) cone, where the shared
+// functions give all its terms exactly 0, so the sums are unchanged bit for bit.
+struct ReachingSpots {
+  sh::SpotLight spots[sh::kMaxSpotLights];
+  int count = 0;
+};
+
+constexpr double kCullMargin = 1e-3;
+
+void reachingSpots(const Frame& f, const glm::dvec3& positionView, ReachingSpots& out) {
+  out.count = 0;
+  for (int i = 0; i < f.rig.spotCount; ++i) {
+    const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
+    const double d = glm::length(toLight);
+    if (d > 0.0 &&
+        glm::dot(toLight / d, -f.rig.spotDirectionView[i]) < f.spotCullCosine[i] - kCullMargin) {
+      continue;
+    }
+    sh::SpotLight& spot = out.spots[out.count++];
+    spot = f.rig.spots[i];
+    // no-attenuation: a spot farther than the attenuation start moved along L to distance 1:
+    // the same L, cone, Lambert and specular factors, attenuation 1.
+    if (hypothesisOf(f) == Hypothesis::NoAttenuation && d > sh::kAttenuationStart) {
+      spot.position = toFloat(positionView + toLight / d);
+    }
+  }
+}
+
 // accumulateLighting's sum with N and O given (for the hypotheses that change them); the
 // per-light terms are the shared functions.
 sh::LightTerms sumWith(const Frame& f, const sh::Material& mat, const glm::vec3& positionView,
-                       const glm::vec3& N, const glm::vec3& O, const sh::ShadingConfig& cfg) {
+                       const glm::vec3& N, const glm::vec3& O, const ReachingSpots& spots,
+                       const sh::ShadingConfig& cfg) {
   sh::LightTerms sum = sh::noLight();
   sum.ambient = f.rig.globalAmbient * mat.ambient;
   sum = sh::addLightTerms(sum, sh::directionalLightContribution(mat, N, O, f.rig.sun, cfg));
-  for (int i = 0; i < f.rig.spotCount; ++i) {
+  for (int i = 0; i < spots.count; ++i) {
     sum = sh::addLightTerms(
-        sum, sh::spotLightContribution(mat, positionView, N, O, f.rig.spots[i], cfg));
+        sum, sh::spotLightContribution(mat, positionView, N, O, spots.spots[i], cfg));
   }
   return sum;
 }
 
 sh::LightTerms lightAt(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
                        const glm::dvec3& positionWorld, const glm::dvec3& normalView,
-                       const sh::ShadingConfig& cfg) {
+                       const ReachingSpots& spots, const sh::ShadingConfig& cfg) {
   const glm::vec3 p = toFloat(positionView), n = toFloat(normalView);
   switch (hypothesisOf(f)) {
     case Hypothesis::ObserverWorldPosition:
       return sumWith(f, mat, p, sh::surfaceNormal(n), sh::observerDirection(toFloat(positionWorld)),
-                     cfg);
+                     spots, cfg);
     case Hypothesis::NormalizedPerVertex:  // n: interpolated unit normals, not renormalized
-      return sumWith(f, mat, p, n, sh::observerDirection(p), cfg);
-    case Hypothesis::NoAttenuation: {
-      // Each spot farther than the attenuation start moved along L to distance 1: the same L,
-      // cone, Lambert and specular factors, attenuation 1.
-      sh::SpotLight spots[sh::kMaxSpotLights];
-      for (int i = 0; i < f.rig.spotCount; ++i) {
-        spots[i] = f.rig.spots[i];
-        const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
-        const double d = glm::length(toLight);
-        if (d > sh::kAttenuationStart) spots[i].position = toFloat(positionView + toLight / d);
-      }
-      return sh::accumulateLighting(mat, p, n, f.rig.sun, spots, f.rig.spotCount,
-                                    f.rig.globalAmbient, cfg);
-    }
+      return sumWith(f, mat, p, n, sh::observerDirection(p), spots, cfg);
     default:
-      return sh::accumulateLighting(mat, p, n, f.rig.sun, f.rig.spots, f.rig.spotCount,
+      return sh::accumulateLighting(mat, p, n, f.rig.sun, spots.spots, spots.count,
                                     f.rig.globalAmbient, cfg);
   }
+}
+
+// Both the banded and the unbanded terms; computed once where the bands change nothing (no sun,
+// or no bands).
+void lightBoth(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
+               const glm::dvec3& positionWorld, const glm::dvec3& normalView,
+               sh::LightTerms& banded, sh::LightTerms& unbanded) {
+  ReachingSpots spots;
+  reachingSpots(f, positionView, spots);
+  banded = lightAt(f, mat, positionView, positionWorld, normalView, spots, f.config);
+  unbanded = f.bandsMatter
+                 ? lightAt(f, mat, positionView, positionWorld, normalView, spots, f.unbanded)
+                 : banded;
 }
 
 bool nearBand(double x, int levels, double tolerance) {
@@ -318,9 +360,9 @@ unsigned lightingMask(const Frame& f, const sh::Material& mat, const glm::dvec3&
     const glm::dvec3 Ld = glm::normalize(toLight);
     if (f.config.spotModel == sh::SPOT_OPENGL) {
       const glm::dvec3 spotDir = -glm::normalize(glm::dvec3(spot.direction));
-      const double cosDelta = std::max(
-          std::cos(static_cast<double>(spot.openingAngle) * std::numbers::pi / 180.0), 0.0);
-      if (std::abs(glm::dot(Ld, spotDir) - cosDelta) < kConeTolerance) bits |= mask::kSpotCone;
+      if (std::abs(glm::dot(Ld, spotDir) - f.spotCullCosine[i]) < kConeTolerance) {
+        bits |= mask::kSpotCone;
+      }
     }
     if (glm::length(spot.specular) > 0.0f &&
         std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
@@ -384,13 +426,20 @@ void shade(const Frame& f, const SurfaceLook& look, const TriangleRef& tri, cons
   TextureLookup tex;
   const scenes::Texture* texture = h == Hypothesis::NoTexture ? nullptr : look.texture;
   if (texture) {
-    levelsOfDetail(f, tri, *texture, sx, sy, tex.lambda);
-    tex.color[0] = sampleTexture(*texture, out.uv, tex.lambda[0]);
-    const bool constantLod = !texture->sampler.mipmaps;  // one filter, level 0, at every lambda
-    for (int i = 1; i < 3; ++i) {
-      tex.color[i] = constantLod ? tex.color[0] : sampleTexture(*texture, out.uv, tex.lambda[i]);
+    // Without mipmaps one filter reads level 0 at every lambda (c = 0): lambda matters only
+    // for the NEAREST boundary test's tolerance.
+    const bool mipmapped = texture->sampler.mipmaps && texture->levels.size() > 1;
+    const bool nearest = texture->sampler.filter == scenes::Filter::Nearest;
+    if (mipmapped || (full && nearest)) {
+      levelsOfDetail(f, tri, *texture, sx, sy, out.uv, mipmapped, tex.lambda);
     }
-    if (full && nearNearestBoundary(*texture, out.uv, tex.lambda)) out.mask |= mask::kNearestTexel;
+    tex.color[0] = sampleTexture(*texture, out.uv, tex.lambda[0]);
+    for (int i = 1; i < 3; ++i) {
+      tex.color[i] = mipmapped ? sampleTexture(*texture, out.uv, tex.lambda[i]) : tex.color[0];
+    }
+    if (full && nearest && nearNearestBoundary(*texture, out.uv, tex.lambda)) {
+      out.mask |= mask::kNearestTexel;
+    }
   }
 
   sh::LightTerms terms, unbanded;
@@ -398,16 +447,13 @@ void shade(const Frame& f, const SurfaceLook& look, const TriangleRef& tri, cons
     sh::LightTerms vertexTerms[3], vertexUnbanded[3];
     for (int k = 0; k < 3; ++k) {
       const glm::dvec3 pv = glm::dvec3(f.view * glm::dvec4(tri.position(k), 1.0));
-      vertexTerms[k] =
-          lightAt(f, look.material, pv, tri.position(k), normalViewVertex[k], f.config);
-      vertexUnbanded[k] =
-          lightAt(f, look.material, pv, tri.position(k), normalViewVertex[k], f.unbanded);
+      lightBoth(f, look.material, pv, tri.position(k), normalViewVertex[k], vertexTerms[k],
+                vertexUnbanded[k]);
     }
     terms = mixTerms(vertexTerms, b);
     unbanded = mixTerms(vertexUnbanded, b);
   } else {
-    terms = lightAt(f, look.material, positionView, positionWorld, normalView, f.config);
-    unbanded = lightAt(f, look.material, positionView, positionWorld, normalView, f.unbanded);
+    lightBoth(f, look.material, positionView, positionWorld, normalView, terms, unbanded);
   }
   for (int i = 0; i < 3; ++i) out.color[i] = compose(look.material, terms, tex.color[i]);
   out.lighting = glm::dvec3(compose(look.material, unbanded, tex.color[0]));
@@ -423,6 +469,13 @@ glm::dvec4 blend(const glm::dvec4& src, const glm::dvec4& dst) {
 
 // ---- One packet of samples ------------------------------------------------------------------
 
+// For the edge pass: the nearest opaque, the drawn shell and the nearest drawn glass triangle.
+struct EdgeIds {
+  std::int32_t opaqueSurface = -1, opaqueTriangle = -1;
+  std::int32_t shellSurface = -1, shellTriangle = -1;
+  std::int32_t glassSurface = -1, glassTriangle = -1;
+};
+
 struct PixelResult {
   glm::dvec4 color[3];
   glm::dvec4 glassSorted{0.0};
@@ -433,10 +486,7 @@ struct PixelResult {
   int object = -1;
   bool zeroNormal = false;  // written as 0 (outline shells), not normalized
   unsigned mask = 0;
-  // For the edge pass: the nearest opaque, the drawn shell and the nearest drawn glass triangle.
-  int opaqueSurface = -1, opaqueTriangle = -1;
-  int shellSurface = -1, shellTriangle = -1;
-  int glassSurface = -1, glassTriangle = -1;
+  EdgeIds ids;
 };
 
 struct GlassFragment {
@@ -522,8 +572,8 @@ void shadeGlass(const Frame& f, const RaySegment& ray, const HitList& hits, doub
     r.zeroNormal = false;
     if (g.t < nearestDrawn) {
       nearestDrawn = g.t;
-      r.glassSurface = g.tri.surfaceIndex;
-      r.glassTriangle = g.tri.triangle;
+      r.ids.glassSurface = g.tri.surfaceIndex;
+      r.ids.glassTriangle = g.tri.triangle;
     }
   }
 }
@@ -599,8 +649,8 @@ void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
       r.uv = s.uv;
       r.object = opaqueTri[i].surface->object;
       r.mask |= s.mask;
-      r.opaqueSurface = opaqueHits[i].surface;
-      r.opaqueTriangle = opaqueHits[i].triangle;
+      r.ids.opaqueSurface = opaqueHits[i].surface;
+      r.ids.opaqueTriangle = opaqueHits[i].triangle;
       depth[i] = exact[i].t;
       drawn = true;
       if (full && fightHits[i].surface >= 0) r.mask |= mask::kDepth;
@@ -623,8 +673,8 @@ void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
         r.zeroNormal = true;
         depth[i] = t;
         drawn = true;
-        r.shellSurface = shellHits[i].surface;
-        r.shellTriangle = shellHits[i].triangle;
+        r.ids.shellSurface = shellHits[i].surface;
+        r.ids.shellTriangle = shellHits[i].triangle;
       }
     }
     if (!drawn) {
@@ -726,7 +776,7 @@ void rankGlass(const Frame& f, std::vector<SurfaceLook>& looks) {
 }
 
 void validate(const scenes::Scene& scene, int camera, const ReferenceSettings& settings) {
-  if (camera < 0 || camera >= static_cast<int>(scene.cameras.size())) {
+  if (camera < 0 || camera >= static_cast<int>(std::max<std::size_t>(scene.cameras.size(), 1))) {
     throw std::invalid_argument("camera index " + std::to_string(camera) + " is not one of the " +
                                 std::to_string(scene.cameras.size()) + " cameras of the scene");
   }
@@ -752,9 +802,9 @@ void validate(const scenes::Scene& scene, int camera, const ReferenceSettings& s
 // ---- The edge pass --------------------------------------------------------------------------
 
 struct IdPlane {
-  const std::vector<PixelResult>* pixels;
-  int PixelResult::*surface;
-  int PixelResult::*triangle;
+  const std::vector<EdgeIds>* pixels;
+  std::int32_t EdgeIds::*surface;
+  std::int32_t EdgeIds::*triangle;
   const RayScene* set;
 };
 
@@ -763,7 +813,7 @@ struct IdPlane {
 // something discontinuous, or within that distance outside q's triangle.
 bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
   const int w = f.camera.width(), hgt = f.camera.height();
-  const PixelResult& p = (*plane.pixels)[static_cast<std::size_t>(y) * w + x];
+  const EdgeIds& p = (*plane.pixels)[static_cast<std::size_t>(y) * w + x];
   const double cx = x + 0.5, cy = y + 0.5;
   std::optional<TriangleRef> own;
   std::optional<std::array<double, 3>> ownDistances;
@@ -775,7 +825,7 @@ bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
     for (int dx = -1; dx <= 1; ++dx) {
       const int qx = x + dx, qy = y + dy;
       if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= hgt) continue;
-      const PixelResult& q = (*plane.pixels)[static_cast<std::size_t>(qy) * w + qx];
+      const EdgeIds& q = (*plane.pixels)[static_cast<std::size_t>(qy) * w + qx];
       if (q.*plane.surface == p.*plane.surface && q.*plane.triangle == p.*plane.triangle) continue;
       std::optional<TriangleRef> other;
       if (q.*plane.surface >= 0) {
@@ -796,12 +846,11 @@ bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
   return false;
 }
 
-void markEdges(const Frame& f, std::vector<PixelResult>& pixels) {
+void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPlane) {
   const int w = f.camera.width(), h = f.camera.height();
-  const IdPlane opaque{&pixels, &PixelResult::opaqueSurface, &PixelResult::opaqueTriangle,
-                       &f.opaque};
-  const IdPlane shells{&pixels, &PixelResult::shellSurface, &PixelResult::shellTriangle, &f.shells};
-  const IdPlane glass{&pixels, &PixelResult::glassSurface, &PixelResult::glassTriangle, &f.glass};
+  const IdPlane opaque{&pixels, &EdgeIds::opaqueSurface, &EdgeIds::opaqueTriangle, &f.opaque};
+  const IdPlane shells{&pixels, &EdgeIds::shellSurface, &EdgeIds::shellTriangle, &f.shells};
+  const IdPlane glass{&pixels, &EdgeIds::glassSurface, &EdgeIds::glassTriangle, &f.glass};
   std::vector<unsigned> bits(pixels.size(), 0u);
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
@@ -814,7 +863,9 @@ void markEdges(const Frame& f, std::vector<PixelResult>& pixels) {
       }
     }
   });
-  for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i].mask |= bits[i];
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | bits[i]);
+  }
 }
 
 // ---- Output ---------------------------------------------------------------------------------
@@ -885,16 +936,42 @@ void write(const Planes& p, std::size_t i, const PixelResult& r) {
 
 }  // namespace
 
-reports::LayeredImage renderReference(const scenes::Scene& scene, int cameraIndex, int width,
-                                      int height, const ReferenceSettings& settings) {
+struct ReferenceRenderer::Geometry {
+  Geometry(const scenes::Scene& scene, RTCBuildQuality quality)
+      : opaque(device, scene, quality, SurfaceSet::Opaque),
+        shells(device, scene, quality, SurfaceSet::OutlineShells),
+        glass(device, scene, quality, SurfaceSet::Glass) {}
+  EmbreeDevice device;
+  RayScene opaque;
+  RayScene shells;
+  RayScene glass;
+};
+
+ReferenceRenderer::ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings)
+    : scene_(&scene), settings_(settings) {
+  validate(scene, 0, settings);
+  geometry_ = std::make_unique<Geometry>(scene, kBuildQuality);
+}
+
+ReferenceRenderer::~ReferenceRenderer() = default;
+
+reports::LayeredImage renderReference(const scenes::Scene& scene, int camera, int width, int height,
+                                      const ReferenceSettings& settings) {
+  validate(scene, camera, settings);
+  const CameraModel checked(scene.cameras[camera], width, height);  // refuse before building
+  return ReferenceRenderer(scene, settings).render(camera, width, height);
+}
+
+reports::LayeredImage ReferenceRenderer::render(int cameraIndex, int width, int height) const {
+  const scenes::Scene& scene = *scene_;
+  const ReferenceSettings& settings = settings_;
   validate(scene, cameraIndex, settings);
   const CameraModel camera(scene.cameras[cameraIndex], width, height);
-  const EmbreeDevice device;
-  const RayScene opaque(device, scene, RTC_BUILD_QUALITY_HIGH, SurfaceSet::Opaque);
-  const RayScene shells(device, scene, RTC_BUILD_QUALITY_HIGH, SurfaceSet::OutlineShells);
-  const RayScene glass(device, scene, RTC_BUILD_QUALITY_HIGH, SurfaceSet::Glass);
+  const RayScene& opaque = geometry_->opaque;
+  const RayScene& shells = geometry_->shells;
+  const RayScene& glass = geometry_->glass;
 
-  Frame f{scene, camera, settings, opaque, shells, glass, {}, {}, {}, {}, {}, {}, {}, {}};
+  Frame f{scene, camera, settings, opaque, shells, glass, {}, {}, {}, true, {}, {}, {}, {}, {}, {}};
   f.view = camera.viewFromWorld();
   f.eye = glm::dvec3(camera.worldFromView()[3]);
   f.worldFromViewLinear = glm::dmat3(camera.worldFromView());
@@ -909,6 +986,17 @@ reports::LayeredImage renderReference(const scenes::Scene& scene, int cameraInde
   }
   f.unbanded = f.config;
   f.unbanded.celLevels = 0;
+  const sh::DirectionalLight& sun = f.rig.sun;
+  f.bandsMatter = f.config.celLevels > 0 &&
+                  (glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f);
+  for (int i = 0; i < f.rig.spotCount; ++i) {
+    const sh::SpotLight& spot = f.rig.spots[i];
+    const double cosDelta =
+        std::max(std::cos(static_cast<double>(spot.openingAngle) * std::numbers::pi / 180.0), 0.0);
+    f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
+                              ? std::pow(cosDelta, 1.01 + 0.5 * spot.exponent)
+                              : cosDelta;
+  }
   const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);
   f.opaqueLooks = surfaceLooks(f, opaque, objects);
   f.glassLooks = surfaceLooks(f, glass, objects);
@@ -917,7 +1005,7 @@ reports::LayeredImage renderReference(const scenes::Scene& scene, int cameraInde
   const bool supersampled = settings.samplesPerAxis > 1;
   reports::LayeredImage image = layers::makeReferenceImage(width, height, supersampled);
   const Planes planes = planesOf(image, supersampled);
-  std::vector<PixelResult> pixels(static_cast<std::size_t>(width) * height);
+  std::vector<EdgeIds> pixels(static_cast<std::size_t>(width) * height);
 
   const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
   const int n = settings.samplesPerAxis;
@@ -932,8 +1020,10 @@ reports::LayeredImage renderReference(const scenes::Scene& scene, int cameraInde
             renderPacket(f, x0, y0, {0.5, 0.5}, true, results);
             for (int i = 0; i < kPacketSize; ++i) {
               const int x = x0 + i % kTile, y = y0 + i / kTile;
-              if (x < width && y < height)
-                pixels[static_cast<std::size_t>(y) * width + x] = results[i];
+              if (x >= width || y >= height) continue;
+              const std::size_t index = static_cast<std::size_t>(y) * width + x;
+              write(planes, index, results[i]);
+              pixels[index] = results[i].ids;
             }
             if (!supersampled) continue;
             sum.fill(glm::dvec4(0.0));
@@ -954,12 +1044,7 @@ reports::LayeredImage renderReference(const scenes::Scene& scene, int cameraInde
           }
         }
       });
-  markEdges(f, pixels);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size()),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i)
-                        write(planes, i, pixels[i]);
-                    });
+  markEdges(f, pixels, planes.mask);
   return image;
 }
 

@@ -21,6 +21,7 @@
 // surface; mask.bits says where shells or glass cover it.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -47,6 +48,26 @@ struct ReferenceSettings {
 
 inline constexpr int kMaxSamplesPerAxis = 16;
 
+// The scene's Embree scenes, built once, rendered from any of its cameras. Throws
+// UnsupportedScene or std::invalid_argument (settings) on construction.
+class ReferenceRenderer {
+ public:
+  ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings);
+  ~ReferenceRenderer();
+  ReferenceRenderer(const ReferenceRenderer&) = delete;
+  ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
+
+  // Throws std::invalid_argument for a bad camera index or size (CameraModel's checks).
+  reports::LayeredImage render(int camera, int width, int height) const;
+
+ private:
+  struct Geometry;
+  const scenes::Scene* scene_;
+  ReferenceSettings settings_;
+  std::unique_ptr<Geometry> geometry_;
+};
+
+// ReferenceRenderer(scene, settings).render(camera, width, height), the request checked first.
 // Renders scene.cameras[camera] at width x height. Throws std::invalid_argument (a bad size,
 // camera or setting) or UnsupportedScene before anything is traced. Deterministic: the same
 // bytes whatever the number of threads TBB is given.
