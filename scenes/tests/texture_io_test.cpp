@@ -89,6 +89,23 @@ TEST(LoadImage, RgbPngGetsOpaqueAlpha) {
   EXPECT_EQ(image.texel(1, 0), glm::vec4(fromByte(40), fromByte(50), fromByte(60), 1.0f));
 }
 
+// BMP stores its rows bottom-up; the image still comes back with row 0 on top.
+TEST(LoadImage, BmpRowsComeBackTopToBottom) {
+  const std::vector<unsigned char> data = {255, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0, 255};
+  const Image image = loadImage(writeImage("rows.bmp", 2, 2, 3, OIIO::TypeDesc::UINT8, data));
+  EXPECT_EQ(image.texel(0, 0), glm::vec4(1, 0, 0, 1));
+  EXPECT_EQ(image.texel(1, 1), glm::vec4(0, 0, 1, 1));
+}
+
+TEST(LoadImage, JpegLoadsAtItsSize) {
+  const std::vector<unsigned char> data(5 * 3 * 3, 200);
+  const Image image = loadImage(writeImage("photo.jpg", 5, 3, 3, OIIO::TypeDesc::UINT8, data));
+  EXPECT_EQ(image.width, 5);
+  EXPECT_EQ(image.height, 3);
+  EXPECT_NEAR(image.texel(4, 2).g, 200.0f / 255.0f, 3.0f / 255.0f);  // lossy
+  EXPECT_EQ(image.texel(4, 2).a, 1.0f);
+}
+
 TEST(LoadImage, FloatExrKeepsItsValues) {
   const std::vector<float> data = {0.1f, 2.5f, -1.0f, 0.5f, 1e-3f, 7.0f, 0.0f, 1.0f};
   const Image image = loadImage(writeImage("values.exr", 1, 2, 4, OIIO::TypeDesc::FLOAT, data));
