@@ -15,10 +15,12 @@ TEST(ViewTest, ScreenshotShowsSkyAboveAndGroundBelow) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "no xvfb-run";
   const std::filesystem::path shot = std::filesystem::absolute("view_test_screenshot.png");
   std::filesystem::remove(shot);
-  const std::string command = "xvfb-run -a -s '-screen 0 640x480x24' " TRUELIGHT_BINARY
-                              " view " TRUELIGHT_SOURCE_DIR
-                              "/scenes/street/street.json --size 320x180 --frames 3 --screenshot " +
-                              shot.string() + " > view_test.log 2>&1";
+  // A sanitizer build's leak check would report the X and GLX libraries' own allocations.
+  const std::string command =
+      "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "
+      "xvfb-run -a -s '-screen 0 640x480x24' " TRUELIGHT_BINARY " view " TRUELIGHT_SOURCE_DIR
+      "/scenes/street/street.json --size 320x180 --frames 3 --screenshot " +
+      shot.string() + " > view_test.log 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status)) << command;
   if (WEXITSTATUS(status) == 3) GTEST_SKIP() << "no OpenGL 4.5 window here (see view_test.log)";
