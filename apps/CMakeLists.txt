@@ -4,6 +4,9 @@ add_executable(truelight
   render_command.cpp
   render_gl.cpp
   render_rt.cpp
+  compare_command.cpp
+  check_command.cpp
+  gate_command.cpp
   scene_commands.cpp
   view_command.cpp)
 target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference CLI11::CLI11

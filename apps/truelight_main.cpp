@@ -8,7 +8,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "check_command.hpp"
+#include "compare_command.hpp"
 #include "exit_codes.hpp"
+#include "gate_command.hpp"
 #include "render_command.hpp"
 #include "render_request.hpp"
 #include "scene_commands.hpp"
@@ -34,6 +37,9 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   addSceneCommands(app, run);
   addRenderCommand(app, run);
+  addCompareCommand(app, run);
+  addCheckCommand(app, run);
+  addGateCommand(app, run);
   addViewCommand(app, run);
 
   try {

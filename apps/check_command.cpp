@@ -1,0 +1,122 @@
+#include "check_command.hpp"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "exit_codes.hpp"
+#include "render_rt.hpp"
+#include "truelight/reports/suite.hpp"
+#include "truelight/reports/thresholds.hpp"
+#include "truelight/rt_reference/hypothesis.hpp"
+#include "truelight/scenes/scene_loader.hpp"
+
+namespace truelight::apps {
+
+namespace {
+
+// The hypotheses worth rendering for a scene: every one rt_reference knows, with cel-levels-N
+// written for the neighbouring band counts.
+std::vector<std::string> hypothesesToTry() {
+  std::vector<std::string> out;
+  for (const std::string& name : rt::hypothesisNames()) {
+    if (name == "none") continue;
+    if (name.find("-N") != std::string::npos) {
+      for (const int n : {2, 3, 5, 8})
+        out.push_back(name.substr(0, name.size() - 1) + std::to_string(n));
+      continue;
+    }
+    out.push_back(name);
+  }
+  return out;
+}
+
+struct CheckOptions {
+  std::string scene, variant = "default", camera, size = "640x360", out, thresholds;
+  GlRenderSettings gl;
+  bool noDiagnosis = false;
+};
+
+int findCamera(const scenes::Scene& scene, const std::string& name, const std::string& file) {
+  if (name.empty()) return 0;
+  const int index = scene.findCamera(name);
+  if (index < 0) {
+    std::string names;
+    for (const scenes::Camera& c : scene.cameras) names += " " + c.name;
+    throw BadInput(file + ": no camera '" + name + "' (cameras:" + names + ")");
+  }
+  return index;
+}
+
+int runCheck(const CheckOptions& o) {
+  CheckSettings settings;
+  settings.gl = o.gl;
+  std::tie(settings.width, settings.height) = parseImageSize(o.size);
+  settings.thresholds = reports::loadThresholds(
+      o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
+                           : std::filesystem::path(o.thresholds));
+  settings.diagnose = !o.noDiagnosis;
+  const scenes::Scene scene = scenes::loadScene(o.scene, o.variant);
+  const int camera = findCamera(scene, o.camera, o.scene);
+  reports::prepareOutputDir(o.out);
+  const reports::ViewResult view = checkView(scene, camera, settings, o.out);
+  reports::writeReport(o.out, {view}, settings.thresholds, "truelight check " + scene.name);
+  std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
+  if (!view.comparison.pass) std::cout << "  diagnosis: " << view.diagnosis.summary << "\n";
+  std::cout << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
+  return view.comparison.pass ? kExitSuccess : kExitComparisonFailed;
+}
+
+}  // namespace
+
+reports::ViewResult checkView(const scenes::Scene& scene, int camera, const CheckSettings& settings,
+                              const std::filesystem::path& outDir) {
+  const auto start = std::chrono::steady_clock::now();
+  RenderRequest request;
+  request.scene = scene;
+  request.camera = camera;
+  request.width = settings.width;
+  request.height = settings.height;
+  const reports::LayeredImage raster = renderWithGl(request, settings.gl);
+  const reports::LayeredImage reference = renderWithReference(request, RtRenderSettings{});
+
+  reports::ViewResult view;
+  view.scene = scene.name;
+  view.variant = scene.variant;
+  view.camera = scene.cameras[camera].name;
+  view.name = view.scene + "-" + view.variant + "-" + view.camera;
+  for (const auto& object : scene.objects) view.objectNames.push_back(object.name);
+  view.comparison = reports::compareViews(raster, reference, settings.thresholds);
+  if (!view.comparison.pass && settings.diagnose) {
+    const auto render = [&](const std::string& hypothesis) {
+      RtRenderSettings rt;
+      rt.hypothesis = hypothesis;
+      return renderWithReference(request, rt);
+    };
+    view.diagnosis =
+        reports::diagnose(raster, reference, view.comparison, hypothesesToTry(), render);
+  }
+  view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  reports::writeViewFiles(outDir, view);
+  return view;
+}
+
+void addCheckCommand(CLI::App& app, std::function<int()>& run) {
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* c = app.add_subcommand(
+      "check",
+      "Render one view with the rasterizer and the reference, compare them and diagnose a "
+      "failure (exit 0 pass, 1 lighting wrong)");
+  c->add_option("SCENE", o->scene, "The scene file (JSON)")->required();
+  c->add_option("--variant", o->variant, "The variant (default, night, ...)")
+      ->capture_default_str();
+  c->add_option("--camera", o->camera, "A camera of the scene (default: its first)");
+  c->add_option("--size", o->size, "The image size, WIDTHxHEIGHT")->capture_default_str();
+  c->add_option("--out", o->out, "The folder to write the report into")->required();
+  c->add_option("--thresholds", o->thresholds, "The thresholds file (default: the project's)");
+  c->add_flag("--no-diagnosis", o->noDiagnosis, "Do not render the hypotheses on failure");
+  addGlRenderOptions(*c, o->gl);
+  c->callback([o, &run] { run = [o] { return runCheck(*o); }; });
+}
+
+}  // namespace truelight::apps

@@ -1,0 +1,61 @@
+#include "compare_command.hpp"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "exit_codes.hpp"
+#include "truelight/reports/report.hpp"
+#include "truelight/reports/suite.hpp"
+#include "truelight/reports/thresholds.hpp"
+
+namespace truelight::apps {
+
+namespace {
+
+struct CompareOptions {
+  std::string raster, reference, out, thresholds;
+};
+
+int runCompare(const CompareOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const reports::Thresholds thresholds = reports::loadThresholds(
+      o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
+                           : std::filesystem::path(o.thresholds));
+  const reports::LayeredImage raster = reports::readImage(o.raster);
+  const reports::LayeredImage reference = reports::readImage(o.reference);
+  reports::ViewResult view;
+  view.scene = std::filesystem::path(o.raster).stem().string();
+  view.variant = "-";
+  view.camera = std::filesystem::path(o.reference).stem().string();
+  view.name = view.scene + "-vs-" + view.camera;
+  try {
+    view.comparison = reports::compareViews(raster, reference, thresholds);
+  } catch (const reports::BadImages& e) {
+    throw reports::ImageIoError(o.raster + " and " + o.reference + ": " + e.what());
+  }
+  reports::prepareOutputDir(o.out);
+  view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  reports::writeViewFiles(o.out, view);
+  reports::writeReport(o.out, {view}, thresholds, "truelight compare");
+  std::cout << reports::summaryLine(view, thresholds) << "\n"
+            << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
+  return view.comparison.pass ? kExitSuccess : kExitComparisonFailed;
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app, std::function<int()>& run) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* c = app.add_subcommand(
+      "compare",
+      "Compare two existing renders (raster first, reference second): error EXR, previews and "
+      "the report");
+  c->add_option("RASTER", o->raster, "The rasterizer's render (EXR)")->required();
+  c->add_option("REFERENCE", o->reference, "The reference render (EXR)")->required();
+  c->add_option("--out", o->out, "The folder to write into")->required();
+  c->add_option("--thresholds", o->thresholds, "The thresholds file (default: the project's)");
+  c->callback([o, &run] { run = [o] { return runCompare(*o); }; });
+}
+
+}  // namespace truelight::apps

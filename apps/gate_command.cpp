@@ -1,0 +1,136 @@
+#include "gate_command.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "check_command.hpp"
+#include "exit_codes.hpp"
+#include "truelight/reports/suite.hpp"
+#include "truelight/reports/thresholds.hpp"
+#include "truelight/scenes/scene_loader.hpp"
+
+namespace truelight::apps {
+
+namespace {
+
+struct GateOptions {
+  std::string suite, shard = "1/1", size, out, thresholds;
+  GlRenderSettings gl;
+  bool noDiagnosis = false;
+};
+
+struct View {
+  std::filesystem::path scene;
+  std::string variant, camera;
+};
+
+std::pair<int, int> parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  int k = 0, n = 0;
+  const auto parse = [](std::string_view s, int& v) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+  };
+  const std::string_view all(text);
+  if (slash == std::string::npos || !parse(all.substr(0, slash), k) ||
+      !parse(all.substr(slash + 1), n) || n < 1 || k < 1 || k > n) {
+    throw BadInput("--shard '" + text + "': expected K/N with 1 <= K <= N, e.g. 2/4");
+  }
+  return {k, n};
+}
+
+// Every view of the suite, in suite order; cameras listed by the scene where the suite says all.
+std::vector<View> expand(const reports::Suite& suite) {
+  std::vector<View> views;
+  for (const reports::SuiteEntry& e : suite.entries) {
+    for (const std::string& variant : e.variants) {
+      const scenes::Scene scene = scenes::loadScene(e.scene, variant);
+      std::vector<std::string> cameras = e.cameras;
+      if (cameras.empty()) {
+        for (const scenes::Camera& c : scene.cameras) cameras.push_back(c.name);
+      }
+      for (const std::string& camera : cameras) {
+        if (scene.findCamera(camera) < 0) {
+          throw BadInput(suite.file.string() + ": " + e.scene.string() + " has no camera '" +
+                         camera + "'");
+        }
+        views.push_back({e.scene, variant, camera});
+      }
+    }
+  }
+  return views;
+}
+
+int runGate(const GateOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  reports::Suite suite;
+  try {
+    suite = reports::loadSuite(o.suite.empty() ? reports::defaultSuiteFile()
+                                               : std::filesystem::path(o.suite));
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  const auto [k, n] = parseShard(o.shard);
+  CheckSettings settings;
+  settings.gl = o.gl;
+  std::tie(settings.width, settings.height) = parseImageSize(o.size.empty() ? suite.size : o.size);
+  try {
+    settings.thresholds = reports::loadThresholds(
+        o.thresholds.empty() ? suite.thresholds : std::filesystem::path(o.thresholds));
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  settings.diagnose = !o.noDiagnosis;
+  const std::vector<View> all = expand(suite);
+  const std::filesystem::path out =
+      o.out.empty() ? std::filesystem::path("truelight-gate") : std::filesystem::path(o.out);
+  reports::prepareOutputDir(out);
+
+  std::vector<reports::ViewResult> results;
+  int failures = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (static_cast<int>(i % n) != k - 1) continue;
+    const scenes::Scene scene = scenes::loadScene(all[i].scene, all[i].variant);
+    reports::ViewResult view = checkView(scene, scene.findCamera(all[i].camera), settings, out);
+    std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
+    if (!view.comparison.pass) {
+      ++failures;
+      if (view.diagnosis.ran) std::cout << "  diagnosis: " << view.diagnosis.summary << "\n";
+    }
+    std::cout.flush();
+    results.push_back(std::move(view));
+  }
+  reports::writeReport(out, results, settings.thresholds,
+                       "truelight gate " + suite.file.filename().string());
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << (failures == 0 ? "gate: PASS " : "gate: FAIL ") << results.size() - failures << "/"
+            << results.size() << " views pass (shard " << k << "/" << n << ", " << seconds
+            << " s); report: " << (out / "index.html").string() << "\n";
+  return failures == 0 ? kExitSuccess : kExitComparisonFailed;
+}
+
+}  // namespace
+
+void addGateCommand(CLI::App& app, std::function<int()>& run) {
+  auto o = std::make_shared<GateOptions>();
+  CLI::App* c = app.add_subcommand(
+      "gate",
+      "Check every scene, variant and camera of a suite (exit 0 all pass, 1 lighting wrong, 2 "
+      "bad input, 3 cannot render)");
+  c->add_option("--suite", o->suite,
+                "The suite file (default: the project's tests/suite/suite.json)");
+  c->add_option("--shard", o->shard, "Run the views i with i mod N == K-1 only")
+      ->capture_default_str();
+  c->add_option("--size", o->size, "The image size, WIDTHxHEIGHT (default: the suite's)");
+  c->add_option("--out", o->out, "The folder to write the report into (default: truelight-gate)");
+  c->add_option("--thresholds", o->thresholds, "The thresholds file (default: the suite's)");
+  c->add_flag("--no-diagnosis", o->noDiagnosis, "Do not render the hypotheses on failure");
+  addGlRenderOptions(*c, o->gl);
+  c->callback([o, &run] { run = [o] { return runGate(*o); }; });
+}
+
+}  // namespace truelight::apps

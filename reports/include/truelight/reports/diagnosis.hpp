@@ -1,0 +1,52 @@
+// Why a view fails: the reference rendered with each known mistake switched on (rt_reference's
+// hypotheses), ranked by how well each explains the rasterizer's image, with the course criterion
+// the best one breaks. The renders come from a callback, so this file needs no renderer.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "truelight/reports/compare.hpp"
+
+namespace truelight::reports {
+
+struct Candidate {
+  std::string name;       // a hypothesis ("no-attenuation"), a pair ("a+b") or a region cause
+  std::string criterion;  // the course criterion it breaks ("E11 spot")
+  double residual = 0.0;  // mean neighbourhood colour error of the raster against it
+};
+
+struct Diagnosis {
+  bool ran = false;
+  double baseResidual = 0.0;                    // the same measure against the correct reference
+  std::vector<Candidate> ranked;                // best first
+  bool explained = false;                       // the best candidate explains the failure
+  std::string specularModel;                    // "Phong", "Blinn" or "undetermined"
+  std::string summary;                          // one sentence for people
+  std::vector<std::array<int, 2>> worstPixels;  // where to look when nothing explains it
+};
+
+// The course criterion a hypothesis breaks ("E13 normalization after rasterization").
+std::string criterionOf(const std::string& hypothesis);
+
+// Renders the reference of the same view with one hypothesis on (throws when it cannot).
+using HypothesisRenderer = std::function<LayeredImage(const std::string& hypothesis)>;
+
+// Ranks `hypotheses` (names rt_reference accepts) against the raster image of a failed view.
+// A candidate explains the failure when its residual is under a quarter of the correct
+// reference's and its stable pixels pass the thresholds' unstable tolerance. Pairs of the four
+// best are tried (per pixel, the nearer of the two: mistakes acting on different pixels) when
+// no single one explains it; region causes (glass order E5, outlines E6-E9) are looked at from
+// the mask and the colours.
+Diagnosis diagnose(const LayeredImage& raster, const LayeredImage& reference,
+                   const ViewComparison& comparison, const std::vector<std::string>& hypotheses,
+                   const HypothesisRenderer& render);
+
+// Phong or Blinn, from the pixels where the Phong and Blinn references differ by more than 0.01:
+// the one the raster is nearer on most of them; "undetermined" when no pixel tells them apart.
+std::string specularModelOf(const LayeredImage& raster, const LayeredImage& phong,
+                            const LayeredImage& blinn);
+
+}  // namespace truelight::reports

@@ -1,0 +1,392 @@
+#include "truelight/reports/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "truelight/reports/render_layers.hpp"
+
+namespace truelight::reports {
+
+namespace {
+
+// An error that stands for a non-finite colour: larger than any threshold, finite in JSON.
+constexpr float kNonFiniteError = 1e9f;
+
+const std::array<std::string, 3> kRgb{"R", "G", "B"};
+
+std::string channelOf(const char* layer, const std::string& c) {
+  return std::string(layer) + "." + c;
+}
+
+// The reference's accepted colour interval per pixel and channel: its colour, widened to the
+// LOD range layers where it has them (a GL implementation may sample anywhere in between).
+struct Intervals {
+  std::array<std::vector<float>, 3> lo, hi;
+};
+
+Intervals referenceIntervals(const LayeredImage& reference) {
+  Intervals out;
+  const bool lod = reference.hasChannel(channelOf(layers::kColorLodMin, "R")) &&
+                   reference.hasChannel(channelOf(layers::kColorLodMax, "R"));
+  for (int c = 0; c < 3; ++c) {
+    const auto& ref = reference.channel(channelOf(layers::kColor, kRgb[c]));
+    out.lo[c] = ref;
+    out.hi[c] = ref;
+    if (!lod) continue;
+    const auto& a = reference.channel(channelOf(layers::kColorLodMin, kRgb[c]));
+    const auto& b = reference.channel(channelOf(layers::kColorLodMax, kRgb[c]));
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      out.lo[c][i] = std::min({ref[i], a[i], b[i]});
+      out.hi[c][i] = std::max({ref[i], a[i], b[i]});
+    }
+  }
+  return out;
+}
+
+// The colour of the image at pixel i as three pointers into its planes.
+struct Rgb {
+  const float* c[3];
+  Rgb(const LayeredImage& image) {
+    for (int k = 0; k < 3; ++k) c[k] = image.channel(channelOf(layers::kColor, kRgb[k])).data();
+  }
+};
+
+float distanceToInterval(const Rgb& raster, std::size_t p, const Intervals& iv, std::size_t q) {
+  float worst = 0.0f;
+  for (int k = 0; k < 3; ++k) {
+    const float v = raster.c[k][p];
+    if (!std::isfinite(v)) return kNonFiniteError;
+    worst = std::max({worst, iv.lo[k][q] - v, v - iv.hi[k][q]});
+  }
+  return worst;
+}
+
+float neighbourhoodDistance(const Rgb& raster, int x, int y, int w, int h, const Intervals& iv) {
+  const std::size_t p = static_cast<std::size_t>(y) * w + x;
+  float best = distanceToInterval(raster, p, iv, p);
+  for (int dy = -1; dy <= 1 && best > 0.0f; ++dy) {
+    const int yy = y + dy;
+    if (yy < 0 || yy >= h) continue;
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int xx = x + dx;
+      if (xx < 0 || xx >= w || (dx == 0 && dy == 0)) continue;
+      best =
+          std::min(best, distanceToInterval(raster, p, iv, static_cast<std::size_t>(yy) * w + xx));
+    }
+  }
+  return best;
+}
+
+void checkComparable(const LayeredImage& raster, const LayeredImage& reference) {
+  if (raster.width() != reference.width() || raster.height() != reference.height()) {
+    throw BadImages("the images differ in size: " + std::to_string(raster.width()) + "x" +
+                    std::to_string(raster.height()) + " against " +
+                    std::to_string(reference.width()) + "x" + std::to_string(reference.height()));
+  }
+  for (const auto* image : {&raster, &reference}) {
+    for (const std::string& name : colorChannels()) {
+      if (!image->hasChannel(name)) {
+        throw BadImages(
+            std::string(image == &raster ? "the first (raster)" : "the second (reference)") +
+            " image has no channel " + name + " (a truelight render has color.RGBA)");
+      }
+    }
+  }
+}
+
+// Sums for one set of pixels, turned into ErrorStats at the end.
+struct Accumulator {
+  long long n = 0;
+  double sum = 0.0, sumSq = 0.0;
+  long long over = 0;
+  ErrorStats stats;
+
+  void add(float e, double threshold, std::size_t p, int w, const Rgb& raster, const Rgb& ref) {
+    ++n;
+    sum += e;
+    sumSq += double(e) * e;
+    if (e > threshold) ++over;
+    if (e > stats.max || stats.maxX < 0) {
+      stats.max = e;
+      stats.maxX = static_cast<int>(p % w);
+      stats.maxY = static_cast<int>(p / w);
+      for (int k = 0; k < 3; ++k) {
+        stats.maxRaster[k] = raster.c[k][p];
+        stats.maxReference[k] = ref.c[k][p];
+      }
+    }
+  }
+  ErrorStats finish() const {
+    ErrorStats s = stats;
+    s.pixels = n;
+    if (n == 0) return s;
+    s.mean = sum / n;
+    s.rms = std::sqrt(sumSq / n);
+    s.psnr = s.rms > 0.0 ? std::min(200.0, -20.0 * std::log10(s.rms)) : 200.0;
+    s.fractionOver = double(over) / n;
+    return s;
+  }
+};
+
+void addErrorLayers(ViewComparison& out, const LayeredImage& raster, const LayeredImage& reference,
+                    const std::vector<float>& mask) {
+  LayeredImage& L = out.layers;
+  const std::size_t n = static_cast<std::size_t>(out.width) * out.height;
+  L.addLayer("raster", {"R", "G", "B", "A"});
+  L.addLayer("reference", {"R", "G", "B", "A"});
+  for (const std::string c : {"R", "G", "B", "A"}) {
+    L.channel("raster." + c) = raster.channel(channelOf(layers::kColor, c));
+    L.channel("reference." + c) = reference.channel(channelOf(layers::kColor, c));
+  }
+  L.addLayer("diff", {"R", "G", "B"});
+  L.addLayer("absdiff", {"R", "G", "B"});
+  L.addLayer("relerr", {"Y"});
+  L.addLayer("error", {"Y"});
+  L.addLayer("heat", {"R", "G", "B"});
+  L.addLayer("mask", {"bits"});
+  auto& rel = L.channel("relerr.Y");
+  for (int k = 0; k < 3; ++k) {
+    const auto& r = L.channel("raster." + kRgb[k]);
+    const auto& f = L.channel("reference." + kRgb[k]);
+    auto& d = L.channel("diff." + kRgb[k]);
+    auto& a = L.channel("absdiff." + kRgb[k]);
+    for (std::size_t i = 0; i < n; ++i) {
+      d[i] = r[i] - f[i];
+      a[i] = std::abs(d[i]);
+      rel[i] = std::max(rel[i], a[i] / std::max(std::abs(f[i]), 1e-2f));
+    }
+  }
+  L.channel("error.Y") = out.error;
+  L.channel("mask.bits") = mask;
+  auto& hr = L.channel("heat.R");
+  auto& hg = L.channel("heat.G");
+  auto& hb = L.channel("heat.B");
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto h = heatColor(out.error[i]);
+    hr[i] = h[0];
+    hg[i] = h[1];
+    hb[i] = h[2];
+  }
+}
+
+bool hasAll(const LayeredImage& image, const char* layer, std::initializer_list<const char*> cs) {
+  for (const char* c : cs) {
+    if (!image.hasChannel(std::string(layer) + "." + c)) return false;
+  }
+  return true;
+}
+
+void addAuxLayers(ViewComparison& out, const LayeredImage& raster, const LayeredImage& reference) {
+  const std::string id = channelOf(layers::kObject, "id");
+  if (!raster.hasChannel(id) || !reference.hasChannel(id) ||
+      !hasAll(raster, layers::kNormal, {"X", "Y", "Z"}) ||
+      !hasAll(reference, layers::kNormal, {"X", "Y", "Z"}) ||
+      !hasAll(raster, layers::kPosition, {"X", "Y", "Z"}) ||
+      !hasAll(reference, layers::kPosition, {"X", "Y", "Z"}) ||
+      !hasAll(raster, layers::kUv, {"U", "V"}) || !hasAll(reference, layers::kUv, {"U", "V"})) {
+    return;
+  }
+  AuxStats& s = out.aux;
+  s.present = true;
+  LayeredImage& L = out.layers;
+  L.addLayer("normalAngle", {"deg"});
+  L.addLayer("positionError", {"Y"});
+  L.addLayer("uvError", {"Y"});
+  L.addLayer("objectMismatch", {"Y"});
+  const auto& ra = raster.channel(id);
+  const auto& fa = reference.channel(id);
+  auto ch = [](const LayeredImage& im, const char* layer, const char* c) {
+    return im.channel(std::string(layer) + "." + c).data();
+  };
+  const float* rn[3] = {ch(raster, layers::kNormal, "X"), ch(raster, layers::kNormal, "Y"),
+                        ch(raster, layers::kNormal, "Z")};
+  const float* fn[3] = {ch(reference, layers::kNormal, "X"), ch(reference, layers::kNormal, "Y"),
+                        ch(reference, layers::kNormal, "Z")};
+  const float* rp[3] = {ch(raster, layers::kPosition, "X"), ch(raster, layers::kPosition, "Y"),
+                        ch(raster, layers::kPosition, "Z")};
+  const float* fp[3] = {ch(reference, layers::kPosition, "X"),
+                        ch(reference, layers::kPosition, "Y"),
+                        ch(reference, layers::kPosition, "Z")};
+  const float* ru[2] = {ch(raster, layers::kUv, "U"), ch(raster, layers::kUv, "V")};
+  const float* fu[2] = {ch(reference, layers::kUv, "U"), ch(reference, layers::kUv, "V")};
+  auto& angle = L.channel("normalAngle.deg");
+  auto& pos = L.channel("positionError.Y");
+  auto& uv = L.channel("uvError.Y");
+  auto& mismatch = L.channel("objectMismatch.Y");
+  long long same = 0;
+  for (std::size_t i = 0; i < ra.size(); ++i) {
+    if (ra[i] != fa[i]) {
+      mismatch[i] = 1.0f;
+      ++s.objectMismatches;
+      continue;
+    }
+    if (fa[i] < 0.0f) continue;  // the sky on both sides
+    ++same;
+    double dot = 0.0, lr = 0.0, lf = 0.0, dp = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      dot += double(rn[k][i]) * fn[k][i];
+      lr += double(rn[k][i]) * rn[k][i];
+      lf += double(fn[k][i]) * fn[k][i];
+      dp += (double(rp[k][i]) - fp[k][i]) * (double(rp[k][i]) - fp[k][i]);
+    }
+    const double cosA = (lr > 0 && lf > 0) ? std::clamp(dot / std::sqrt(lr * lf), -1.0, 1.0) : 1.0;
+    angle[i] = static_cast<float>(std::acos(cosA) * 180.0 / 3.14159265358979323846);
+    pos[i] = static_cast<float>(std::sqrt(dp));
+    uv[i] = std::hypot(ru[0][i] - fu[0][i], ru[1][i] - fu[1][i]);
+    s.meanNormalAngleDeg += angle[i];
+    s.maxNormalAngleDeg = std::max(s.maxNormalAngleDeg, double(angle[i]));
+    s.meanPositionError += pos[i];
+    s.maxPositionError = std::max(s.maxPositionError, double(pos[i]));
+    s.meanUvError += uv[i];
+    s.maxUvError = std::max(s.maxUvError, double(uv[i]));
+  }
+  if (same > 0) {
+    s.meanNormalAngleDeg /= same;
+    s.meanPositionError /= same;
+    s.meanUvError /= same;
+  }
+}
+
+// Pixels the comparison also judges with the neighbourhood tolerance although the reference's
+// mask calls them stable, counted in the result so that the report shows them:
+// - texture LOD: the reference's colorLodMin and colorLodMax differ there (texture filtering and
+//   the LOD are implementation-defined in GL; measured on llvmpipe, the street's road at grazing
+//   angles lies up to 1.4e-2 outside the reference's LOD range);
+// - silhouettes the mask misses: a different object id, or a black (outline) pixel, next to the
+//   pixel in the reference (measured: one pixel per street view at an outline edge, error 0.9).
+std::vector<char> supplementaryUnstable(const LayeredImage& reference,
+                                        const std::vector<float>& mask, const Intervals& iv,
+                                        ViewComparison& out) {
+  const int w = reference.width(), h = reference.height();
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<char> extra(n, 0);
+  const std::string idName = channelOf(layers::kObject, "id");
+  const float* id = reference.hasChannel(idName) ? reference.channel(idName).data() : nullptr;
+  const Rgb f(reference);
+  const auto black = [&](std::size_t q) {
+    return f.c[0][q] == 0.0f && f.c[1][q] == 0.0f && f.c[2][q] == 0.0f;
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * w + x;
+      if (mask[p] != 0.0f) continue;
+      bool lod = false;
+      for (int k = 0; k < 3; ++k) lod = lod || iv.hi[k][p] - iv.lo[k][p] > 1e-6f;
+      if (lod) {
+        extra[p] = 1;
+        ++out.lodUnstable;
+        continue;
+      }
+      bool edge = false;
+      for (int dy = -1; dy <= 1 && !edge; ++dy) {
+        for (int dx = -1; dx <= 1 && !edge; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+          const std::size_t q = static_cast<std::size_t>(yy) * w + xx;
+          edge = (id && id[q] != id[p]) || black(q) != black(p);
+        }
+      }
+      if (edge) {
+        extra[p] = 1;
+        ++out.edgeUnstable;
+      }
+    }
+  }
+  return extra;
+}
+
+}  // namespace
+
+const std::vector<std::string>& colorChannels() {
+  static const std::vector<std::string> names{"color.R", "color.G", "color.B", "color.A"};
+  return names;
+}
+
+std::array<float, 3> heatColor(float error) {
+  if (!(error > 0.0f)) return {0.0f, 0.0f, 0.0f};
+  if (error >= 1.0f) return {1.0f, 1.0f, 1.0f};
+  // t in [0, 1] over 1e-6 .. 1; stops: blue, cyan, green, yellow, red.
+  const float t = std::clamp((std::log10(error) + 6.0f) / 6.0f, 0.0f, 1.0f);
+  static const std::array<std::array<float, 3>, 5> stops{{{0.0f, 0.0f, 1.0f},
+                                                          {0.0f, 1.0f, 1.0f},
+                                                          {0.0f, 1.0f, 0.0f},
+                                                          {1.0f, 1.0f, 0.0f},
+                                                          {1.0f, 0.0f, 0.0f}}};
+  const float s = t * 4.0f;
+  const int i = std::min(3, static_cast<int>(s));
+  const float f = s - i;
+  std::array<float, 3> c{};
+  for (int k = 0; k < 3; ++k) c[k] = stops[i][k] + f * (stops[i + 1][k] - stops[i][k]);
+  return c;
+}
+
+std::vector<float> neighbourhoodError(const LayeredImage& raster, const LayeredImage& candidate) {
+  checkComparable(raster, candidate);
+  const int w = raster.width(), h = raster.height();
+  const Intervals iv = referenceIntervals(candidate);
+  const Rgb r(raster);
+  std::vector<float> out(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x)
+      out[static_cast<std::size_t>(y) * w + x] = neighbourhoodDistance(r, x, y, w, h, iv);
+  }
+  return out;
+}
+
+ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& reference,
+                            const Thresholds& thresholds) {
+  checkComparable(raster, reference);
+  ViewComparison out;
+  out.width = raster.width();
+  out.height = raster.height();
+  out.layers = LayeredImage(out.width, out.height);
+  const int w = out.width, h = out.height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+
+  const std::string maskName = channelOf(layers::kMask, "bits");
+  const std::vector<float> mask =
+      reference.hasChannel(maskName) ? reference.channel(maskName) : std::vector<float>(n, 0.0f);
+  const std::string idName = channelOf(layers::kObject, "id");
+  const std::vector<float> ids =
+      reference.hasChannel(idName) ? reference.channel(idName) : std::vector<float>(n, -1.0f);
+
+  const Intervals iv = referenceIntervals(reference);
+  const Rgb r(raster), f(reference);
+  const std::vector<char> extra = supplementaryUnstable(reference, mask, iv, out);
+  out.error.resize(n);
+  Accumulator stable, unstable;
+  std::map<int, std::pair<Accumulator, Accumulator>> objects;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * w + x;
+      const bool isStable = mask[p] == 0.0f && !extra[p];
+      const float e =
+          isStable ? distanceToInterval(r, p, iv, p) : neighbourhoodDistance(r, x, y, w, h, iv);
+      out.error[p] = e;
+      auto& object = objects[static_cast<int>(ids[p])];
+      if (isStable) {
+        stable.add(e, thresholds.stableMaxError, p, w, r, f);
+        object.first.add(e, thresholds.stableMaxError, p, w, r, f);
+      } else {
+        unstable.add(e, thresholds.unstableTolerance, p, w, r, f);
+        object.second.add(e, thresholds.unstableTolerance, p, w, r, f);
+      }
+    }
+  }
+  out.stable = stable.finish();
+  out.unstable = unstable.finish();
+  for (const auto& [id, acc] : objects)
+    out.objects.push_back({id, acc.first.finish(), acc.second.finish()});
+  out.stableMargin = out.stable.max > 0.0 ? thresholds.stableMaxError / out.stable.max : 1e9;
+  out.unstableMargin = out.unstable.fractionOver > 0.0
+                           ? thresholds.unstableMaxFraction / out.unstable.fractionOver
+                           : 1e9;
+  out.pass = out.stable.max <= thresholds.stableMaxError &&
+             out.unstable.fractionOver <= thresholds.unstableMaxFraction;
+  addErrorLayers(out, raster, reference, mask);
+  addAuxLayers(out, raster, reference);
+  return out;
+}
+
+}  // namespace truelight::reports

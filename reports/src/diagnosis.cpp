@@ -1,0 +1,189 @@
+#include "truelight/reports/diagnosis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "truelight/reports/render_layers.hpp"
+
+namespace truelight::reports {
+
+namespace {
+
+double mean(const std::vector<float>& e) {
+  if (e.empty()) return 0.0;
+  double s = 0.0;
+  for (const float v : e) s += v;
+  return s / static_cast<double>(e.size());
+}
+
+// The mean error outside a region: how well the correct reference explains the image once the
+// region's pixels are forgiven.
+double meanOutside(const std::vector<float>& e, const std::vector<char>& region) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < e.size(); ++i) s += region[i] ? 0.0 : e[i];
+  return e.empty() ? 0.0 : s / static_cast<double>(e.size());
+}
+
+std::string sci(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::scientific << v;
+  return s.str();
+}
+
+bool isBlack(const LayeredImage& image, std::size_t i) {
+  for (const char* c : {"color.R", "color.G", "color.B"}) {
+    if (std::abs(image.channel(c)[i]) > 1e-6f) return false;
+  }
+  return true;
+}
+
+// Region causes that no hypothesis of the reference models: glass order (E5) and outlines
+// (E6-E9). Each is a candidate when most failing pixels lie in its region.
+void addRegionCauses(const LayeredImage& raster, const LayeredImage& reference,
+                     const ViewComparison& comparison, const std::vector<float>& base,
+                     std::vector<Candidate>& out) {
+  const std::size_t n = comparison.error.size();
+  const std::string maskName = std::string(layers::kMask) + ".bits";
+  if (!reference.hasChannel(maskName)) return;
+  const auto& mask = reference.channel(maskName);
+  std::vector<char> glass(n, 0), outline(n, 0);
+  long long failing = 0, inGlass = 0, inOutline = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned bits = static_cast<unsigned>(mask[i]);
+    glass[i] = (bits & layers::mask::kGlass) != 0;
+    outline[i] =
+        (bits & layers::mask::kOutline) != 0 || isBlack(raster, i) != isBlack(reference, i);
+    if (base[i] <= 1e-3f) continue;
+    ++failing;
+    inGlass += glass[i];
+    inOutline += outline[i];
+  }
+  if (failing == 0) return;
+  if (inGlass >= 0.9 * failing)
+    out.push_back({"glass-order", "E5 glass order", meanOutside(base, glass)});
+  if (inOutline >= 0.9 * failing) {
+    out.push_back({"outline", "E6-E9 outline (stencil)", meanOutside(base, outline)});
+  }
+}
+
+}  // namespace
+
+std::string criterionOf(const std::string& h) {
+  static const std::map<std::string, std::string> kCriteria{
+      {"observer-world", "E12 view space"},
+      {"no-normal-matrix", "E12 view space (normal matrix)"},
+      {"normalized-per-vertex", "E13 normalization after rasterization"},
+      {"gouraud", "E10 Phong (per fragment)"},
+      {"no-spot-cutoff", "E11 spot"},
+      {"opening-angle-radians", "E11 spot (angle unit)"},
+      {"spot-direction-world", "E12 view space (spot direction)"},
+      {"lights-ignore-parent", "E16 lights follow their model"},
+      {"no-attenuation", "E11 spot (distance attenuation)"},
+      {"no-cel", "E10 Phong (cel bands)"},
+      {"stale-material", "E14 material / E17 per-object uniforms"},
+      {"stale-texture", "E15 diffuse texture / E17 per-object uniforms"},
+      {"no-texture", "E15 diffuse texture"},
+      {"blinn", "none: Blinn is a valid specular model"},
+  };
+  if (const auto it = kCriteria.find(h); it != kCriteria.end()) return it->second;
+  if (h.rfind("cel-levels-", 0) == 0) return "E10 Phong (number of cel bands)";
+  return "unknown";
+}
+
+std::string specularModelOf(const LayeredImage& raster, const LayeredImage& phong,
+                            const LayeredImage& blinn) {
+  long long nearPhong = 0, nearBlinn = 0;
+  const std::size_t n = static_cast<std::size_t>(raster.width()) * raster.height();
+  for (std::size_t i = 0; i < n; ++i) {
+    double dp = 0.0, db = 0.0, gap = 0.0;
+    for (const char* c : {"color.R", "color.G", "color.B"}) {
+      const double r = raster.channel(c)[i], p = phong.channel(c)[i], b = blinn.channel(c)[i];
+      gap = std::max(gap, std::abs(p - b));
+      dp += std::abs(r - p);
+      db += std::abs(r - b);
+    }
+    if (gap <= 0.01) continue;
+    (dp < db ? nearPhong : nearBlinn) += 1;
+  }
+  if (nearPhong + nearBlinn == 0) return "undetermined";
+  return nearPhong >= nearBlinn ? "Phong" : "Blinn";
+}
+
+Diagnosis diagnose(const LayeredImage& raster, const LayeredImage& reference,
+                   const ViewComparison& comparison, const std::vector<std::string>& hypotheses,
+                   const HypothesisRenderer& render) {
+  Diagnosis d;
+  d.ran = true;
+  const std::vector<float> base = neighbourhoodError(raster, reference);
+  d.baseResidual = mean(base);
+  std::vector<std::pair<Candidate, std::vector<float>>> singles;
+  for (const std::string& h : hypotheses) {
+    const LayeredImage image = render(h);
+    if (h == "blinn") d.specularModel = specularModelOf(raster, reference, image);
+    std::vector<float> e = neighbourhoodError(raster, image);
+    singles.push_back({{h, criterionOf(h), mean(e)}, std::move(e)});
+  }
+  std::sort(singles.begin(), singles.end(),
+            [](const auto& a, const auto& b) { return a.first.residual < b.first.residual; });
+  for (const auto& s : singles) d.ranked.push_back(s.first);
+  addRegionCauses(raster, reference, comparison, base, d.ranked);
+  const auto explains = [&](const Candidate& c) { return c.residual < 0.25 * d.baseResidual; };
+  const auto byResidual = [](const Candidate& a, const Candidate& b) {
+    return a.residual < b.residual;
+  };
+  std::stable_sort(d.ranked.begin(), d.ranked.end(), byResidual);
+  if (d.ranked.empty() || !explains(d.ranked.front())) {
+    // Pairs of the four best singles: per pixel the nearer of the two.
+    const std::size_t top = std::min<std::size_t>(4, singles.size());
+    for (std::size_t a = 0; a < top; ++a) {
+      for (std::size_t b = a + 1; b < top; ++b) {
+        const auto& ea = singles[a].second;
+        const auto& eb = singles[b].second;
+        double s = 0.0;
+        for (std::size_t i = 0; i < ea.size(); ++i) s += std::min(ea[i], eb[i]);
+        d.ranked.push_back({singles[a].first.name + "+" + singles[b].first.name,
+                            singles[a].first.criterion + "; " + singles[b].first.criterion,
+                            s / std::max<std::size_t>(1, ea.size())});
+      }
+    }
+    std::stable_sort(d.ranked.begin(), d.ranked.end(), byResidual);
+  }
+  if (d.specularModel.empty()) d.specularModel = "undetermined";
+  d.explained = !d.ranked.empty() && explains(d.ranked.front());
+
+  std::vector<std::size_t> order(comparison.error.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const std::size_t worst = std::min<std::size_t>(5, order.size());
+  std::partial_sort(
+      order.begin(), order.begin() + worst, order.end(),
+      [&](std::size_t a, std::size_t b) { return comparison.error[a] > comparison.error[b]; });
+  for (std::size_t i = 0; i < worst; ++i) {
+    d.worstPixels.push_back({static_cast<int>(order[i] % comparison.width),
+                             static_cast<int>(order[i] / comparison.width)});
+  }
+
+  std::ostringstream s;
+  if (d.explained) {
+    const Candidate& best = d.ranked.front();
+    s << "most likely " << best.name << " (residual " << sci(best.residual) << " against "
+      << sci(d.baseResidual) << " for the correct reference): breaks " << best.criterion;
+    if (d.ranked.size() > 1) {
+      s << "; runner-up " << d.ranked[1].name << " (residual " << sci(d.ranked[1].residual) << ")";
+    }
+  } else {
+    s << "no known mistake explains the difference (best "
+      << (d.ranked.empty() ? "none" : d.ranked.front().name) << ", residual "
+      << (d.ranked.empty() ? sci(0.0) : sci(d.ranked.front().residual)) << " against "
+      << sci(d.baseResidual) << "); look at pixels";
+    for (const auto& p : d.worstPixels) s << " (" << p[0] << "," << p[1] << ")";
+  }
+  s << ". Specular model: " << d.specularModel << ".";
+  d.summary = s.str();
+  return d;
+}
+
+}  // namespace truelight::reports

@@ -1,0 +1,319 @@
+#include "truelight/reports/report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "truelight/reports/layered_image.hpp"
+
+namespace truelight::reports {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Writes text under a temporary name in the same folder, then renames it into place.
+void writeTextFile(const fs::path& file, const std::string& text) {
+  const fs::path temp = file.string() + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(temp, ignored);
+      throw ImageIoError(file.string() + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temp, file, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw ImageIoError(file.string() + ": cannot rename into place: " + ec.message());
+  }
+}
+
+// JSON has no infinity: a huge finite stand-in keeps every figure a number.
+double finite(double v) {
+  return std::isfinite(v) ? v : 1e30;
+}
+
+nlohmann::json toJson(const ErrorStats& s) {
+  return {{"pixels", s.pixels},
+          {"mean", finite(s.mean)},
+          {"rms", finite(s.rms)},
+          {"max", finite(s.max)},
+          {"maxPixel", {s.maxX, s.maxY}},
+          {"maxRaster", {finite(s.maxRaster[0]), finite(s.maxRaster[1]), finite(s.maxRaster[2])}},
+          {"maxReference", {s.maxReference[0], s.maxReference[1], s.maxReference[2]}},
+          {"psnr", finite(s.psnr)},
+          {"fractionOver", s.fractionOver}};
+}
+
+nlohmann::json toJson(const Diagnosis& d) {
+  nlohmann::json j{{"ran", d.ran},
+                   {"explained", d.explained},
+                   {"baseResidual", d.baseResidual},
+                   {"specularModel", d.specularModel},
+                   {"summary", d.summary}};
+  j["ranked"] = nlohmann::json::array();
+  for (const Candidate& c : d.ranked) {
+    j["ranked"].push_back({{"name", c.name}, {"criterion", c.criterion}, {"residual", c.residual}});
+  }
+  j["worstPixels"] = nlohmann::json::array();
+  for (const auto& p : d.worstPixels) j["worstPixels"].push_back({p[0], p[1]});
+  return j;
+}
+
+std::string objectName(const ViewResult& v, int id) {
+  if (id < 0) return "sky";
+  if (id < static_cast<int>(v.objectNames.size())) return v.objectNames[id];
+  return "object " + std::to_string(id);
+}
+
+nlohmann::json toJson(const ViewResult& v) {
+  const ViewComparison& c = v.comparison;
+  nlohmann::json j{{"scene", v.scene},
+                   {"variant", v.variant},
+                   {"camera", v.camera},
+                   {"name", v.name},
+                   {"width", c.width},
+                   {"height", c.height},
+                   {"pass", c.pass},
+                   {"seconds", v.seconds},
+                   {"stable", toJson(c.stable)},
+                   {"unstable", toJson(c.unstable)},
+                   {"stableMargin", finite(c.stableMargin)},
+                   {"unstableMargin", finite(c.unstableMargin)},
+                   {"lodUnstablePixels", c.lodUnstable},
+                   {"edgeUnstablePixels", c.edgeUnstable},
+                   {"diagnosis", toJson(v.diagnosis)},
+                   {"files",
+                    {{"exr", v.exrFile},
+                     {"raster", v.rasterPng},
+                     {"reference", v.referencePng},
+                     {"heat", v.heatPng}}}};
+  j["aux"] = {{"present", c.aux.present},
+              {"meanNormalAngleDeg", c.aux.meanNormalAngleDeg},
+              {"maxNormalAngleDeg", c.aux.maxNormalAngleDeg},
+              {"meanPositionError", c.aux.meanPositionError},
+              {"maxPositionError", c.aux.maxPositionError},
+              {"meanUvError", c.aux.meanUvError},
+              {"maxUvError", c.aux.maxUvError},
+              {"objectMismatches", c.aux.objectMismatches}};
+  j["objects"] = nlohmann::json::array();
+  for (const ObjectStats& o : c.objects) {
+    j["objects"].push_back({{"id", o.id},
+                            {"name", objectName(v, o.id)},
+                            {"stable", toJson(o.stable)},
+                            {"unstable", toJson(o.unstable)}});
+  }
+  return j;
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += ch;
+    }
+  }
+  return out;
+}
+
+std::string sci(double v) {
+  std::ostringstream s;
+  s << std::setprecision(3) << std::scientific << finite(v);
+  return s.str();
+}
+
+std::string junit(const std::vector<ViewResult>& views, const Thresholds& t,
+                  const std::string& title) {
+  int failures = 0;
+  double seconds = 0.0;
+  for (const ViewResult& v : views) {
+    failures += v.comparison.pass ? 0 : 1;
+    seconds += v.seconds;
+  }
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<testsuites name=\"" << escape(title) << "\" tests=\"" << views.size() << "\" failures=\""
+    << failures << "\" time=\"" << seconds << "\">\n"
+    << "  <testsuite name=\"" << escape(title) << "\" tests=\"" << views.size() << "\" failures=\""
+    << failures << "\" time=\"" << seconds << "\">\n";
+  for (const ViewResult& v : views) {
+    x << "    <testcase classname=\"" << escape(v.scene) << "\" name=\""
+      << escape(v.variant + "/" + v.camera) << "\" time=\"" << v.seconds << "\"";
+    if (v.comparison.pass) {
+      x << "/>\n";
+      continue;
+    }
+    x << ">\n      <failure message=\"" << escape(summaryLine(v, t)) << "\">"
+      << escape(v.diagnosis.summary) << "</failure>\n    </testcase>\n";
+  }
+  x << "  </testsuite>\n</testsuites>\n";
+  return x.str();
+}
+
+void statsCells(std::ostringstream& h, const ErrorStats& s) {
+  h << "<td>" << s.pixels << "</td><td>" << sci(s.mean) << "</td><td>" << sci(s.rms) << "</td><td>"
+    << sci(s.max);
+  if (s.maxX >= 0) h << " @(" << s.maxX << "," << s.maxY << ")";
+  h << "</td><td>" << std::fixed << std::setprecision(1) << finite(s.psnr) << std::defaultfloat
+    << "</td><td>" << sci(s.fractionOver) << "</td>";
+}
+
+std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
+                 const std::string& title) {
+  int failures = 0;
+  for (const ViewResult& v : views) failures += v.comparison.pass ? 0 : 1;
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << escape(title)
+    << "</title>\n<style>\n"
+    << "body{font-family:sans-serif;margin:16px;background:#fafafa;color:#222}\n"
+    << "section{background:#fff;border:1px solid #ccc;margin:12px 0;padding:8px 12px}\n"
+    << ".pass{color:#070}.fail{color:#b00}\n"
+    << ".images{display:flex;gap:8px;flex-wrap:wrap}.images figure{margin:0}\n"
+    << ".swap{position:relative}.swap img.ref{position:absolute;left:0;top:0;opacity:0}\n"
+    << ".swap:hover img.ref{opacity:1}\nimg{max-width:640px;display:block}\n"
+    << "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px "
+       "6px}\n"
+    << "</style></head><body>\n<h1>" << escape(title) << "</h1>\n<p id=\"summary\">"
+    << views.size() - failures << " of " << views.size() << " views pass; thresholds: stable max "
+    << sci(t.stableMaxError) << ", unstable tolerance " << sci(t.unstableTolerance)
+    << " on at most " << sci(t.unstableMaxFraction) << " of the unstable pixels.</p>\n";
+  for (const ViewResult& v : views) {
+    const ViewComparison& c = v.comparison;
+    h << "<section class=\"view\" id=\"" << escape(v.name) << "\">\n<h2 class=\""
+      << (c.pass ? "pass" : "fail") << "\">" << (c.pass ? "PASS " : "FAIL ") << escape(v.scene)
+      << " / " << escape(v.variant) << " / " << escape(v.camera) << "</h2>\n"
+      << "<div class=\"images\">\n<figure><div class=\"swap\"><img class=\"raster\" src=\""
+      << escape(v.rasterPng) << "\" alt=\"raster\"><img class=\"ref\" src=\""
+      << escape(v.referencePng) << "\" alt=\"reference\"></div><figcaption>raster (hover: "
+      << "reference)</figcaption></figure>\n<figure><div class=\"swap\"><img class=\"raster\" "
+         "src=\""
+      << escape(v.referencePng) << "\" alt=\"reference\"><img class=\"ref\" src=\""
+      << escape(v.rasterPng) << "\" alt=\"raster\"></div><figcaption>reference (hover: raster)"
+      << "</figcaption></figure>\n<figure><div class=\"swap\"><img class=\"heat\" src=\""
+      << escape(v.heatPng) << "\" alt=\"heat map\"><img class=\"ref\" src=\"" << escape(v.rasterPng)
+      << "\" alt=\"raster\"></div><figcaption>error heat map, log 1e-6 (blue) to 1 (red) (hover: "
+      << "raster)</figcaption></figure>\n</div>\n"
+      << "<p>stable pixels: max " << sci(c.stable.max) << " (margin " << sci(c.stableMargin)
+      << "); unstable pixels over tolerance: " << sci(c.unstable.fractionOver) << " (margin "
+      << sci(c.unstableMargin) << "). Error layers: <a href=\"" << escape(v.exrFile) << "\">"
+      << escape(v.exrFile) << "</a></p>\n";
+    if (c.aux.present) {
+      h << "<p>auxiliary layers: normal angle max " << sci(c.aux.maxNormalAngleDeg)
+        << " deg, position max " << sci(c.aux.maxPositionError) << ", uv max "
+        << sci(c.aux.maxUvError) << ", object-id mismatches " << c.aux.objectMismatches << "</p>\n";
+    }
+    h << "<p class=\"diagnosis\">diagnosis: "
+      << escape(v.diagnosis.ran ? v.diagnosis.summary : std::string("not needed (the view passes)"))
+      << "</p>\n";
+    if (v.diagnosis.ran && !v.diagnosis.ranked.empty()) {
+      h << "<table "
+           "class=\"candidates\"><tr><th>candidate</th><th>criterion</th><th>residual</th></tr>\n";
+      for (std::size_t i = 0; i < v.diagnosis.ranked.size() && i < 6; ++i) {
+        const Candidate& k = v.diagnosis.ranked[i];
+        h << "<tr><td>" << escape(k.name) << "</td><td>" << escape(k.criterion) << "</td><td>"
+          << sci(k.residual) << "</td></tr>\n";
+      }
+      h << "</table>\n";
+    }
+    h << "<table class=\"objects\"><tr><th rowspan=\"2\">object</th><th colspan=\"6\">stable</th>"
+      << "<th colspan=\"6\">unstable</th></tr><tr>";
+    for (int k = 0; k < 2; ++k)
+      h << "<th>pixels</th><th>mean</th><th>RMS</th><th>max</th><th>PSNR</th><th>over</th>";
+    h << "</tr>\n";
+    for (const ObjectStats& o : c.objects) {
+      h << "<tr><td>" << escape(objectName(v, o.id)) << "</td>";
+      statsCells(h, o.stable);
+      statsCells(h, o.unstable);
+      h << "</tr>\n";
+    }
+    h << "</table>\n</section>\n";
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
+}  // namespace
+
+void prepareOutputDir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw ImageIoError(dir.string() + ": cannot create the output folder" +
+                       (ec ? ": " + ec.message() : std::string()));
+  }
+  const fs::path probe = dir / ".truelight-write-probe";
+  {
+    std::ofstream out(probe);
+    if (!out) throw ImageIoError(dir.string() + ": the output folder cannot be written");
+  }
+  fs::remove(probe, ec);
+}
+
+void writeViewFiles(const fs::path& dir, ViewResult& view) {
+  view.exrFile = view.name + ".exr";
+  view.rasterPng = view.name + "-raster.png";
+  view.referencePng = view.name + "-reference.png";
+  view.heatPng = view.name + "-heat.png";
+  const LayeredImage& L = view.comparison.layers;
+  writeExr(dir / view.exrFile, L);
+  writePngPreview(dir / view.rasterPng, L, "raster");
+  writePngPreview(dir / view.referencePng, L, "reference");
+  writePngPreview(dir / view.heatPng, L, "heat");
+}
+
+std::string summaryLine(const ViewResult& v, const Thresholds& t) {
+  const ViewComparison& c = v.comparison;
+  std::ostringstream s;
+  s << (c.pass ? "PASS " : "FAIL ") << v.scene << "/" << v.variant << "/" << v.camera
+    << "  stable max " << sci(c.stable.max) << " (x" << sci(c.stableMargin) << " under "
+    << sci(t.stableMaxError) << ")  unstable over tol " << sci(c.unstable.fractionOver) << " (x"
+    << sci(c.unstableMargin) << ")";
+  return s.str();
+}
+
+void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
+                 const Thresholds& thresholds, const std::string& title) {
+  nlohmann::json j{{"schema", kReportSchema},
+                   {"title", title},
+                   {"thresholds",
+                    {{"stableMaxError", thresholds.stableMaxError},
+                     {"unstableTolerance", thresholds.unstableTolerance},
+                     {"unstableMaxFraction", thresholds.unstableMaxFraction}}}};
+  bool pass = true;
+  j["views"] = nlohmann::json::array();
+  for (const ViewResult& v : views) {
+    pass = pass && v.comparison.pass;
+    j["views"].push_back(toJson(v));
+  }
+  j["pass"] = pass;
+  writeTextFile(dir / "report.json", j.dump(2) + "\n");
+  writeTextFile(dir / "junit.xml", junit(views, thresholds, title));
+  writeTextFile(dir / "index.html", html(views, thresholds, title));
+}
+
+}  // namespace truelight::reports
