@@ -1,6 +1,7 @@
 #include "truelight/raster_gl/framebuffer.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 #include "truelight/raster_gl/gl_error.hpp"

@@ -381,7 +381,11 @@ shading::LightingBlock frameLights(const scenes::Scene& scene, const std::vector
     out.diffuse = s.diffuse;
     out.specular = s.specular;
     out.position = glm::vec3(parent * glm::vec4(s.position, 1.0f));
-    out.direction = glm::normalize(glm::mat3(parent) * s.direction);
+    // A direction moves by the linear part (not the normal matrix); a degenerate parent (scale
+    // 0) leaves it unnormalized rather than NaN: the shared code then gives no light.
+    const glm::vec3 direction = glm::mat3(parent) * s.direction;
+    const float length = glm::length(direction);
+    out.direction = length > 1e-20f ? direction / length : direction;
     out.exponent = s.exponent;
     out.openingAngle = s.openingAngleDegrees;
   }
