@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth x11-apps
   python3-matplotlib
+  chromium fonts-dejavu-core
 )
 
 missing=()
