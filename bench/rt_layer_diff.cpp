@@ -84,7 +84,13 @@ int main(int argc, char** argv) {
       const double hi = reference.channel(std::string("colorLodMax.") + c)[i];
       excess = std::max(excess, std::max(std::min(lo, hi) - v, v - std::max(lo, hi)));
     }
-    if (excess > threshold) ++outside;
+    if (excess > threshold) {
+      ++outside;
+      if (std::getenv("RT_DIFF_LIST") && outside <= 40) {
+        std::printf("  outside: (%zu, %zu) object %g excess %.3g\n", i % raster.width(),
+                    i / raster.width(), idB[i], excess);
+      }
+    }
     if (excess > worst) {
       worst = excess;
       worstAt = i;

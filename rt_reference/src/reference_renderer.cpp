@@ -180,7 +180,8 @@ double depthStep(const CameraModel& camera, double d) {
 // ---- Texturing ------------------------------------------------------------------------------
 
 struct TextureLookup {
-  glm::dvec4 color[3] = {glm::dvec4(1.0), glm::dvec4(1.0), glm::dvec4(1.0)};  // nominal, min, max
+  // nominal, and the per-channel least and greatest over the LOD range
+  glm::dvec4 color[3] = {glm::dvec4(1.0), glm::dvec4(1.0), glm::dvec4(1.0)};
   double lambda[3] = {0.0, 0.0, 0.0};
 };
 
@@ -375,7 +376,7 @@ unsigned lightingMask(const Frame& f, const sh::Material& mat, const glm::dvec3&
 // ---- Fragments ------------------------------------------------------------------------------
 
 struct Shaded {
-  glm::dvec4 color[3];  // nominal, lowest LOD, highest LOD
+  glm::dvec4 color[3];  // nominal, least and greatest over the LOD range (per channel)
   glm::dvec3 lighting{0.0};
   glm::dvec3 positionView{0.0};
   glm::dvec3 normalView{0.0};
@@ -433,9 +434,22 @@ void shade(const Frame& f, const SurfaceLook& look, const TriangleRef& tri, cons
     if (mipmapped || (full && nearest)) {
       levelsOfDetail(f, tri, *texture, sx, sy, out.uv, mipmapped, tex.lambda);
     }
-    tex.color[0] = sampleTexture(*texture, out.uv, tex.lambda[0]);
-    for (int i = 1; i < 3; ++i) {
-      tex.color[i] = mipmapped ? sampleTexture(*texture, out.uv, tex.lambda[i]) : tex.color[0];
+    tex.color[0] = tex.color[1] = tex.color[2] = sampleTexture(*texture, out.uv, tex.lambda[0]);
+    if (mipmapped) {
+      // Trilinear filtering is piecewise linear in lambda, with its kinks at whole levels: the
+      // extremes over [lambda min, lambda max] are at the ends or at the whole levels between.
+      const auto extend = [&](double lambda) {
+        const glm::dvec4 c = sampleTexture(*texture, out.uv, lambda);
+        tex.color[1] = glm::min(tex.color[1], c);
+        tex.color[2] = glm::max(tex.color[2], c);
+      };
+      extend(tex.lambda[1]);
+      extend(tex.lambda[2]);
+      const int last = static_cast<int>(texture->levels.size()) - 1;
+      for (int level = std::max(0, static_cast<int>(std::ceil(tex.lambda[1])));
+           level <= std::min(last, static_cast<int>(std::floor(tex.lambda[2]))); ++level) {
+        extend(level);
+      }
     }
     if (full && nearest && nearNearestBoundary(*texture, out.uv, tex.lambda)) {
       out.mask |= mask::kNearestTexel;
@@ -846,6 +860,83 @@ bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
   return false;
 }
 
+// The nearest hit of one ray through the image point (sx, sy), in double as the frame uses it.
+SurfaceHit nearestAt(const Frame& f, const RayScene& set, double sx, double sy, double tfar) {
+  const glm::dvec3 view = f.camera.viewDirectionThrough(sx, sy);
+  const double length = glm::length(view);
+  const glm::dvec3 d = f.worldFromViewLinear * (view / length);
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(f.eye.x);
+  rh.ray.org_y = static_cast<float>(f.eye.y);
+  rh.ray.org_z = static_cast<float>(f.eye.z);
+  rh.ray.dir_x = static_cast<float>(d.x);
+  rh.ray.dir_y = static_cast<float>(d.y);
+  rh.ray.dir_z = static_cast<float>(d.z);
+  rh.ray.tnear = static_cast<float>(f.camera.near() * length);
+  rh.ray.tfar = static_cast<float>(std::min(tfar, f.camera.far() * length));
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(set.handle(), &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
+  return {static_cast<int>(rh.hit.geomID), static_cast<int>(rh.hit.primID), rh.ray.tfar, rh.hit.u,
+          rh.hit.v};
+}
+
+bool sameOrContinuous(const Frame& f, const RayScene& set, int surfaceA, int triangleA,
+                      int surfaceB, int triangleB) {
+  if (surfaceA == surfaceB && triangleA == triangleB) return true;
+  if (surfaceA < 0 || surfaceB < 0) return false;
+  return continuous(triangleOf(f, set, surfaceA, triangleA),
+                    triangleOf(f, set, surfaceB, triangleB));
+}
+
+// Triangles smaller than a pixel can lie within kEdgeDistancePixels of a centre without showing
+// in any neighbour: where the neighbourhood shows an edge, four rays at that distance around the
+// centre look for them (the nearest opaque surface, and the outline drawn over it).
+unsigned probeAround(const Frame& f, const EdgeIds& centre, int x, int y) {
+  const double d = kEdgeDistancePixels;
+  const double offsets[4][2] = {{d, 0.0}, {-d, 0.0}, {0.0, d}, {0.0, -d}};
+  unsigned bits = 0;
+  for (const auto& o : offsets) {
+    const double sx = x + 0.5 + o[0], sy = y + 0.5 + o[1];
+    const SurfaceHit opaque = nearestAt(f, f.opaque, sx, sy, std::numeric_limits<double>::max());
+    if (!sameOrContinuous(f, f.opaque, opaque.surface, opaque.triangle, centre.opaqueSurface,
+                          centre.opaqueTriangle)) {
+      bits |= mask::kEdge;
+    }
+    SurfaceHit shell;
+    const bool stencil = opaque.surface >= 0 && f.opaque.surfaces()[opaque.surface].outlined;
+    if (!stencil && !f.shells.surfaces().empty()) {
+      shell = nearestAt(f, f.shells, sx, sy,
+                        opaque.surface >= 0 ? opaque.t : std::numeric_limits<double>::max());
+    }
+    if (!sameOrContinuous(f, f.shells, shell.surface, shell.triangle, centre.shellSurface,
+                          centre.shellTriangle)) {
+      bits |= mask::kOutline;
+    }
+  }
+  return bits;
+}
+
+bool neighbourhoodDiffers(const std::vector<EdgeIds>& pixels, int w, int h, int x, int y) {
+  const EdgeIds& p = pixels[static_cast<std::size_t>(y) * w + x];
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int qx = x + dx, qy = y + dy;
+      if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+      const EdgeIds& q = pixels[static_cast<std::size_t>(qy) * w + qx];
+      if (q.opaqueSurface != p.opaqueSurface || q.opaqueTriangle != p.opaqueTriangle ||
+          q.shellSurface != p.shellSurface || q.shellTriangle != p.shellTriangle) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPlane) {
   const int w = f.camera.width(), h = f.camera.height();
   const IdPlane opaque{&pixels, &EdgeIds::opaqueSurface, &EdgeIds::opaqueTriangle, &f.opaque};
@@ -859,6 +950,9 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
         unsigned b = 0;
         if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
         if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
+        if (neighbourhoodDiffers(pixels, w, h, x, y)) {
+          b |= probeAround(f, pixels[static_cast<std::size_t>(y) * w + x], x, y);
+        }
         bits[static_cast<std::size_t>(y) * w + x] = b;
       }
     }
