@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "truelight/raster_gl/egl_context.hpp"
+#include "truelight/raster_gl/fault.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
@@ -28,7 +29,16 @@ void addGlRenderOptions(CLI::App& render, GlRenderSettings& settings) {
   render.add_flag("--no-cel", settings.noCel, "gl: no cel bands");
   render.add_flag("--no-outlines", settings.noOutlines, "gl: no stencil outlines");
   render.add_option("--fault", settings.fault, "gl, for tests: render with a deliberate mistake")
-      ->check(CLI::IsMember(raster_gl::kFaultNames))
+      ->check(
+          [](const std::string& name) {
+            try {
+              raster_gl::parseFault(name);
+              return std::string();
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+          },
+          "FAULT")
       ->group("");
 }
 

@@ -11,6 +11,7 @@ add_library(raster_gl STATIC
   src/framebuffer.cpp
   src/state_cache.cpp
   src/block_layout.cpp
+  src/fault.cpp
   src/scene_renderer.cpp
   src/viewer.cpp)
 target_include_directories(raster_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -49,6 +50,8 @@ add_test(NAME raster_gl.render_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_cli_test.sh $<TARGET_FILE:truelight>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(raster_gl.render_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
+
+truelight_add_test(raster_gl_cpu_test LABEL cpu SOURCES tests/fault_test.cpp LIBS raster_gl)
 
 # The window under Xvfb (needs the truelight command).
 truelight_add_test(raster_gl_view_test LABEL gl SOURCES tests/view_test.cpp LIBS reports)

@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "truelight/raster_gl/cubemap.hpp"
+#include "truelight/raster_gl/fault.hpp"
 #include "truelight/raster_gl/gl_error.hpp"
 #include "truelight/raster_gl/gl_mesh.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
@@ -204,6 +205,10 @@ struct SceneRenderer::Impl {
   std::vector<UniformBuffer> materialBuffers;
   std::optional<UniformBuffer> lightingBuffer;
 
+  Fault fault;
+  // The material and texture each object is drawn with (its own but under stale-* faults).
+  std::vector<std::pair<int, int>> looks;
+
   // Draw lists, ordered once: the scene does not change which objects are drawn.
   std::vector<int> opaque, outlined, glass;
   GlStateCache cache;
@@ -211,14 +216,37 @@ struct SceneRenderer::Impl {
   explicit Impl(const scenes::Scene& s, RendererOptions o)
       : scene(&s), options(std::move(o)), phong(options.shaderDir, "phong") {}
 
-  GLuint textureOf(const scenes::Object& object) const {
-    return object.texture == scenes::kNoIndex
+  GLuint textureOf(int objectIndex) const {
+    const int texture = looks[static_cast<std::size_t>(objectIndex)].second;
+    return texture == scenes::kNoIndex || fault.kind == FaultKind::NoTexture
                ? white->id()
-               : textures[static_cast<std::size_t>(object.texture)].id();
+               : textures[static_cast<std::size_t>(texture)].id();
+  }
+  int materialOf(int objectIndex) const {
+    return looks[static_cast<std::size_t>(objectIndex)].first;
   }
 };
 
 namespace {
+
+// Under stale-material / stale-texture, each mesh object takes the previous mesh object's (in
+// scene order, as the reference's hypotheses define it); the first keeps its own.
+std::vector<std::pair<int, int>> objectLooks(const scenes::Scene& scene, FaultKind fault) {
+  std::vector<std::pair<int, int>> looks;
+  int previous = scenes::kNoIndex;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    const scenes::Object& o = scene.objects[static_cast<std::size_t>(i)];
+    looks.emplace_back(o.material, o.texture);
+    if (o.mesh == scenes::kNoIndex || !o.visible) continue;
+    if (previous != scenes::kNoIndex) {
+      const scenes::Object& p = scene.objects[static_cast<std::size_t>(previous)];
+      if (fault == FaultKind::StaleMaterial) looks.back().first = p.material;
+      if (fault == FaultKind::StaleTexture) looks.back().second = p.texture;
+    }
+    previous = i;
+  }
+  return looks;
+}
 
 void setUpTextures(SceneRenderer::Impl& r) {
   // As the course's scene set-up does: the sampler settings are applied here, not by Texture2D.
@@ -252,7 +280,7 @@ void sortDrawLists(SceneRenderer::Impl& r) {
   // One program draws them all: order by texture, then mesh, then material (E18).
   const auto key = [&r](int i) {
     const scenes::Object& o = r.scene->objects[static_cast<std::size_t>(i)];
-    return std::make_tuple(r.textureOf(o), o.mesh, o.material, i);
+    return std::make_tuple(r.textureOf(i), o.mesh, r.materialOf(i), i);
   };
   const auto byState = [&key](int a, int b) { return key(a) < key(b); };
   for (std::vector<int>* list : {&r.opaque, &r.outlined}) {
@@ -261,10 +289,9 @@ void sortDrawLists(SceneRenderer::Impl& r) {
     // A1 A2 B1 B2 becomes A1 A2 B2 B1, one vertex array change fewer.
     int lastMesh = scenes::kNoIndex;
     for (auto group = list->begin(); group != list->end();) {
-      const GLuint texture = r.textureOf(r.scene->objects[static_cast<std::size_t>(*group)]);
-      const auto end = std::find_if(group, list->end(), [&](int i) {
-        return r.textureOf(r.scene->objects[static_cast<std::size_t>(i)]) != texture;
-      });
+      const GLuint texture = r.textureOf(*group);
+      const auto end =
+          std::find_if(group, list->end(), [&](int i) { return r.textureOf(i) != texture; });
       std::stable_partition(group, end, [&](int i) {
         return r.scene->objects[static_cast<std::size_t>(i)].mesh == lastMesh;
       });
@@ -277,12 +304,11 @@ void sortDrawLists(SceneRenderer::Impl& r) {
 }  // namespace
 
 SceneRenderer::SceneRenderer(const scenes::Scene& scene, RendererOptions options) {
-  if (!options.fault.empty() &&
-      std::find(kFaultNames.begin(), kFaultNames.end(), options.fault) == kFaultNames.end()) {
-    throw std::invalid_argument("unknown fault '" + options.fault + "'");
-  }
+  const Fault fault = parseFault(options.fault);
   impl_ = std::make_unique<Impl>(scene, std::move(options));
   Impl& r = *impl_;
+  r.fault = fault;
+  r.looks = objectLooks(scene, fault.kind);
   const bool anyOutlined = std::any_of(scene.objects.begin(), scene.objects.end(),
                                        [](const scenes::Object& o) { return o.outlined; });
   if (anyOutlined) r.edge.emplace(r.options.shaderDir, "edge");
@@ -396,15 +422,16 @@ void drawObject(SceneRenderer::Impl& r, FrameContext& f, const Uniforms& u, int 
                 bool bindSurface) {
   const scenes::Object& o = r.scene->objects[static_cast<std::size_t>(index)];
   if (bindSurface) {
-    r.cache.bindTexture(kDiffuseUnit, r.textureOf(o));
-    r.cache.bindUniformBuffer(shading::kMaterialBlockBinding,
-                              r.materialBuffers[static_cast<std::size_t>(o.material)].id());
+    r.cache.bindTexture(kDiffuseUnit, r.textureOf(index));
+    r.cache.bindUniformBuffer(
+        shading::kMaterialBlockBinding,
+        r.materialBuffers[static_cast<std::size_t>(r.materialOf(index))].id());
   }
   const Mesh& mesh = r.meshes[static_cast<std::size_t>(o.mesh)];
   r.cache.bindVertexArray(mesh.vertexArray());
   const glm::mat4 modelView = f.view * f.worlds[static_cast<std::size_t>(index)];
   const glm::mat4 mvp = f.projection * modelView;
-  const glm::mat3 normalMatrix = r.options.fault == "normal-matrix"
+  const glm::mat3 normalMatrix = r.fault.kind == FaultKind::NoNormalMatrix
                                      ? glm::mat3(modelView)
                                      : glm::transpose(glm::inverse(glm::mat3(modelView)));
   if (u.mvp >= 0) glUniformMatrix4fv(u.mvp, 1, GL_FALSE, glm::value_ptr(mvp));
@@ -426,13 +453,18 @@ void usePhong(SceneRenderer::Impl& r, FrameContext& f, int spotCount) {
   if (u.globalAmbient >= 0) {
     glUniform3fv(u.globalAmbient, 1, glm::value_ptr(r.scene->lights.globalAmbient));
   }
-  if (u.celLevels >= 0) glUniform1i(u.celLevels, r.options.cel ? shading::kDefaultCelLevels : 0);
+  if (u.celLevels >= 0) {
+    int levels = r.options.cel ? shading::kDefaultCelLevels : 0;
+    if (r.fault.kind == FaultKind::NoCel) levels = 0;
+    if (r.fault.kind == FaultKind::CelLevels) levels = r.fault.celLevels;
+    glUniform1i(u.celLevels, levels);
+  }
 }
 
 void drawOutlined(SceneRenderer::Impl& r, FrameContext& f, int spotCount) {
   if (r.outlined.empty()) return;
   const bool outlines = r.options.outlines && r.edge;
-  const bool stencil = outlines && r.options.fault != "no-outline-stencil";
+  const bool stencil = outlines && r.fault.kind != FaultKind::NoOutlineStencil;
   usePhong(r, f, spotCount);
   if (stencil) {
     // Stencil 1 wherever an outlined object passes the depth test (E6, E7).
@@ -482,7 +514,7 @@ void drawGlass(SceneRenderer::Impl& r, FrameContext& f, int spotCount) {
         f.view * f.worlds[static_cast<std::size_t>(i)] * glm::vec4(centre, 1);
     order.emplace_back(glm::length(glm::vec3(centreView)), i);
   }
-  if (r.options.fault != "glass-unsorted") {
+  if (r.fault.kind != FaultKind::GlassUnsorted) {
     // Farthest first; ties keep scene order.
     std::stable_sort(order.begin(), order.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -509,10 +541,21 @@ FrameStats SceneRenderer::draw(const Framebuffer& target, const CameraPose& came
   f.worlds = worldMatrices(*r.scene);
 
   const int spotCount = static_cast<int>(std::min<std::size_t>(r.scene->lights.spots.size(), 16));
-  const shading::LightingBlock lights =
-      frameLights(*r.scene, f.worlds, r.options.fault != "static-lights");
-  const std::vector<std::byte> lightBytes =
-      r.lightingLayout->pack(lights, spotCount, r.options.spotAngleUnits);
+  shading::LightingBlock lights =
+      frameLights(*r.scene, f.worlds, r.fault.kind != FaultKind::LightsIgnoreParent);
+  SpotAngleUnits units = r.options.spotAngleUnits;
+  for (int k = 0; k < spotCount; ++k) {
+    shading::SpotLight& spot = lights.spotLights[k];
+    // The shader computes mat3(view) * direction: hand it the direction that gives the world one.
+    if (r.fault.kind == FaultKind::SpotDirectionWorld) {
+      spot.direction = glm::inverse(glm::mat3(f.view)) * spot.direction;
+    }
+    if (r.fault.kind == FaultKind::NoSpotCutoff) spot.openingAngle = 90.0f;
+  }
+  if (r.fault.kind == FaultKind::OpeningAngleRadians) {
+    units = units == SpotAngleUnits::Degrees ? SpotAngleUnits::Radians : SpotAngleUnits::Degrees;
+  }
+  const std::vector<std::byte> lightBytes = r.lightingLayout->pack(lights, spotCount, units);
   if (!lightBytes.empty()) r.lightingBuffer->updateData(lightBytes.data(), 0, lightBytes.size());
 
   target.bindForDrawing(r.written);

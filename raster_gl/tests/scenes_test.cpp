@@ -3,7 +3,10 @@
 // and the MSAA path.
 #include <cmath>
 
+#include <algorithm>
+
 #include "gl_test_support.hpp"
+#include "truelight/raster_gl/fault.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 namespace truelight::raster_gl::testing {
@@ -61,10 +64,10 @@ TEST_F(ScenesTest, NormalMatrixIsTheInverseTranspose) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(n[c], expected[c], 1e-5f) << "component " << c;
   }
   RendererOptions faulty;
-  faulty.fault = "normal-matrix";
+  faulty.fault = "no-normal-matrix";
   const auto& image = render(scene, 32, 32, faulty);
   EXPECT_GT(std::abs(pixel(image, "normal", 16, 16, 3).y - expected.y), 0.1f)
-      << "the normal-matrix fault does not show in the normal layer";
+      << "the no-normal-matrix fault does not show in the normal layer";
 }
 
 TEST_F(ScenesTest, MultisampledFrameResolves) {
@@ -78,6 +81,34 @@ TEST_F(ScenesTest, MultisampledFrameResolves) {
   float sum = 0.0f;
   for (float v : image_->channel("color.G")) sum += v;
   EXPECT_GT(sum, 0.0f);
+}
+
+// Every fault changes the night street (the cel ones the day street: bands apply to the sun only,
+// which is off at night): a mutant that changes nothing could not be caught. glass-unsorted is
+// FrameTest.UnsortedGlassFaultIsVisible's: the focused glass_stack lists its panes back to front
+// for both its cameras, so scene order is already right there.
+TEST_F(ScenesTest, EveryFaultChangesTheImage) {
+  const auto colours = [this](const scenes::Scene& scene, const std::string& fault) {
+    RendererOptions options;
+    options.fault = fault;
+    return render(scene, 96, 54, options).channel("color.R");
+  };
+  const scenes::Scene street =
+      scenes::loadScene(TRUELIGHT_SOURCE_DIR "/scenes/street/street.json", "night");
+  const scenes::Scene day = scenes::loadScene(TRUELIGHT_SOURCE_DIR "/scenes/street/street.json");
+  std::vector<std::string> names = faultNames();
+  std::replace(names.begin(), names.end(), std::string("cel-levels-N"),
+               std::string("cel-levels-2"));
+  for (const std::string& name : names) {
+    if (name == "none" || name == "glass-unsorted") continue;
+    const bool cel = name.rfind("cel", 0) == 0 || name == "no-cel";
+    const scenes::Scene& scene = cel ? day : street;
+    const std::vector<float> good = colours(scene, "");
+    const std::vector<float> bad = colours(scene, name);
+    int changed = 0;
+    for (std::size_t p = 0; p < good.size(); ++p) changed += good[p] != bad[p];
+    EXPECT_GT(changed, 0) << "fault " << name << " changes nothing";
+  }
 }
 
 }  // namespace

@@ -34,15 +34,6 @@ namespace truelight::raster_gl {
 // raster_gl/shaders in the source tree: truelight's own TP2 shader set.
 std::filesystem::path defaultShaderDir();
 
-// Deliberate mistakes, for the mutant tests: each breaks one requirement the comparison must
-// catch. "" is none.
-//   glass-unsorted      glass drawn in scene order (E5)
-//   normal-matrix       normals moved by mat3(modelView) instead of the normal matrix (E10)
-//   static-lights       spots placed as if they had no parent: they do not follow it (E16)
-//   no-outline-stencil  outlines drawn without the stencil test (E6)
-inline const std::vector<std::string> kFaultNames{"glass-unsorted", "normal-matrix",
-                                                  "static-lights", "no-outline-stencil"};
-
 struct RendererOptions {
   std::filesystem::path shaderDir = defaultShaderDir();
   // What the shaders expect in SpotLight.openingAngle: our shaders (and shared_shading) take
@@ -50,7 +41,7 @@ struct RendererOptions {
   SpotAngleUnits spotAngleUnits = SpotAngleUnits::Degrees;
   bool cel = true;       // shared_shading's default bands (uniform celLevels, if the set has it)
   bool outlines = true;  // stencil outlines of the outlined objects
-  std::string fault;     // one of kFaultNames, or ""
+  std::string fault;     // a deliberate mistake (fault.hpp), "" for none
 };
 
 // A camera as the course moves it: position, yaw and pitch in degrees.
