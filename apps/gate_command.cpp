@@ -20,6 +20,7 @@ struct GateOptions {
   std::string suite, shard = "1/1", size, out, thresholds;
   GlRenderSettings gl;
   bool noDiagnosis = false;
+  int diagnoseLimit = -1;
 };
 
 struct View {
@@ -90,14 +91,16 @@ int runGate(const GateOptions& o) {
   reports::prepareOutputDir(out);
 
   std::vector<reports::ViewResult> results;
-  int failures = 0;
+  int failures = 0, diagnosed = 0;
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (static_cast<int>(i % n) != k - 1) continue;
     const scenes::Scene scene = scenes::loadScene(all[i].scene, all[i].variant);
+    settings.diagnose = !o.noDiagnosis && (o.diagnoseLimit < 0 || diagnosed < o.diagnoseLimit);
     reports::ViewResult view = checkView(scene, scene.findCamera(all[i].camera), settings, out);
     std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
     if (!view.comparison.pass) {
       ++failures;
+      diagnosed += view.diagnosis.ran ? 1 : 0;
       if (view.diagnosis.ran) std::cout << "  diagnosis: " << view.diagnosis.summary << "\n";
     }
     std::cout.flush();
@@ -129,6 +132,9 @@ void addGateCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--out", o->out, "The folder to write the report into (default: truelight-gate)");
   c->add_option("--thresholds", o->thresholds, "The thresholds file (default: the suite's)");
   c->add_flag("--no-diagnosis", o->noDiagnosis, "Do not render the hypotheses on failure");
+  c->add_option("--diagnose-limit", o->diagnoseLimit,
+                "Diagnose at most N failed views (the others are only compared; -1: all)")
+      ->capture_default_str();
   addGlRenderOptions(*c, o->gl);
   c->callback([o, &run] { run = [o] { return runGate(*o); }; });
 }

@@ -14,3 +14,15 @@ target_link_libraries(reports PUBLIC OpenImageIO::OpenImageIO PRIVATE nlohmann_j
 target_compile_definitions(reports PRIVATE TRUELIGHT_SUITE_DIR="${PROJECT_SOURCE_DIR}/tests/suite")
 
 truelight_add_test(reports_test LABEL cpu SOURCES tests/layered_image_test.cpp LIBS reports)
+
+# The gate on the project's shaders (must pass with margin) and on every mutant (must fail, with
+# the right diagnosis): one CTest test each, so that they run in parallel.
+set(_mutants correct observer-world no-normal-matrix normalized-per-vertex gouraud no-spot-cutoff
+    opening-angle-radians spot-direction-world no-attenuation no-cel cel-levels-3 no-texture
+    fault-normal-matrix fault-static-lights fault-glass-unsorted fault-no-outline-stencil)
+foreach(_mutant IN LISTS _mutants)
+  add_test(NAME reports.gate.${_mutant}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/mutant_gate_test.sh
+                   $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR} ${_mutant})
+  set_tests_properties(reports.gate.${_mutant} PROPERTIES LABELS gl TIMEOUT 300)
+endforeach()

@@ -106,7 +106,9 @@ std::string specularModelOf(const LayeredImage& raster, const LayeredImage& phon
       dp += std::abs(r - p);
       db += std::abs(r - b);
     }
-    if (gap <= 0.01) continue;
+    // Only where the two differ, and where one of them explains the raster (another mistake
+    // elsewhere must not vote).
+    if (gap <= 0.01 || std::min(dp, db) > 0.01) continue;
     (dp < db ? nearPhong : nearBlinn) += 1;
   }
   if (nearPhong + nearBlinn == 0) return "undetermined";

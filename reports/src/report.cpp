@@ -289,10 +289,14 @@ void writeViewFiles(const fs::path& dir, ViewResult& view) {
 std::string summaryLine(const ViewResult& v, const Thresholds& t) {
   const ViewComparison& c = v.comparison;
   std::ostringstream s;
+  // The factor to the threshold: under it for a pass, over it for a failure.
+  const auto factor = [](double margin) {
+    return margin >= 1.0 ? "x" + sci(margin) + " under" : "x" + sci(1.0 / margin) + " over";
+  };
   s << (c.pass ? "PASS " : "FAIL ") << v.scene << "/" << v.variant << "/" << v.camera
-    << "  stable max " << sci(c.stable.max) << " (x" << sci(c.stableMargin) << " under "
-    << sci(t.stableMaxError) << ")  unstable over tol " << sci(c.unstable.fractionOver) << " (x"
-    << sci(c.unstableMargin) << ")";
+    << "  stable max " << sci(c.stable.max) << " (" << factor(c.stableMargin) << " "
+    << sci(t.stableMaxError) << ")  unstable over tolerance " << sci(c.unstable.fractionOver)
+    << " (" << factor(c.unstableMargin) << " " << sci(t.unstableMaxFraction) << ")";
   return s.str();
 }
 

@@ -44,8 +44,9 @@ Diagnosis diagnose(const LayeredImage& raster, const LayeredImage& reference,
                    const ViewComparison& comparison, const std::vector<std::string>& hypotheses,
                    const HypothesisRenderer& render);
 
-// Phong or Blinn, from the pixels where the Phong and Blinn references differ by more than 0.01:
-// the one the raster is nearer on most of them; "undetermined" when no pixel tells them apart.
+// Phong or Blinn, from the pixels where the Phong and Blinn references differ by more than 0.01
+// and one of them is within 0.01 of the raster: the one the raster is nearer on most of them;
+// "undetermined" when no pixel tells them apart.
 std::string specularModelOf(const LayeredImage& raster, const LayeredImage& phong,
                             const LayeredImage& blinn);
 

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The gate against one mutant of tests/mutants/mutants.json (or "correct": the project's shaders).
+#   mutant_gate_test.sh TRUELIGHT SOURCE_DIR NAME
+# correct: the gate passes the project's suite, every view with a margin of at least 10x under
+# each threshold. A mutant: the gate fails (exit 1) on the mutant suite, its worst view at least
+# 10x over the stable threshold, and the best candidate of every explained diagnosis is the
+# mutant's known mistake (at least one view explained).
+set -euo pipefail
+truelight=$1 source=$2 name=$3
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+set +e
+if [ "$name" = correct ]; then
+  "$truelight" gate --out "$out" --no-diagnosis
+  code=$?
+else
+  mapfile -t args < <(python3 - "$source" "$name" <<'PY'
+import json, sys
+source, name = sys.argv[1:]
+m = next(m for m in json.load(open(f"{source}/tests/mutants/mutants.json"))["mutants"] if m["name"] == name)
+if "shaders" in m: print("--shaders"); print(f"{source}/tests/mutants/{m['shaders']}")
+if "fault" in m: print("--fault"); print(m["fault"])
+PY
+  )
+  "$truelight" gate --suite "$source/tests/suite/mutants.json" --diagnose-limit 2 --out "$out" "${args[@]}"
+  code=$?
+fi
+set -e
+if [ "$code" = 3 ]; then
+  echo "SKIP: no EGL/OpenGL 4.5 here (exit 3)"
+  exit 0
+fi
+python3 - "$source" "$name" "$out/report.json" "$code" <<'PY'
+import json, sys
+source, name, report, code = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+r = json.load(open(report))
+assert r["schema"] == "truelight-report/1", r["schema"]
+t = r["thresholds"]
+if name == "correct":
+    assert code == 0, f"the gate failed the project's shaders (exit {code})"
+    for v in r["views"]:
+        assert v["stableMargin"] >= 10 and v["unstableMargin"] >= 10, (v["name"], v["stableMargin"], v["unstableMargin"])
+    print("correct set: every view passes with margins >= 10x; worst stable margin",
+          min(v["stableMargin"] for v in r["views"]))
+    sys.exit(0)
+m = next(m for m in json.load(open(f"{source}/tests/mutants/mutants.json"))["mutants"] if m["name"] == name)
+assert code == 1, f"mutant {name}: expected exit 1 (lighting wrong), got {code}"
+worst = max(v["stable"]["max"] for v in r["views"])
+assert worst >= 10 * t["stableMaxError"], f"mutant {name}: worst stable error {worst} is not 10x over"
+explained = [v for v in r["views"] if v["diagnosis"]["ran"] and v["diagnosis"]["explained"]]
+assert explained, f"mutant {name}: no diagnosis explains a failure"
+for v in explained:
+    best = v["diagnosis"]["ranked"][0]["name"]
+    assert best == m["expect"], f"mutant {name}: {v['name']} diagnosed {best}, expected {m['expect']}"
+print(f"mutant {name}: fails, worst stable error {worst:.3g} ({worst / t['stableMaxError']:.0f}x over); "
+      f"diagnosis {m['expect']} on {len(explained)} view(s)")
+PY
