@@ -14,6 +14,8 @@ target_link_libraries(reports PUBLIC OpenImageIO::OpenImageIO PRIVATE nlohmann_j
 target_compile_definitions(reports PRIVATE TRUELIGHT_SUITE_DIR="${PROJECT_SOURCE_DIR}/tests/suite")
 
 truelight_add_test(reports_test LABEL cpu SOURCES tests/layered_image_test.cpp LIBS reports)
+truelight_add_test(reports_compare_test LABEL cpu SOURCES tests/compare_test.cpp
+                   LIBS reports nlohmann_json::nlohmann_json)
 
 # The gate on the project's shaders (must pass with margin) and on every mutant (must fail, with
 # the right diagnosis): one CTest test each, so that they run in parallel.

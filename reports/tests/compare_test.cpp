@@ -1,0 +1,237 @@
+// The comparison, the statistics, the report files and the suite/threshold loaders on small
+// images made here (no renderer).
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "truelight/reports/compare.hpp"
+#include "truelight/reports/diagnosis.hpp"
+#include "truelight/reports/render_layers.hpp"
+#include "truelight/reports/report.hpp"
+#include "truelight/reports/suite.hpp"
+#include "truelight/reports/thresholds.hpp"
+
+namespace truelight::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kW = 8, kH = 6;
+
+// A grey render, every pixel object 0, with the reference's layers (mask all stable).
+LayeredImage grey(float value, bool reference) {
+  LayeredImage image =
+      reference ? layers::makeReferenceImage(kW, kH, false) : layers::makeRenderImage(kW, kH);
+  for (const char* c : {"color.R", "color.G", "color.B"})
+    std::fill(image.channel(c).begin(), image.channel(c).end(), value);
+  std::fill(image.channel("color.A").begin(), image.channel("color.A").end(), 1.0f);
+  std::fill(image.channel("object.id").begin(), image.channel("object.id").end(), 0.0f);
+  if (reference) {
+    for (const char* layer : {"colorLodMin", "colorLodMax"}) {
+      for (const char* c : {".R", ".G", ".B", ".A"}) {
+        image.channel(std::string(layer) + c) = image.channel(std::string("color") + c);
+      }
+    }
+  }
+  return image;
+}
+
+std::size_t at(int x, int y) {
+  return static_cast<std::size_t>(y) * kW + x;
+}
+
+TEST(Compare, IdenticalImagesPassWithZeroError) {
+  const ViewComparison c = compareViews(grey(0.5f, false), grey(0.5f, true), Thresholds{});
+  EXPECT_TRUE(c.pass);
+  EXPECT_EQ(c.stable.pixels, kW * kH);
+  EXPECT_EQ(c.unstable.pixels, 0);
+  EXPECT_EQ(c.stable.max, 0.0);
+  EXPECT_EQ(c.stable.psnr, 200.0);
+  ASSERT_EQ(c.objects.size(), 1u);
+  EXPECT_EQ(c.objects[0].id, 0);
+  for (const char* name :
+       {"raster.R", "reference.A", "diff.G", "absdiff.B", "relerr.Y", "error.Y", "heat.R",
+        "mask.bits", "normalAngle.deg", "positionError.Y", "uvError.Y", "objectMismatch.Y"}) {
+    EXPECT_TRUE(c.layers.hasChannel(name)) << name;
+  }
+}
+
+TEST(Compare, OneStablePixelOffFailsAndIsLocated) {
+  LayeredImage raster = grey(0.5f, false);
+  raster.channel("color.G")[at(3, 2)] = 0.51f;
+  const ViewComparison c = compareViews(raster, grey(0.5f, true), Thresholds{});
+  EXPECT_FALSE(c.pass);
+  EXPECT_NEAR(c.stable.max, 0.01, 1e-6);
+  EXPECT_EQ(c.stable.maxX, 3);
+  EXPECT_EQ(c.stable.maxY, 2);
+  EXPECT_FLOAT_EQ(c.stable.maxRaster[1], 0.51f);
+  EXPECT_FLOAT_EQ(c.stable.maxReference[1], 0.5f);
+  EXPECT_NEAR(c.stable.fractionOver, 1.0 / (kW * kH), 1e-12);
+  EXPECT_NEAR(c.layers.channel("diff.G")[at(3, 2)], 0.01f, 1e-6f);
+  EXPECT_NEAR(c.stableMargin, 0.1, 1e-4);
+}
+
+TEST(Compare, UnstablePixelPassesWhenANeighbourMatches) {
+  LayeredImage raster = grey(0.5f, false);
+  LayeredImage reference = grey(0.5f, true);
+  // An edge: the reference is white from x = 4 on, the raster from x = 3 (one pixel off).
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 3; x < kW; ++x) {
+      for (const char* c : {"color.R", "color.G", "color.B"}) {
+        raster.channel(c)[at(x, y)] = 1.0f;
+        if (x >= 4) {
+          reference.channel(c)[at(x, y)] = 1.0f;
+          for (const char* l : {"colorLodMin.", "colorLodMax."})
+            reference.channel(std::string(l) + (c + 6))[at(x, y)] = 1.0f;
+        }
+      }
+    }
+    reference.channel("mask.bits")[at(3, y)] = float(layers::mask::kEdge);
+  }
+  const ViewComparison c = compareViews(raster, reference, Thresholds{});
+  EXPECT_TRUE(c.pass);
+  EXPECT_EQ(c.unstable.max, 0.0);
+  // The same pixel marked stable fails strictly.
+  std::fill(reference.channel("mask.bits").begin(), reference.channel("mask.bits").end(), 0.0f);
+  const ViewComparison strict = compareViews(raster, reference, Thresholds{});
+  EXPECT_FALSE(strict.pass);
+  EXPECT_NEAR(strict.stable.max, 0.5, 1e-6);
+}
+
+TEST(Compare, LodRangeAcceptsAnythingBetween) {
+  LayeredImage reference = grey(0.5f, true);
+  for (const char* c : {"colorLodMin.R", "colorLodMin.G", "colorLodMin.B"})
+    reference.channel(c)[at(1, 1)] = 0.4f;
+  for (const char* c : {"colorLodMax.R", "colorLodMax.G", "colorLodMax.B"})
+    reference.channel(c)[at(1, 1)] = 0.6f;
+  LayeredImage raster = grey(0.5f, false);
+  for (const char* c : {"color.R", "color.G", "color.B"}) raster.channel(c)[at(1, 1)] = 0.58f;
+  const ViewComparison c = compareViews(raster, reference, Thresholds{});
+  EXPECT_TRUE(c.pass);
+  EXPECT_EQ(c.lodUnstable, 1);
+  EXPECT_EQ(c.error[at(1, 1)], 0.0f);
+}
+
+TEST(Compare, NonFiniteRasterIsAnError) {
+  LayeredImage raster = grey(0.5f, false);
+  raster.channel("color.R")[at(0, 0)] = std::numeric_limits<float>::quiet_NaN();
+  const ViewComparison c = compareViews(raster, grey(0.5f, true), Thresholds{});
+  EXPECT_FALSE(c.pass);
+  EXPECT_GT(c.stable.max, 1.0);
+}
+
+TEST(Compare, DifferentSizesOrMissingChannelsAreRefused) {
+  EXPECT_THROW(compareViews(LayeredImage(3, 3), grey(0.5f, true), Thresholds{}), BadImages);
+  LayeredImage noColor(kW, kH);
+  noColor.addLayer("color", {"R", "G", "B"});
+  EXPECT_THROW(compareViews(noColor, grey(0.5f, true), Thresholds{}), BadImages);
+}
+
+TEST(Heat, BlackAtZeroRedNearOneWhiteAbove) {
+  EXPECT_EQ(heatColor(0.0f), (std::array<float, 3>{0, 0, 0}));
+  EXPECT_EQ(heatColor(2.0f), (std::array<float, 3>{1, 1, 1}));
+  const auto small = heatColor(1e-6f), large = heatColor(0.99f);
+  EXPECT_GT(small[2], 0.9f);
+  EXPECT_GT(large[0], 0.9f);
+}
+
+TEST(Diagnosis, RanksTheHypothesisThatExplainsTheRaster) {
+  const LayeredImage reference = grey(0.5f, true);
+  const LayeredImage raster = grey(0.7f, false);
+  const ViewComparison c = compareViews(raster, reference, Thresholds{});
+  const auto render = [](const std::string& h) {
+    return grey(h == "no-attenuation" ? 0.7f : 0.3f, true);
+  };
+  const Diagnosis d =
+      diagnose(raster, reference, c, {"no-cel", "no-attenuation", "gouraud"}, render);
+  ASSERT_TRUE(d.explained);
+  EXPECT_EQ(d.ranked.front().name, "no-attenuation");
+  EXPECT_EQ(d.ranked.front().residual, 0.0);
+  EXPECT_NE(d.summary.find("E11"), std::string::npos);
+}
+
+TEST(Diagnosis, SaysPlainlyWhenNothingExplains) {
+  const LayeredImage reference = grey(0.5f, true);
+  const LayeredImage raster = grey(0.9f, false);
+  const ViewComparison c = compareViews(raster, reference, Thresholds{});
+  const auto render = [](const std::string&) { return grey(0.55f, true); };
+  const Diagnosis d = diagnose(raster, reference, c, {"no-cel", "gouraud"}, render);
+  EXPECT_FALSE(d.explained);
+  EXPECT_NE(d.summary.find("no known mistake explains"), std::string::npos);
+  EXPECT_FALSE(d.worstPixels.empty());
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("truelight-reports-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(Report, WritesJsonJunitHtmlAndViewFiles) {
+  const fs::path dir = tempDir("report");
+  prepareOutputDir(dir);
+  ViewResult v;
+  v.scene = "plane";
+  v.variant = "default";
+  v.camera = "main";
+  v.name = "plane-default-main";
+  LayeredImage raster = grey(0.5f, false);
+  raster.channel("color.R")[0] = 0.9f;
+  v.comparison = compareViews(raster, grey(0.5f, true), Thresholds{});
+  v.objectNames = {"floor"};
+  writeViewFiles(dir, v);
+  writeReport(dir, {v}, Thresholds{}, "test <report>");
+  for (const char* f : {"report.json", "junit.xml", "index.html", "plane-default-main.exr",
+                        "plane-default-main-heat.png"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  std::ifstream in(dir / "report.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["schema"], "truelight-report/1");
+  EXPECT_FALSE(j["pass"].get<bool>());
+  EXPECT_EQ(j["views"][0]["objects"][0]["name"], "floor");
+  EXPECT_EQ(j["views"][0]["stable"]["maxPixel"][0], 0);
+  std::ifstream html(dir / "index.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), {});
+  EXPECT_NE(page.find("test &lt;report&gt;"), std::string::npos);
+  EXPECT_EQ(page.find("http"), std::string::npos) << "the page must not reach the network";
+  const LayeredImage back = readImage(dir / "plane-default-main.exr");
+  EXPECT_FLOAT_EQ(back.channel("diff.R")[0], 0.4f);
+  fs::remove_all(dir);
+}
+
+TEST(Report, UnwritableFolderIsRefused) {
+  EXPECT_THROW(prepareOutputDir("/proc/truelight-cannot-be-here"), ImageIoError);
+}
+
+TEST(Suite, TheProjectSuiteAndThresholdsLoad) {
+  const Suite suite = loadSuite(defaultSuiteFile());
+  EXPECT_GE(suite.entries.size(), 9u);
+  const Thresholds t = loadThresholds(suite.thresholds);
+  EXPECT_DOUBLE_EQ(t.stableMaxError, 1e-3);
+}
+
+TEST(Suite, AMissingSceneIsNamed) {
+  const fs::path dir = tempDir("suite");
+  fs::create_directories(dir);
+  std::ofstream(dir / "suite.json")
+      << R"({"format": "truelight-suite/1", "views": [{"scene": "nowhere.json"}]})";
+  try {
+    loadSuite(dir / "suite.json");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("/views/0/scene"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "t.json") << R"({"format": "truelight-thresholds/1", "stableMaxError": -1})";
+  EXPECT_THROW(loadThresholds(dir / "t.json"), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace truelight::reports
