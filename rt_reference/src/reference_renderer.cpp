@@ -40,13 +40,11 @@ constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 // GL rasterizers snap vertices to 1/256 pixel (8 sub-pixel bits, llvmpipe) or finer: an edge may
 // move by about 0.006 px, so a centre closer than this to an edge may be covered either way.
 constexpr double kEdgeDistancePixels = 0.01;
-constexpr double kDerivativeStep = 1.0 / 1024.0;  // pixels, for central differences
-constexpr double kLodStep = 1e-5;                 // pixels, for the uv derivatives
-constexpr double kDepthSteps = 2.0;               // of a 24-bit depth buffer
-constexpr double kConeTolerance = 1e-4;           // on cos gamma (docs/SHADING.md, parity test)
-constexpr double kCelTolerance = 1e-4;            // on a sun factor
-constexpr double kTerminatorTolerance = 1e-4;     // on N.L
-constexpr double kLodSlack = 1.0 / 256.0;         // GL computes lambda with limited precision
+constexpr double kDepthSteps = 2.0;            // of a 24-bit depth buffer
+constexpr double kConeTolerance = 1e-4;        // on cos gamma (docs/SHADING.md, parity test)
+constexpr double kCelTolerance = 1e-4;         // on a sun factor
+constexpr double kTerminatorTolerance = 1e-4;  // on N.L
+constexpr double kLodSlack = 1.0 / 256.0;      // GL computes lambda with limited precision
 const glm::dvec4 kClearColor(0.0, 0.0, 0.0, 0.0);
 const glm::dvec4 kOutlineColor(0.0, 0.0, 0.0, 1.0);
 
@@ -80,6 +78,8 @@ struct Frame {
   glm::dvec3 eye{0.0};
   glm::dmat3 worldFromViewLinear{1.0};
   glm::dmat4 view{1.0};
+  // The world-space ray direction through image point (x, y) is x Dx + y Dy + D0.
+  glm::dvec3 screenDx{0.0}, screenDy{0.0}, screenD0{0.0};
 };
 
 Hypothesis hypothesisOf(const Frame& f) {
@@ -132,29 +132,62 @@ TriangleRef triangleOf(const Frame& f, const RayScene& set, int surfaceIndex, in
   return ref;
 }
 
-glm::dvec3 worldDirectionThrough(const Frame& f, double sx, double sy) {
-  return f.worldFromViewLinear * f.camera.viewDirectionThrough(sx, sy);
+// A triangle's barycentrics as functions of the image point (x, y): the ray direction is
+// linear in (x, y), so Moller-Trumbore's triple products are too, and u = U/D, v = V/D with U,
+// V, D affine in (x, y). Exact (no finite differences), cheap to evaluate at many points.
+class ScreenPlane {
+ public:
+  ScreenPlane(const Frame& f, const TriangleRef& tri);
+  // False where the plane is edge-on or behind the eye.
+  bool at(double x, double y, glm::dvec3& b) const;
+  // d b_k / dx and d b_k / dy at (x, y) (the quotient rule).
+  void gradient(double x, double y, glm::dvec3& dx, glm::dvec3& dy) const;
+
+ private:
+  glm::dvec3 u_{0.0}, v_{0.0}, d_{0.0};  // coefficients of x, y, 1
+  double tSign_ = 1.0;                   // the sign D must have for t > 0
+};
+
+ScreenPlane::ScreenPlane(const Frame& f, const TriangleRef& tri) {
+  const glm::dvec3 e1 = tri.position(1) - tri.position(0), e2 = tri.position(2) - tri.position(0);
+  const glm::dvec3 t = f.eye - tri.position(0);
+  const auto coefficients = [&](const glm::dvec3& a) {
+    return glm::dvec3(glm::dot(f.screenDx, a), glm::dot(f.screenDy, a), glm::dot(f.screenD0, a));
+  };
+  u_ = coefficients(glm::cross(e2, t));
+  v_ = coefficients(glm::cross(t, e1));
+  d_ = coefficients(glm::cross(e2, e1));
+  tSign_ = glm::dot(e2, glm::cross(t, e1)) >= 0.0 ? 1.0 : -1.0;
 }
 
-PlaneHit planeAt(const Frame& f, const TriangleRef& tri, double sx, double sy) {
-  return intersectPlane(f.eye, worldDirectionThrough(f, sx, sy), tri.position(0), tri.position(1),
-                        tri.position(2));
+bool ScreenPlane::at(double x, double y, glm::dvec3& b) const {
+  const double d = d_.x * x + d_.y * y + d_.z;
+  if (!(std::abs(d) > 1e-300) || d * tSign_ <= 0.0) return false;
+  const double u = (u_.x * x + u_.y * y + u_.z) / d, v = (v_.x * x + v_.y * y + v_.z) / d;
+  b = {1.0 - u - v, u, v};
+  return true;
+}
+
+void ScreenPlane::gradient(double x, double y, glm::dvec3& dx, glm::dvec3& dy) const {
+  const double d = d_.x * x + d_.y * y + d_.z;
+  const double u = u_.x * x + u_.y * y + u_.z, v = v_.x * x + v_.y * y + v_.z;
+  const double d2 = d * d;
+  const double ux = (u_.x * d - u * d_.x) / d2, uy = (u_.y * d - u * d_.y) / d2;
+  const double vx = (v_.x * d - v * d_.x) / d2, vy = (v_.y * d - v * d_.y) / d2;
+  dx = {-ux - vx, ux, vx};
+  dy = {-uy - vy, uy, vy};
 }
 
 // Signed screen-space distances (pixels, positive inside) from (sx, sy) to the lines of the
 // triangle's three edges (edge k is opposite vertex k); nullopt where the plane is not in front.
-std::optional<std::array<double, 3>> edgeDistances(const Frame& f, const TriangleRef& tri,
-                                                   double sx, double sy) {
-  const double h = kDerivativeStep;
-  const PlaneHit c = planeAt(f, tri, sx, sy);
-  const PlaneHit xp = planeAt(f, tri, sx + h, sy), xm = planeAt(f, tri, sx - h, sy);
-  const PlaneHit yp = planeAt(f, tri, sx, sy + h), ym = planeAt(f, tri, sx, sy - h);
-  if (!c.ok || !xp.ok || !xm.ok || !yp.ok || !ym.ok || c.t <= 0.0) return std::nullopt;
+std::optional<std::array<double, 3>> edgeDistances(const ScreenPlane& plane, double sx, double sy) {
+  glm::dvec3 b, gx, gy;
+  if (!plane.at(sx, sy, b)) return std::nullopt;
+  plane.gradient(sx, sy, gx, gy);
   std::array<double, 3> d{};
   for (int k = 0; k < 3; ++k) {
-    const double gx = (xp.b[k] - xm.b[k]) / (2.0 * h), gy = (yp.b[k] - ym.b[k]) / (2.0 * h);
-    const double g = std::hypot(gx, gy);
-    d[k] = g > 0.0 ? c.b[k] / g : std::numeric_limits<double>::infinity();
+    const double g = std::sqrt(gx[k] * gx[k] + gy[k] * gy[k]);
+    d[k] = g > 0.0 ? b[k] / g : std::numeric_limits<double>::infinity();
   }
   return d;
 }
@@ -195,17 +228,20 @@ glm::dvec2 uvAt(const TriangleRef& tri, const glm::dvec3& b) {
 // the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
 // is equation 8.7 with the exact derivatives at the sample.
 void levelsOfDetail(const Frame& f, const TriangleRef& tri, const scenes::Texture& texture,
-                    double sx, double sy, glm::dvec2 uvSample, bool quad, double (&lambda)[3]) {
+                    double sx, double sy, bool quad, double (&lambda)[3]) {
   const scenes::Image& level0 = texture.levels[0];
+  const ScreenPlane plane(f, tri);
   const auto uv = [&](double x, double y) {
-    const PlaneHit hit = planeAt(f, tri, x, y);
-    return hit.ok ? uvAt(tri, hit.b) : glm::dvec2(0.0);
+    glm::dvec3 b;
+    return plane.at(x, y, b) ? uvAt(tri, b) : glm::dvec2(0.0);
   };
-  // One-sided differences over 1e-5 px: truncation and cancellation both near 1e-7 relative.
-  const double h = kLodStep;
   UvDerivatives exact;
-  exact.dx = (uv(sx + h, sy) - uvSample) / h;
-  exact.dy = (uv(sx, sy + h) - uvSample) / h;
+  {
+    glm::dvec3 gx, gy;
+    plane.gradient(sx, sy, gx, gy);
+    exact.dx = uvAt(tri, gx);  // linear in b: the same weights give the derivatives
+    exact.dy = uvAt(tri, gy);
+  }
   lambda[0] = levelOfDetail(texture, scaleFactor(level0, exact));
   if (!quad) {
     lambda[1] = lambda[0] - kLodSlack;
@@ -432,7 +468,7 @@ void shade(const Frame& f, const SurfaceLook& look, const TriangleRef& tri, cons
     const bool mipmapped = texture->sampler.mipmaps && texture->levels.size() > 1;
     const bool nearest = texture->sampler.filter == scenes::Filter::Nearest;
     if (mipmapped || (full && nearest)) {
-      levelsOfDetail(f, tri, *texture, sx, sy, out.uv, mipmapped, tex.lambda);
+      levelsOfDetail(f, tri, *texture, sx, sy, mipmapped, tex.lambda);
     }
     tex.color[0] = tex.color[1] = tex.color[2] = sampleTexture(*texture, out.uv, tex.lambda[0]);
     if (mipmapped) {
@@ -831,9 +867,11 @@ bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
   const double cx = x + 0.5, cy = y + 0.5;
   std::optional<TriangleRef> own;
   std::optional<std::array<double, 3>> ownDistances;
+  std::optional<ScreenPlane> ownPlane;
   if (p.*plane.surface >= 0) {
     own = triangleOf(f, *plane.set, p.*plane.surface, p.*plane.triangle);
-    ownDistances = edgeDistances(f, *own, cx, cy);
+    ownPlane.emplace(f, *own);
+    ownDistances = edgeDistances(*ownPlane, cx, cy);
   }
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
@@ -845,11 +883,11 @@ bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
       if (q.*plane.surface >= 0) {
         other = triangleOf(f, *plane.set, q.*plane.surface, q.*plane.triangle);
         if (own && continuous(*own, *other)) continue;
-        const auto d = edgeDistances(f, *other, cx, cy);
+        const auto d = edgeDistances(ScreenPlane(f, *other), cx, cy);
         if (d && std::min({(*d)[0], (*d)[1], (*d)[2]}) > -kEdgeDistancePixels) return true;
       }
       if (own && ownDistances) {
-        const auto dq = edgeDistances(f, *own, qx + 0.5, qy + 0.5);
+        const auto dq = edgeDistances(*ownPlane, qx + 0.5, qy + 0.5);
         for (int k = 0; k < 3; ++k) {
           const bool towardsQ = !dq || (*dq)[k] < 0.0;
           if (towardsQ && (*ownDistances)[k] < kEdgeDistancePixels) return true;
@@ -929,7 +967,8 @@ bool neighbourhoodDiffers(const std::vector<EdgeIds>& pixels, int w, int h, int 
       if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
       const EdgeIds& q = pixels[static_cast<std::size_t>(qy) * w + qx];
       if (q.opaqueSurface != p.opaqueSurface || q.opaqueTriangle != p.opaqueTriangle ||
-          q.shellSurface != p.shellSurface || q.shellTriangle != p.shellTriangle) {
+          q.shellSurface != p.shellSurface || q.shellTriangle != p.shellTriangle ||
+          q.glassSurface != p.glassSurface || q.glassTriangle != p.glassTriangle) {
         return true;
       }
     }
@@ -948,9 +987,9 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
     for (int y = rows.begin(); y != rows.end(); ++y) {
       for (int x = 0; x < w; ++x) {
         unsigned b = 0;
-        if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
-        if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
         if (neighbourhoodDiffers(pixels, w, h, x, y)) {
+          if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
+          if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
           b |= probeAround(f, pixels[static_cast<std::size_t>(y) * w + x], x, y);
         }
         bits[static_cast<std::size_t>(y) * w + x] = b;
@@ -1069,6 +1108,9 @@ reports::LayeredImage ReferenceRenderer::render(int cameraIndex, int width, int 
   f.view = camera.viewFromWorld();
   f.eye = glm::dvec3(camera.worldFromView()[3]);
   f.worldFromViewLinear = glm::dmat3(camera.worldFromView());
+  f.screenD0 = f.worldFromViewLinear * camera.viewDirectionThrough(0.0, 0.0);
+  f.screenDx = f.worldFromViewLinear * camera.viewDirectionThrough(1.0, 0.0) - f.screenD0;
+  f.screenDy = f.worldFromViewLinear * camera.viewDirectionThrough(0.0, 1.0) - f.screenD0;
   f.rig = makeLightRig(scene, f.view, settings.hypothesis);
   f.config.specularModel =
       settings.hypothesis.kind == Hypothesis::Blinn ? sh::SPECULAR_BLINN : settings.specularModel;
