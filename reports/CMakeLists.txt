@@ -16,6 +16,7 @@ target_compile_definitions(reports PRIVATE TRUELIGHT_SUITE_DIR="${PROJECT_SOURCE
 truelight_add_test(reports_test LABEL cpu SOURCES tests/layered_image_test.cpp LIBS reports)
 truelight_add_test(reports_compare_test LABEL cpu SOURCES tests/compare_test.cpp
                    LIBS reports nlohmann_json::nlohmann_json)
+truelight_add_test(reports_html_test LABEL cpu SOURCES tests/html_report_test.cpp LIBS reports)
 
 # The gate on the project's shaders (must pass with margin) and on every mutant (must fail, with
 # the right diagnosis): one CTest test each, so that they run in parallel.

@@ -1,0 +1,103 @@
+// index.html in headless Chromium (Debian's /usr/bin/chromium): the page opens from disk, shows
+// every view with its images, table and diagnosis, and renders to a non-blank screenshot.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "truelight/reports/compare.hpp"
+#include "truelight/reports/render_layers.hpp"
+#include "truelight/reports/report.hpp"
+
+namespace truelight::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kChromium = "/usr/bin/chromium";
+
+// A 64x48 render with a gradient, so that previews and the screenshot have content.
+LayeredImage gradient(bool reference, float shift) {
+  LayeredImage image =
+      reference ? layers::makeReferenceImage(64, 48, false) : layers::makeRenderImage(64, 48);
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * 64 + x;
+      image.channel("color.R")[i] = x / 63.0f;
+      image.channel("color.G")[i] = y / 47.0f + (x > 40 ? shift : 0.0f);
+      image.channel("color.B")[i] = 0.3f;
+      image.channel("color.A")[i] = 1.0f;
+    }
+  }
+  return image;
+}
+
+std::string chromium(const fs::path& profile, const std::string& args) {
+  return std::string(kChromium) +
+         " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+         "--disable-background-networking --disable-component-update --disable-sync "
+         "--user-data-dir=" +
+         profile.string() + " " + args + " 2>/dev/null";
+}
+
+TEST(HtmlReport, OpensFromDiskInHeadlessChromium) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is absent (apt-get install chromium)";
+  const fs::path dir = fs::temp_directory_path() / ("truelight-html-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  prepareOutputDir(dir / "report");
+  std::vector<ViewResult> views(2);
+  for (int k = 0; k < 2; ++k) {
+    ViewResult& v = views[k];
+    v.scene = "plane";
+    v.variant = "default";
+    v.camera = k == 0 ? "front" : "side";
+    v.name = "plane-default-" + v.camera;
+    v.objectNames = {"floor"};
+    v.comparison =
+        compareViews(gradient(false, k == 0 ? 0.0f : 0.2f), gradient(true, 0.0f), Thresholds{});
+    if (k == 1)
+      v.diagnosis = {true, 0.1,     {{"no-attenuation", "E11 spot", 0.0}},
+                     true, "Phong", "most likely no-attenuation",
+                     {}};
+    writeViewFiles(dir / "report", v);
+  }
+  writeReport(dir / "report", views, Thresholds{}, "html test");
+
+  const fs::path page = dir / "report" / "index.html";
+  const fs::path dom = dir / "dom.html", shot = dir / "shot.png";
+  ASSERT_EQ(std::system(
+                (chromium(dir / "p1", "--dump-dom file://" + page.string()) + " > " + dom.string())
+                    .c_str()),
+            0);
+  std::ifstream in(dom);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  EXPECT_NE(s.find("1 of 2 views pass"), std::string::npos) << s.substr(0, 500);
+  EXPECT_NE(s.find("PASS plane / default / front"), std::string::npos);
+  EXPECT_NE(s.find("FAIL plane / default / side"), std::string::npos);
+  EXPECT_NE(s.find("most likely no-attenuation"), std::string::npos);
+  EXPECT_NE(s.find("plane-default-side-heat.png"), std::string::npos);
+  EXPECT_NE(s.find("<td>sky</td>"), std::string::npos);  // object.id -1 everywhere
+
+  ASSERT_EQ(std::system(chromium(dir / "p2", "--screenshot=" + shot.string() +
+                                                 " --window-size=1280,900 file://" + page.string())
+                            .c_str()),
+            0);
+  const LayeredImage png = readImage(shot);
+  EXPECT_EQ(png.width(), 1280);
+  EXPECT_EQ(png.height(), 900);
+  // Non-blank: the page background is near-white; the previews and headings are not.
+  const auto& g =
+      png.channel(png.channelNames().size() >= 3 ? png.channelNames()[1] : png.channelNames()[0]);
+  long long dark = 0;
+  for (const float v : g) dark += v < 0.5f ? 1 : 0;
+  EXPECT_GT(dark, 2000) << "the screenshot looks blank";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace truelight::reports
