@@ -8,8 +8,9 @@ add_executable(truelight
   check_command.cpp
   gate_command.cpp
   scene_commands.cpp
+  sweep_command.cpp
   view_command.cpp)
-target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference CLI11::CLI11
+target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps CLI11::CLI11
                                         truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
 

@@ -15,10 +15,11 @@
 #include "render_command.hpp"
 #include "render_request.hpp"
 #include "scene_commands.hpp"
-#include "view_command.hpp"
+#include "sweep_command.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
 #include "truelight/reports/layered_image.hpp"
 #include "truelight/scenes/scene_loader.hpp"
+#include "view_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace truelight::apps;
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   addCheckCommand(app, run);
   addGateCommand(app, run);
   addViewCommand(app, run);
+  addSweepCommand(app, run);
 
   try {
     app.parse(argc, argv);
