@@ -338,3 +338,29 @@ TEST(ReferenceRenderer, RefusesBadInputWithAClearMessage) {
 
 }  // namespace
 }  // namespace truelight::rt
+
+namespace truelight::rt {
+namespace {
+
+TEST(ReferenceRenderer, SupersamplingAveragesStratifiedSamples) {
+  // A square over a black background: inside, every sample sees the square; on its edge the
+  // mean lies between the two colours; and spp 1 adds no layer.
+  scenes::Scene scene = testing::emptyScene();
+  scene.lights.globalAmbient = glm::vec3(1.0f);
+  const int mesh = testing::addMesh(scene, scenes::makePlane({4.0f, 4.0f}));
+  const int white =
+      testing::addMaterial(scene, testing::material(glm::vec3(1.0f), glm::vec3(0.0f), {}));
+  testing::addObject(scene, "square", mesh, white, testing::facingCamera(-5.0, 0.3, 0.0));
+  EXPECT_FALSE(renderReference(scene, 0, 20, 20, {}).hasChannel("colorSupersampled.R"));
+  ReferenceSettings settings;
+  settings.samplesPerAxis = 4;
+  const reports::LayeredImage image = renderReference(scene, 0, 20, 20, settings);
+  EXPECT_NEAR(testing::value(image, "colorSupersampled.R", 10, 10), 1.0, 1e-6);
+  EXPECT_NEAR(testing::value(image, "colorSupersampled.R", 0, 0), 0.0, 1e-6);
+  // The square's right edge at x = 2.3 (depth 5, fovY 90, 20 px): ndc 0.46, pixel 14.6.
+  const float edge = testing::value(image, "colorSupersampled.R", 14, 10);
+  EXPECT_NEAR(edge, 0.5, 0.01);  // 2 of 4 sample columns fall inside (14.125, 14.375 < 14.6)
+}
+
+}  // namespace
+}  // namespace truelight::rt
