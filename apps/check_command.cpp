@@ -93,8 +93,8 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
       rt.hypothesis = hypothesis;
       return renderWithReference(request, rt);
     };
-    view.diagnosis =
-        reports::diagnose(raster, reference, view.comparison, hypothesesToTry(), render);
+    view.diagnosis = reports::diagnose(raster, reference, view.comparison, hypothesesToTry(),
+                                       render, settings.thresholds);
   }
   view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   reports::writeViewFiles(outDir, view);

@@ -117,23 +117,30 @@ std::string specularModelOf(const LayeredImage& raster, const LayeredImage& phon
 
 Diagnosis diagnose(const LayeredImage& raster, const LayeredImage& reference,
                    const ViewComparison& comparison, const std::vector<std::string>& hypotheses,
-                   const HypothesisRenderer& render) {
+                   const HypothesisRenderer& render, const Thresholds& thresholds) {
   Diagnosis d;
   d.ran = true;
   const std::vector<float> base = neighbourhoodError(raster, reference);
   d.baseResidual = mean(base);
   std::vector<std::pair<Candidate, std::vector<float>>> singles;
+  std::vector<std::string> passing;
   for (const std::string& h : hypotheses) {
     const LayeredImage image = render(h);
     if (h == "blinn") d.specularModel = specularModelOf(raster, reference, image);
     std::vector<float> e = neighbourhoodError(raster, image);
+    // A hypothesis whose render the raster passes against explains it, however small the
+    // difference it makes in this view.
+    if (compareViews(raster, image, thresholds).pass) passing.push_back(h);
     singles.push_back({{h, criterionOf(h), mean(e)}, std::move(e)});
   }
   std::sort(singles.begin(), singles.end(),
             [](const auto& a, const auto& b) { return a.first.residual < b.first.residual; });
   for (const auto& s : singles) d.ranked.push_back(s.first);
   addRegionCauses(raster, reference, comparison, base, d.ranked);
-  const auto explains = [&](const Candidate& c) { return c.residual < 0.25 * d.baseResidual; };
+  const auto explains = [&](const Candidate& c) {
+    return c.residual < 0.25 * d.baseResidual ||
+           std::find(passing.begin(), passing.end(), c.name) != passing.end();
+  };
   const auto byResidual = [](const Candidate& a, const Candidate& b) {
     return a.residual < b.residual;
   };

@@ -148,7 +148,7 @@ TEST(Diagnosis, RanksTheHypothesisThatExplainsTheRaster) {
     return grey(h == "no-attenuation" ? 0.7f : 0.3f, true);
   };
   const Diagnosis d =
-      diagnose(raster, reference, c, {"no-cel", "no-attenuation", "gouraud"}, render);
+      diagnose(raster, reference, c, {"no-cel", "no-attenuation", "gouraud"}, render, Thresholds{});
   ASSERT_TRUE(d.explained);
   EXPECT_EQ(d.ranked.front().name, "no-attenuation");
   EXPECT_EQ(d.ranked.front().residual, 0.0);
@@ -160,7 +160,7 @@ TEST(Diagnosis, SaysPlainlyWhenNothingExplains) {
   const LayeredImage raster = grey(0.9f, false);
   const ViewComparison c = compareViews(raster, reference, Thresholds{});
   const auto render = [](const std::string&) { return grey(0.55f, true); };
-  const Diagnosis d = diagnose(raster, reference, c, {"no-cel", "gouraud"}, render);
+  const Diagnosis d = diagnose(raster, reference, c, {"no-cel", "gouraud"}, render, Thresholds{});
   EXPECT_FALSE(d.explained);
   EXPECT_NE(d.summary.find("no known mistake explains"), std::string::npos);
   EXPECT_FALSE(d.worstPixels.empty());

@@ -36,13 +36,13 @@ using HypothesisRenderer = std::function<LayeredImage(const std::string& hypothe
 
 // Ranks `hypotheses` (names rt_reference accepts) against the raster image of a failed view.
 // A candidate explains the failure when its residual is under a quarter of the correct
-// reference's and its stable pixels pass the thresholds' unstable tolerance. Pairs of the four
-// best are tried (per pixel, the nearer of the two: mistakes acting on different pixels) when
+// reference's, or when the raster passes `thresholds` against the candidate's render. Pairs of the
+// four best are tried (per pixel, the nearer of the two: mistakes acting on different pixels) when
 // no single one explains it; region causes (glass order E5, outlines E6-E9) are looked at from
 // the mask and the colours.
 Diagnosis diagnose(const LayeredImage& raster, const LayeredImage& reference,
                    const ViewComparison& comparison, const std::vector<std::string>& hypotheses,
-                   const HypothesisRenderer& render);
+                   const HypothesisRenderer& render, const Thresholds& thresholds);
 
 // Phong or Blinn, from the pixels where the Phong and Blinn references differ by more than 0.01
 // and one of them is within 0.01 of the raster: the one the raster is nearer on most of them;
