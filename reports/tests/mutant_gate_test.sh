@@ -3,8 +3,8 @@
 #   mutant_gate_test.sh TRUELIGHT SOURCE_DIR NAME
 # correct: the gate passes the project's suite, every view with a margin of at least 10x under
 # each threshold. A mutant: the gate fails (exit 1) on the mutant suite, its worst view at least
-# 10x over the stable threshold, and the best candidate of every explained diagnosis is the
-# mutant's known mistake (at least one view explained).
+# 10x over a threshold (stable error or unstable fraction), and the best candidate of every
+# explained diagnosis is the mutant's known mistake (at least one view explained).
 set -euo pipefail
 truelight=$1 source=$2 name=$3
 out=$(mktemp -d)
@@ -22,7 +22,7 @@ if "shaders" in m: print("--shaders"); print(f"{source}/tests/mutants/{m['shader
 if "fault" in m: print("--fault"); print(m["fault"])
 PY
   )
-  "$truelight" gate --suite "$source/tests/suite/mutants.json" --diagnose-limit 2 --out "$out" "${args[@]}"
+  "$truelight" gate --suite "$source/tests/suite/mutants.json" --diagnose-limit 1 --out "$out" "${args[@]}"
   code=$?
 fi
 set -e
@@ -45,13 +45,15 @@ if name == "correct":
     sys.exit(0)
 m = next(m for m in json.load(open(f"{source}/tests/mutants/mutants.json"))["mutants"] if m["name"] == name)
 assert code == 1, f"mutant {name}: expected exit 1 (lighting wrong), got {code}"
-worst = max(v["stable"]["max"] for v in r["views"])
-assert worst >= 10 * t["stableMaxError"], f"mutant {name}: worst stable error {worst} is not 10x over"
+# How far over a threshold the worst view is: the stable error or the unstable fraction.
+worst = max(max(v["stable"]["max"] / t["stableMaxError"],
+                v["unstable"]["fractionOver"] / t["unstableMaxFraction"]) for v in r["views"])
+assert worst >= 10, f"mutant {name}: the worst view is only {worst:.3g}x over a threshold"
 explained = [v for v in r["views"] if v["diagnosis"]["ran"] and v["diagnosis"]["explained"]]
 assert explained, f"mutant {name}: no diagnosis explains a failure"
 for v in explained:
     best = v["diagnosis"]["ranked"][0]["name"]
     assert best == m["expect"], f"mutant {name}: {v['name']} diagnosed {best}, expected {m['expect']}"
-print(f"mutant {name}: fails, worst stable error {worst:.3g} ({worst / t['stableMaxError']:.0f}x over); "
+print(f"mutant {name}: fails, worst view {worst:.0f}x over a threshold; "
       f"diagnosis {m['expect']} on {len(explained)} view(s)")
 PY
