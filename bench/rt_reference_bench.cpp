@@ -25,10 +25,11 @@ const scenes::Scene& streetScene() {
   return scene;
 }
 
+// Argument: the BVH build quality (0 LOW, 1 MEDIUM, 2 HIGH), to choose it by measurement.
 void BM_PrimaryVisibility(benchmark::State& state) {
   const scenes::Scene& scene = streetScene();
   const rt::EmbreeDevice device;
-  const rt::RayScene rayScene(device, scene);
+  const rt::RayScene rayScene(device, scene, static_cast<RTCBuildQuality>(state.range(0)));
   const rt::CameraModel camera(scene.cameras[scene.findCamera("overview")], 1280, 720);
   for (auto _ : state) {
     auto hits = rt::tracePrimaryVisibility(rayScene, camera);
@@ -37,7 +38,12 @@ void BM_PrimaryVisibility(benchmark::State& state) {
   state.counters["Mrays/s"] =
       benchmark::Counter(1280.0 * 720.0 * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_PrimaryVisibility)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrimaryVisibility)
+    ->Arg(RTC_BUILD_QUALITY_LOW)
+    ->Arg(RTC_BUILD_QUALITY_MEDIUM)
+    ->Arg(RTC_BUILD_QUALITY_HIGH)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // The whole frame as `truelight render --renderer rt` computes it, the BVHs built beforehand
 // (as the viewer's frame time excludes its build).

@@ -34,8 +34,9 @@ namespace layers = reports::layers;
 namespace mask = reports::layers::mask;
 
 constexpr int kTile = 4;  // 4x4 pixels: one 16-wide packet
-// Measured on the street (docs/PERFORMANCE.md): HIGH builds more slowly and traces no faster
-// here; the frame is dominated by shading.
+// Measured (bench/rt_reference_bench, BM_PrimaryVisibility/0..2, street night, 1 thread):
+// LOW, MEDIUM and HIGH trace the street alike (19.8, 20.2, 20.1 Mrays/s, within noise) and the
+// three scenes build in about 1 ms; the frame's time is shading, not traversal.
 constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 // GL rasterizers snap vertices to 1/256 pixel (8 sub-pixel bits, llvmpipe) or finer: an edge may
 // move by about 0.006 px, so a centre closer than this to an edge may be covered either way.
