@@ -151,7 +151,7 @@ Chart readChart(const Reader& r, const json& c, const std::string& at,
   r.object(c, at);
   r.onlyKeys(c, at,
              {"name", "kind", "title", "sentence", "scene", "variant", "camera", "size", "cel",
-              "repeats", "referenceSpp", "metric", "threshold", "parameter", "methods"});
+              "repeats", "referenceSpp", "metric", "threshold", "patch", "parameter", "methods"});
   Chart chart;
   chart.name = r.string(c, at, "name");
   for (char ch : chart.name) {
@@ -190,6 +190,10 @@ Chart readChart(const Reader& r, const json& c, const std::string& at,
     r.fail(at + "/metric", "expected \"p99\" or \"rms\"");
   }
   chart.threshold = r.number(c, at, "threshold", 0.05);
+  if (c.contains("patch")) {
+    if (!c["patch"].is_object()) r.fail(at + "/patch", "expected an object (a merge patch)");
+    chart.patch = c["patch"];
+  }
   if (c.contains("parameter"))
     chart.parameter = readParameter(r, c["parameter"], at + "/parameter");
   if (!c.contains("methods") || !c["methods"].is_array() || c["methods"].empty()) {

@@ -187,6 +187,7 @@ json describeChart(const Chart& chart) {
           {"camera", chart.camera},
           {"size", {chart.width, chart.height}},
           {"cel", chart.cel},
+          {"patch", chart.patch},
           {"reference", {{"spp", chart.referenceSamplesPerAxis}}},
           {"threshold", {{"metric", chart.metric}, {"value", chart.threshold}}},
           {"parameter", parameter},
@@ -316,8 +317,8 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
                       {"size", {width, height}}};
         try {
           const scenes::Scene scene = scenes::loadSceneFromString(
-              applyPatches(run.document, {valuePatch, method.patch}).dump(), chart.scene,
-              chart.variant);
+              applyPatches(run.document, {chart.patch, valuePatch, method.patch}).dump(),
+              chart.scene, chart.variant);
           const int camera = findCamera(scene, chart);
           point["triangles"] = triangleCount(scene);
 
@@ -328,7 +329,8 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
                 referenceKey == std::to_string(vi)
                     ? scene
                     : scenes::loadSceneFromString(
-                          applyPatches(run.document, {referencePatch, method.patch}).dump(),
+                          applyPatches(run.document, {chart.patch, referencePatch, method.patch})
+                              .dump(),
                           chart.scene, chart.variant);
             Timed timed =
                 renderRt(referenceScene, findCamera(referenceScene, chart), width, height,

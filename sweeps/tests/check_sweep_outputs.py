@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """Checks what `truelight sweep` wrote into DIR (sweep_end_to_end_test.sh)."""
+import html
 import json
 import os
 import struct
@@ -65,7 +66,7 @@ def main(out):
             fail(f"{svg}: no threshold in the legend")
         if png_size(png) != EXPECTED_PNG:
             fail(f"{png}: {png_size(png)}, expected {EXPECTED_PNG}")
-        if f'{name}.png' not in index or chart["sentence"] not in index:
+        if f'{name}.png' not in index or html.escape(chart["sentence"]) not in index:
             fail(f"index.html does not show {name} with its sentence")
     print(f"ok: {len(points)} points, {len(results['charts'])} charts")
 

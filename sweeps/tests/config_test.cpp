@@ -9,6 +9,7 @@ const char* const kMinimal = R"({
   "format": "truelight-sweep-config/1",
   "charts": [{
     "name": "shininess", "kind": "stability", "scene": "../scenes/a.json",
+    "patch": {"meshes": {"floor": {"subdivisions": [4, 4]}}},
     "parameter": {"name": "shininess", "values": [1, 10, 2.5], "log": true,
                   "patch": {"materials": {"m": {"shininess": "$value"}}}},
     "methods": [{"name": "phong", "renderer": "gl"},
@@ -23,6 +24,7 @@ TEST(SweepConfig, ReadsChartsParametersAndMethods) {
   EXPECT_EQ(chart.kind, ChartKind::Stability);
   EXPECT_EQ(chart.scene, std::filesystem::path("/scenes/a.json"));
   EXPECT_EQ(chart.referenceSamplesPerAxis, 8);
+  EXPECT_EQ(chart.patch["meshes"]["floor"]["subdivisions"][0], 4);
   EXPECT_EQ(chart.parameter.values.size(), 3u);
   EXPECT_TRUE(chart.parameter.log);
   ASSERT_EQ(chart.methods.size(), 2u);

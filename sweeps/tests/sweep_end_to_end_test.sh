@@ -20,3 +20,26 @@ if [ $rc -ne 0 ]; then
   exit 1
 fi
 python3 "$sweeps/tests/check_sweep_outputs.py" "$out"
+[ $? -eq 0 ] || exit 1
+
+# Ctrl-C: the default configuration interrupted after a few seconds stops after the point being
+# measured, exits 130 and leaves a readable results.json that says it is incomplete.
+"$truelight" sweep "$sweeps/configs/default.json" --out "$out/interrupted" --no-charts --quiet \
+  2>"$out/interrupted.txt" &
+pid=$!
+sleep 4
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+if [ $rc -ne 130 ]; then
+  echo "interrupted sweep exited $rc, expected 130"
+  cat "$out/interrupted.txt"
+  exit 1
+fi
+python3 - "$out/interrupted/results.json" <<'PY' || exit 1
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["format"] == "truelight-sweep/1" and r["complete"] is False, r.get("complete")
+assert all("error" in p and "time" in p for p in r["points"]), "a point without its measurements"
+print(f"ok: interrupted after {len(r['points'])} points, results.json readable")
+PY

@@ -70,6 +70,7 @@ struct Chart {
   int referenceSamplesPerAxis = 8;
   std::string metric = "p99";  // the metric judged against the threshold: "p99" or "rms"
   double threshold = 0.05;
+  nlohmann::json patch;  // applied to the scene of every point first (null: none)
   Parameter parameter;
   std::vector<Method> methods;
 };
