@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "truelight/reports/render_layers.hpp"
 
@@ -356,7 +355,9 @@ ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& refe
   const std::vector<char> extra = supplementaryUnstable(reference, mask, iv, out);
   out.error.resize(n);
   Accumulator stable, unstable;
-  std::map<int, std::pair<Accumulator, Accumulator>> objects;
+  // By id + 1 (the sky is -1): ids are small indices into the scene's objects.
+  std::vector<std::pair<Accumulator, Accumulator>> objects;
+  std::vector<char> seen;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const std::size_t p = static_cast<std::size_t>(y) * w + x;
@@ -364,7 +365,13 @@ ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& refe
       const float e =
           isStable ? distanceToInterval(r, p, iv, p) : neighbourhoodDistance(r, x, y, w, h, iv);
       out.error[p] = e;
-      auto& object = objects[static_cast<int>(ids[p])];
+      const std::size_t slot = static_cast<std::size_t>(std::max(0, static_cast<int>(ids[p]) + 1));
+      if (slot >= objects.size()) {
+        objects.resize(slot + 1);
+        seen.resize(slot + 1, 0);
+      }
+      seen[slot] = 1;
+      auto& object = objects[slot];
       if (isStable) {
         stable.add(e, thresholds.stableMaxError, p, w, r, f);
         object.first.add(e, thresholds.stableMaxError, p, w, r, f);
@@ -376,8 +383,11 @@ ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& refe
   }
   out.stable = stable.finish();
   out.unstable = unstable.finish();
-  for (const auto& [id, acc] : objects)
-    out.objects.push_back({id, acc.first.finish(), acc.second.finish()});
+  for (std::size_t slot = 0; slot < objects.size(); ++slot) {
+    if (!seen[slot]) continue;
+    out.objects.push_back(
+        {static_cast<int>(slot) - 1, objects[slot].first.finish(), objects[slot].second.finish()});
+  }
   out.stableMargin = out.stable.max > 0.0 ? thresholds.stableMaxError / out.stable.max : 1e9;
   out.unstableMargin = out.unstable.fractionOver > 0.0
                            ? thresholds.unstableMaxFraction / out.unstable.fractionOver
