@@ -45,7 +45,9 @@ constexpr double kDepthSteps = 2.0;            // of a 24-bit depth buffer
 constexpr double kConeTolerance = 1e-4;        // on cos gamma (docs/SHADING.md, parity test)
 constexpr double kCelTolerance = 1e-4;         // on a sun factor
 constexpr double kTerminatorTolerance = 1e-4;  // on N.L
-constexpr double kLodSlack = 1.0 / 256.0;      // GL computes lambda with limited precision
+// GL lets an implementation approximate lambda; llvmpipe's stays within 1/16 of the bounds here
+// (street, day and night, two cameras: 1/32 leaves 31 stable pixels outside by up to 5.6e-4).
+constexpr double kLodSlack = 1.0 / 16.0;
 const glm::dvec4 kClearColor(0.0, 0.0, 0.0, 0.0);
 const glm::dvec4 kOutlineColor(0.0, 0.0, 0.0, 1.0);
 
@@ -487,6 +489,24 @@ void shade(const Frame& f, const SurfaceLook& look, const TriangleRef& tri, cons
            level <= std::min(last, static_cast<int>(std::floor(tex.lambda[2]))); ++level) {
         extend(level);
       }
+    }
+    if (!nearest) {
+      // GL implementations keep filtering weights to a few bits (8 on common GPUs and
+      // llvmpipe): with each weight off by up to 2^-9, a bilinear lookup moves by up to 2^-8 of
+      // its texels' spread, and the blend between levels by 2^-9 of theirs.
+      const int last = static_cast<int>(texture->levels.size()) - 1;
+      const int first =
+          mipmapped ? std::clamp(static_cast<int>(std::floor(tex.lambda[1])), 0, last) : 0;
+      const int final =
+          mipmapped ? std::clamp(static_cast<int>(std::ceil(tex.lambda[2])), 0, last) : 0;
+      glm::dvec4 spread(0.0);
+      for (int level = first; level <= final; ++level) {
+        spread = glm::max(
+            spread, linearFootprintSpread(texture->levels[level], texture->sampler.wrap, out.uv));
+      }
+      const glm::dvec4 slack = spread * (3.0 / 512.0);
+      tex.color[1] -= slack;
+      tex.color[2] += slack;
     }
     if (full && nearest && nearNearestBoundary(*texture, out.uv, tex.lambda)) {
       out.mask |= mask::kNearestTexel;

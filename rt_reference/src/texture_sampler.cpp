@@ -53,6 +53,17 @@ glm::dvec4 sampleLevel(const scenes::Image& image, scenes::Wrap wrap, scenes::Fi
          (1.0 - a) * b * texel(image, x0, y1) + a * b * texel(image, x1, y1);
 }
 
+glm::dvec4 linearFootprintSpread(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
+  const double u = prepare(st.x, wrap) * image.width;
+  const double v = prepare(st.y, wrap) * image.height;
+  const int i0 = floorIndex(u - 0.5), j0 = floorIndex(v - 0.5);
+  const int x0 = wrapIndex(i0, image.width, wrap), x1 = wrapIndex(i0 + 1, image.width, wrap);
+  const int y0 = wrapIndex(j0, image.height, wrap), y1 = wrapIndex(j0 + 1, image.height, wrap);
+  const glm::dvec4 a = texel(image, x0, y0), b = texel(image, x1, y0);
+  const glm::dvec4 c = texel(image, x0, y1), d = texel(image, x1, y1);
+  return glm::max(glm::max(a, b), glm::max(c, d)) - glm::min(glm::min(a, b), glm::min(c, d));
+}
+
 double nearestTexelBoundaryDistance(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
   double distance = std::numeric_limits<double>::infinity();
   const double coords[2] = {st.x, st.y};
