@@ -25,10 +25,11 @@ int runCompare(const CompareOptions& o) {
   const reports::LayeredImage raster = reports::readImage(o.raster);
   const reports::LayeredImage reference = reports::readImage(o.reference);
   reports::ViewResult view;
-  view.scene = std::filesystem::path(o.raster).stem().string();
-  view.variant = "-";
+  // No scene here: the view is named after the two files.
+  view.scene = "compare";
+  view.variant = std::filesystem::path(o.raster).stem().string();
   view.camera = std::filesystem::path(o.reference).stem().string();
-  view.name = view.scene + "-vs-" + view.camera;
+  view.name = view.variant + "-vs-" + view.camera;
   try {
     view.comparison = reports::compareViews(raster, reference, thresholds);
   } catch (const reports::BadImages& e) {

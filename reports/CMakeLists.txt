@@ -30,3 +30,8 @@ foreach(_mutant IN LISTS _mutants)
                    $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR} ${_mutant})
   set_tests_properties(reports.gate.${_mutant} PROPERTIES LABELS gl TIMEOUT 300)
 endforeach()
+
+# truelight compare and gate on bad input (reference renders only: no GL).
+add_test(NAME reports.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
+                                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(reports.cli PROPERTIES LABELS cpu)
