@@ -124,6 +124,11 @@ def stability(chart, points, axes):
         ts = [p["time"]["median_ms"] for p in mine]
         axes[0].plot(xs, ys, "o-", color=colours[method], label=method, markersize=4)
         axes[1].plot(xs, ts, "o-", color=colours[method], label=method, markersize=4)
+        if param.get("size") and len(xs) > 1:
+            # Linear in the pixel count: the time the largest image would predict for the others.
+            guide = [ts[-1] * (x / xs[-1]) ** 2 for x in xs]
+            axes[1].plot(xs, guide, ":", color=colours[method], linewidth=1,
+                         label=f"{method}: ∝ pixel count")
         fail = failure_point(chart, mine)
         if fail is not None:
             y = max(fail["error"][metric], ERROR_FLOOR)
@@ -151,6 +156,8 @@ def stability(chart, points, axes):
     axes[1].set_ylabel("time per frame (ms, median)")
     axes[0].legend(fontsize=8)
     axes[1].set_title("time per frame", fontsize=9)
+    if param.get("size"):
+        axes[1].legend(fontsize=8)
 
 
 def draw(chart, points, out_dir):
@@ -161,8 +168,10 @@ def draw(chart, points, out_dir):
     else:
         stability(chart, mine, axes)
     w, h = chart["size"]
+    size = "size varied" if (chart.get("parameter") or {}).get("size") else f"{w}×{h}"
     fig.suptitle(f"{chart['title']} — {os.path.basename(chart['scene'])} "
-                 f"({chart['variant']}), {w}×{h}", fontsize=10)
+                 f"({chart['variant']}), {size}; errors of exactly 0 drawn at {ERROR_FLOOR:g}",
+                 fontsize=10)
     if not mine:
         fig.text(0.5, 0.5, "no point measured", ha="center", fontsize=14)
     fig.tight_layout()
