@@ -202,9 +202,14 @@ class Progress {
     constexpr int kWidth = 30;
     const int filled = total_ > 0 ? done * kWidth / total_ : kWidth;
     std::string label = what.size() > 48 ? what.substr(0, 45) + "..." : what;
+    const double elapsed = millisecondsSince(start_) / 1000.0;
+    std::ostringstream eta;
+    if (done > 0 && done < total_) {
+      eta << " ~" << static_cast<int>(elapsed / done * (total_ - done)) << " s left";
+    }
     std::cerr << "\rsweep [" << std::string(filled, '#') << std::string(kWidth - filled, '.')
-              << "] " << done << "/" << total_ << "  " << std::left << std::setw(48) << label
-              << std::flush;
+              << "] " << done << "/" << total_ << " " << static_cast<int>(elapsed) << " s"
+              << eta.str() << "  " << std::left << std::setw(48) << label << std::flush;
   }
   void finish() const {
     if (enabled_) std::cerr << "\n";
@@ -213,6 +218,7 @@ class Progress {
  private:
   int total_;
   bool enabled_;
+  Clock::time_point start_ = Clock::now();
 };
 
 struct ChartRun {
