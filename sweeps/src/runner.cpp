@@ -361,6 +361,10 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
         } catch (const EnvironmentError&) {
           progress.finish();
           throw;
+        } catch (const ConfigError&) {
+          // The configuration itself is wrong (a camera the scene lacks): exit 2, not a point.
+          progress.finish();
+          throw;
         } catch (const std::exception& e) {
           point["failure"] = e.what();
           ++summary.failed;

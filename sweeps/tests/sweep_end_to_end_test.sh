@@ -22,6 +22,17 @@ fi
 python3 "$sweeps/tests/check_sweep_outputs.py" "$out"
 [ $? -eq 0 ] || exit 1
 
+# A bad configuration: exit 2, the file and the JSON pointer named, before anything is rendered.
+printf '{"format": "truelight-sweep-config/1", "charts": [{"name": "x", "kind": "sa"}]}' \
+  >"$out/bad.json"
+"$truelight" sweep "$out/bad.json" --out "$out/bad" 2>"$out/bad.txt"
+rc=$?
+if [ $rc -ne 2 ] || ! grep -q "bad.json: /charts/0/kind: expected" "$out/bad.txt"; then
+  echo "bad configuration: exit $rc, expected 2 naming /charts/0/kind:"
+  cat "$out/bad.txt"
+  exit 1
+fi
+
 # Ctrl-C: the default configuration interrupted after a few seconds stops after the point being
 # measured, exits 130 and leaves a readable results.json that says it is incomplete.
 "$truelight" sweep "$sweeps/configs/default.json" --out "$out/interrupted" --no-charts --quiet \
