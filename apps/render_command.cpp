@@ -61,6 +61,10 @@ int runRender(const RenderOptions& options) {
                      ")");
     }
   }
+  const reports::LayeredImage image = options.renderer == "gl"
+                                          ? renderWithGl(request, options.gl)
+                                          : renderWithReference(request, options.rt);
+  // The folder is made only once the render succeeded: bad input leaves nothing behind.
   const std::filesystem::path outDir = options.out;
   if (!std::filesystem::is_directory(outDir)) {
     std::error_code ec;
@@ -68,9 +72,6 @@ int runRender(const RenderOptions& options) {
     if (ec) throw BadInput(options.out + ": cannot create the output folder: " + ec.message());
   }
 
-  const reports::LayeredImage image = options.renderer == "gl"
-                                          ? renderWithGl(request, options.gl)
-                                          : renderWithReference(request, options.rt);
   const std::string name = request.scene.name + "-" + request.scene.variant + "-" +
                            request.scene.cameras[request.camera].name + "-" + options.renderer;
   reports::writeExr(outDir / (name + ".exr"), image);
