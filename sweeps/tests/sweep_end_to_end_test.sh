@@ -33,12 +33,25 @@ if [ $rc -ne 2 ] || ! grep -q "bad.json: /charts/0/kind: expected" "$out/bad.txt
   exit 1
 fi
 
-# Ctrl-C: the default configuration interrupted after a few seconds stops after the point being
-# measured, exits 130 and leaves a readable results.json that says it is incomplete.
-"$truelight" sweep "$sweeps/configs/default.json" --out "$out/interrupted" --no-charts --quiet \
+# Ctrl-C: a long sweep of quick points (the tiny shininess chart at 2000 values) interrupted
+# after a second stops after the point being measured, exits 130 and leaves a readable
+# results.json that says it is incomplete.
+python3 - "$sweeps/configs/tiny.json" "$out/long.json" <<'PY' || exit 1
+import json, os, sys
+config = json.load(open(sys.argv[1]))
+chart = config["charts"][1]
+chart["scene"] = os.path.join(os.path.dirname(sys.argv[1]), chart["scene"])
+for method in chart["methods"]:
+    if "shaders" in method:
+        method["shaders"] = os.path.join(os.path.dirname(sys.argv[1]), method["shaders"])
+chart["parameter"]["values"] = [1 + i * 5 for i in range(2000)]
+config["charts"] = [chart]
+json.dump(config, open(sys.argv[2], "w"))
+PY
+"$truelight" sweep "$out/long.json" --out "$out/interrupted" --no-charts --quiet \
   2>"$out/interrupted.txt" &
 pid=$!
-sleep 4
+sleep 2
 kill -INT "$pid"
 wait "$pid"
 rc=$?
@@ -52,5 +65,6 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 assert r["format"] == "truelight-sweep/1" and r["complete"] is False, r.get("complete")
 assert all("error" in p and "time" in p for p in r["points"]), "a point without its measurements"
+assert len(r["points"]) < 4000, "not interrupted"
 print(f"ok: interrupted after {len(r['points'])} points, results.json readable")
 PY
