@@ -87,6 +87,20 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
   view.name = view.scene + "-" + view.variant + "-" + view.camera;
   for (const auto& object : scene.objects) view.objectNames.push_back(object.name);
   view.comparison = reports::compareViews(raster, reference, settings.thresholds);
+  if (!view.comparison.pass) {
+    // Blinn's specular is a valid choice: a view that matches the Blinn reference passes.
+    RtRenderSettings blinn;
+    blinn.hypothesis = "blinn";
+    reports::ViewComparison againstBlinn =
+        reports::compareViews(raster, renderWithReference(request, blinn), settings.thresholds);
+    if (againstBlinn.pass) {
+      view.comparison = std::move(againstBlinn);
+      view.diagnosis.specularModel = "Blinn";
+      view.diagnosis.summary =
+          "the shaders use Blinn's specular (a valid choice): judged against the reference "
+          "rendered with Blinn";
+    }
+  }
   if (!view.comparison.pass && settings.diagnose) {
     const auto render = [&](const std::string& hypothesis) {
       RtRenderSettings rt;

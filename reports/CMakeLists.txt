@@ -23,7 +23,7 @@ truelight_add_test(reports_html_test LABEL cpu SOURCES tests/html_report_test.cp
 set(_mutants correct observer-world no-normal-matrix normalized-per-vertex gouraud no-spot-cutoff
     opening-angle-radians spot-direction-world no-attenuation no-cel cel-levels-3 no-texture
     fault-no-normal-matrix fault-lights-ignore-parent fault-stale-material fault-stale-texture
-    fault-glass-unsorted fault-no-outline-stencil)
+    fault-glass-unsorted fault-no-outline-stencil valid-blinn)
 foreach(_mutant IN LISTS _mutants)
   add_test(NAME reports.gate.${_mutant}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/mutant_gate_test.sh

@@ -228,7 +228,8 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
         << sci(c.aux.maxUvError) << ", object-id mismatches " << c.aux.objectMismatches << "</p>\n";
     }
     h << "<p class=\"diagnosis\">diagnosis: "
-      << escape(v.diagnosis.ran ? v.diagnosis.summary : std::string("not needed (the view passes)"))
+      << escape(!v.diagnosis.summary.empty() ? v.diagnosis.summary
+                                             : std::string("not needed (the view passes)"))
       << "</p>\n";
     if (v.diagnosis.ran && !v.diagnosis.ranked.empty()) {
       h << "<table "

@@ -44,6 +44,13 @@ if name == "correct":
           min(v["stableMargin"] for v in r["views"]))
     sys.exit(0)
 m = next(m for m in json.load(open(f"{source}/tests/mutants/mutants.json"))["mutants"] if m["name"] == name)
+if m["expect"] == "pass":
+    assert code == 0, f"{name}: a valid shader set, expected exit 0, got {code}"
+    models = {v["diagnosis"]["specularModel"] for v in r["views"]}
+    assert "Blinn" in models, f"{name}: no view says Blinn ({models})"
+    print(f"{name}: passes; specular model Blinn reported on",
+          sum(v["diagnosis"]["specularModel"] == "Blinn" for v in r["views"]), "view(s)")
+    sys.exit(0)
 assert code == 1, f"mutant {name}: expected exit 1 (lighting wrong), got {code}"
 # How far over a threshold the worst view is: the stable error or the unstable fraction.
 worst = max(max(v["stable"]["max"] / t["stableMaxError"],
