@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <sstream>
 
@@ -281,10 +282,14 @@ void writeViewFiles(const fs::path& dir, ViewResult& view) {
   view.referencePng = view.name + "-reference.png";
   view.heatPng = view.name + "-heat.png";
   const LayeredImage& L = view.comparison.layers;
+  // The four files are independent: the previews are written while the EXR is compressed.
+  auto previews = std::async(std::launch::async, [&] {
+    writePngPreview(dir / view.rasterPng, L, "raster");
+    writePngPreview(dir / view.referencePng, L, "reference");
+    writePngPreview(dir / view.heatPng, L, "heat");
+  });
   writeExr(dir / view.exrFile, L);
-  writePngPreview(dir / view.rasterPng, L, "raster");
-  writePngPreview(dir / view.referencePng, L, "reference");
-  writePngPreview(dir / view.heatPng, L, "heat");
+  previews.get();
 }
 
 std::string summaryLine(const ViewResult& v, const Thresholds& t) {
