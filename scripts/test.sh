@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds truelight and runs every test:
-#   1. a release build, all tests (labels cpu and gl; gl tests use a headless EGL context);
+#   1. a release build, all tests (labels cpu and gl; gl tests use a headless EGL context; the
+#      gl tests include the gate on every mutant), then the gate on the project's suite;
 #   2. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests;
 #   3. a short libFuzzer run (clang) of the scene loader over the project's scenes.
 # Set TRUELIGHT_QUICK=1 to run only the first.
@@ -11,6 +12,9 @@ export LP_NUM_THREADS=${LP_NUM_THREADS:-2}
 echo "== release build and tests"
 truelight_build build -DCMAKE_BUILD_TYPE=Release -DTRUELIGHT_WERROR=ON
 ctest --test-dir build --output-on-failure --timeout 600
+
+echo "== the gate on the project's suite (our shaders must pass every view)"
+./build/apps/truelight gate --out build/gate-report
 
 if [ "${TRUELIGHT_QUICK:-0}" = 1 ]; then
   exit 0
