@@ -29,3 +29,6 @@ viewer -i "$tmp/street.obj" --vp ${vp//,/ } --vi ${vi//,/ } --vu 0 1 0 --fov "$f
 echo "== truelight primary visibility, $threads threads"
 TRUELIGHT_THREADS=$threads "$build/bench/rt_visibility_bench" --benchmark_repetitions=5 \
   --benchmark_report_aggregates_only=true 2>&1 | grep -E "median|mean"
+echo "== truelight shaded reference frame, $threads threads"
+TRUELIGHT_THREADS=$threads "$build/bench/rt_reference_bench" --benchmark_repetitions=3 \
+  --benchmark_report_aggregates_only=true 2>&1 | grep -E "median"
