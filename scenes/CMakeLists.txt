@@ -12,7 +12,7 @@ add_library(scenes STATIC
 target_include_directories(scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(scenes
-  PUBLIC glm::glm
+  PUBLIC glm::glm shared_shading
   PRIVATE nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO assimp::assimp truelight_warnings)
 if(TRUELIGHT_FUZZ)
   # Coverage instrumentation for libFuzzer and the sanitizers it runs with; anything that links

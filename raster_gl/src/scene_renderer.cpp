@@ -18,6 +18,7 @@
 #include "truelight/raster_gl/uniform_buffer.hpp"
 #include "truelight/reports/render_layers.hpp"
 #include "truelight/scenes/meshes.hpp"
+#include "truelight/scenes/shading_material.hpp"
 #include "truelight/shading/lighting.hpp"
 
 namespace truelight::raster_gl {
@@ -158,16 +159,6 @@ std::array<bool, kAttachmentCount> writtenOutputs(const ShaderProgram& program) 
     }
   }
   return written;
-}
-
-shading::Material toShading(const scenes::Material& m) {
-  shading::Material out{};
-  out.emission = m.emission;
-  out.ambient = m.ambient;
-  out.diffuse = m.diffuse;
-  out.specular = m.specular;
-  out.shininess = m.shininess;
-  return out;
 }
 
 // The centre of a mesh's bounding box, in object space.
@@ -338,7 +329,7 @@ SceneRenderer::SceneRenderer(const scenes::Scene& scene, RendererOptions options
   setUpTextures(r);
   // One buffer per material, filled once: a draw only rebinds (E17 without re-uploading).
   for (const scenes::Material& m : scene.materials) {
-    const std::vector<std::byte> bytes = r.materialLayout->pack(toShading(m));
+    const std::vector<std::byte> bytes = r.materialLayout->pack(scenes::toShadingMaterial(m));
     UniformBuffer buffer(std::max<std::size_t>(bytes.size(), 16), "material " + m.name);
     if (!bytes.empty()) buffer.updateData(bytes.data(), 0, bytes.size());
     r.materialBuffers.push_back(std::move(buffer));

@@ -23,6 +23,7 @@
 #include "truelight/rt_reference/packet_tracer.hpp"
 #include "truelight/rt_reference/ray_scene.hpp"
 #include "truelight/rt_reference/texture_sampler.hpp"
+#include "truelight/scenes/shading_material.hpp"
 #include "truelight/shading/lighting.hpp"
 
 namespace truelight::rt {
@@ -771,16 +772,6 @@ void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
 
 // ---- Setting up -----------------------------------------------------------------------------
 
-sh::Material toShading(const scenes::Material& m) {
-  sh::Material out{};
-  out.emission = m.emission;
-  out.ambient = m.ambient;
-  out.diffuse = m.diffuse;
-  out.specular = m.specular;
-  out.shininess = m.shininess;
-  return out;
-}
-
 // The material and texture each object is drawn with: its own, or under stale-material /
 // stale-texture the previous mesh object's in scene order (the first keeps its own).
 struct ObjectLook {
@@ -811,7 +802,7 @@ std::vector<SurfaceLook> surfaceLooks(const Frame& f, const RayScene& set,
   for (const Surface& s : set.surfaces()) {
     SurfaceLook look;
     const ObjectLook& o = objects[s.object];
-    look.material = toShading(f.scene.materials[o.material]);
+    look.material = scenes::toShadingMaterial(f.scene.materials[o.material]);
     look.texture = o.texture == scenes::kNoIndex ? nullptr : &f.scene.textures[o.texture];
     // The inverse transpose of mat3(modelView); view's linear part is a rotation, so that is
     // mat3(view) * inverse transpose of mat3(model).
