@@ -58,6 +58,21 @@ void BM_ReferenceFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceFrame)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// The same frame rendered again into one image, as a viewer renders into its framebuffer (the
+// viewer's frame time excludes allocating one): no page faults on 114 MB of fresh layers.
+void BM_ReferenceFrameReused(benchmark::State& state) {
+  const scenes::Scene& scene = streetScene();
+  const int camera = scene.findCamera("overview");
+  const rt::ReferenceRenderer renderer(scene, {});
+  reports::LayeredImage image(1, 1);
+  renderer.render(camera, 1280, 720, image);
+  for (auto _ : state) {
+    renderer.render(camera, 1280, 720, image);
+    benchmark::DoNotOptimize(image.channelNames().data());
+  }
+}
+BENCHMARK(BM_ReferenceFrameReused)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 // The three Embree scenes (opaque, shells, glass) of the frame.
 void BM_ReferenceBuild(benchmark::State& state) {
   const scenes::Scene& scene = streetScene();

@@ -66,6 +66,9 @@ struct SurfaceLook {
 };
 
 struct Frame {
+  Frame(const scenes::Scene& s, const CameraModel& c, const ReferenceSettings& st, const RayScene& o,
+        const RayScene& sh, const RayScene& g)
+      : scene(s), camera(c), settings(st), opaque(o), shells(sh), glass(g) {}
   const scenes::Scene& scene;
   const CameraModel& camera;
   const ReferenceSettings& settings;
@@ -77,6 +80,14 @@ struct Frame {
   sh::ShadingConfig unbanded{};
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
   double spotCullCosine[sh::kMaxSpotLights]{};  // cos of each spot's outer cone edge
+  // For the mask: -normalize(spot.direction) of the float view-space lights, and whether each
+  // spot has specular light; the sun's L, whether it has light at all, diffuse or specular.
+  glm::dvec3 maskSpotDirection[sh::kMaxSpotLights]{};
+  bool spotSpecular[sh::kMaxSpotLights]{};
+  glm::vec3 sunToLight{0.0f};
+  bool sunOn = false;  // any colour (ambient included) non-zero
+  bool sunLit = false;  // diffuse or specular non-zero
+  bool sunSpecular = false;
   std::vector<SurfaceLook> opaqueLooks;
   std::vector<SurfaceLook> glassLooks;
   glm::dvec3 eye{0.0};
@@ -141,6 +152,7 @@ TriangleRef triangleOf(const Frame& f, const RayScene& set, int surfaceIndex, in
 // V, D affine in (x, y). Exact (no finite differences), cheap to evaluate at many points.
 class ScreenPlane {
  public:
+  ScreenPlane() = default;
   ScreenPlane(const Frame& f, const TriangleRef& tri);
   // False where the plane is edge-on or behind the eye.
   bool at(double x, double y, glm::dvec3& b) const;
@@ -214,6 +226,55 @@ double depthStep(const CameraModel& camera, double d) {
   return std::ldexp(1.0, -24) * (fa - n) * d * d / (fa * n);
 }
 
+// ---- Per-triangle data ----------------------------------------------------------------------
+
+// What shading needs of one triangle, whatever the pixel: its screen plane, its vertices'
+// view-space normals (after the normal hypotheses) and texture coordinates. Neighbouring pixels
+// mostly hit the same triangle, so each worker keeps the last few (TriangleCache).
+struct TriangleData {
+  const RayScene* set = nullptr;
+  int surface = -1;
+  int triangle = -1;
+  TriangleRef tri;
+  ScreenPlane plane;
+  glm::dvec3 normalViewVertex[3];
+  glm::dvec2 uv[3];
+};
+
+glm::dvec2 uvAt(const TriangleData& t, const glm::dvec3& b) {
+  glm::dvec2 uv(0.0);
+  for (int k = 0; k < 3; ++k) uv += b[k] * t.uv[k];
+  return uv;
+}
+
+class TriangleCache {
+ public:
+  const TriangleData& get(const Frame& f, const RayScene& set, int surface, int triangle,
+                          const SurfaceLook& look) {
+    TriangleData& d = entries_[(static_cast<unsigned>(triangle) * 7u + surface) % kEntries];
+    if (d.set == &set && d.surface == surface && d.triangle == triangle) return d;
+    d.set = &set;
+    d.surface = surface;
+    d.triangle = triangle;
+    d.tri = triangleOf(f, set, surface, triangle);
+    d.plane = ScreenPlane(f, d.tri);
+    for (int k = 0; k < 3; ++k) {
+      const scenes::Vertex& v = d.tri.mesh->vertices[d.tri.index[k]];
+      d.normalViewVertex[k] = look.normalView * glm::dvec3(v.normal);
+      if (hypothesisOf(f) == Hypothesis::NormalizedPerVertex) {
+        const double length = glm::length(d.normalViewVertex[k]);
+        if (length > 0.0) d.normalViewVertex[k] /= length;
+      }
+      d.uv[k] = glm::dvec2(v.uv);
+    }
+    return d;
+  }
+
+ private:
+  static constexpr unsigned kEntries = 8;
+  TriangleData entries_[kEntries];
+};
+
 // ---- Texturing ------------------------------------------------------------------------------
 
 struct TextureLookup {
@@ -222,29 +283,23 @@ struct TextureLookup {
   double lambda[3] = {0.0, 0.0, 0.0};
 };
 
-glm::dvec2 uvAt(const TriangleRef& tri, const glm::dvec3& b) {
-  glm::dvec2 uv(0.0);
-  for (int k = 0; k < 3; ++k) uv += b[k] * glm::dvec2(tri.mesh->vertices[tri.index[k]].uv);
-  return uv;
-}
-
 // The range of lambda GL allows: derivatives per 2x2 quad (fine: this row and column; coarse:
 // the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
 // is equation 8.7 with the exact derivatives at the sample.
-void levelsOfDetail(const Frame& f, const TriangleRef& tri, const scenes::Texture& texture,
+void levelsOfDetail(const Frame& f, const TriangleData& t, const scenes::Texture& texture,
                     double sx, double sy, bool quad, double (&lambda)[3]) {
   const scenes::Image& level0 = texture.levels[0];
-  const ScreenPlane plane(f, tri);
+  const ScreenPlane& plane = t.plane;
   const auto uv = [&](double x, double y) {
     glm::dvec3 b;
-    return plane.at(x, y, b) ? uvAt(tri, b) : glm::dvec2(0.0);
+    return plane.at(x, y, b) ? uvAt(t, b) : glm::dvec2(0.0);
   };
   UvDerivatives exact;
   {
     glm::dvec3 gx, gy;
     plane.gradient(sx, sy, gx, gy);
-    exact.dx = uvAt(tri, gx);  // linear in b: the same weights give the derivatives
-    exact.dy = uvAt(tri, gy);
+    exact.dx = uvAt(t, gx);  // linear in b: the same weights give the derivatives
+    exact.dy = uvAt(t, gy);
   }
   lambda[0] = levelOfDetail(texture, scaleFactor(level0, exact));
   if (!quad) {
@@ -293,6 +348,52 @@ bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, const do
   return false;
 }
 
+// The texture at a fragment: the nominal lookup, and the least and greatest values over the
+// LOD range and the filtering slack; the NEAREST texel-boundary bit where `full`.
+TextureLookup lookUpTexture(const Frame& f, const TriangleData& t, const scenes::Texture& texture,
+                            glm::dvec2 st, double sx, double sy, bool full, unsigned& bits) {
+  TextureLookup tex;
+  // Without mipmaps one filter reads level 0 at every lambda (c = 0): lambda matters only for
+  // the NEAREST boundary test's tolerance.
+  const bool mipmapped = texture.sampler.mipmaps && texture.levels.size() > 1;
+  const bool nearest = texture.sampler.filter == scenes::Filter::Nearest;
+  if (mipmapped || (full && nearest)) levelsOfDetail(f, t, texture, sx, sy, mipmapped, tex.lambda);
+  const TextureAt at(texture, st);
+  tex.color[0] = tex.color[1] = tex.color[2] = at.sample(tex.lambda[0]);
+  const int last = at.levelCount() - 1;
+  if (mipmapped) {
+    // Trilinear filtering is piecewise linear in lambda, with its kinks at whole levels: the
+    // extremes over [lambda min, lambda max] are at the ends or at the whole levels between.
+    const auto extend = [&](double lambda) {
+      const glm::dvec4 c = at.sample(lambda);
+      tex.color[1] = glm::min(tex.color[1], c);
+      tex.color[2] = glm::max(tex.color[2], c);
+    };
+    extend(tex.lambda[1]);
+    extend(tex.lambda[2]);
+    for (int level = std::max(0, static_cast<int>(std::ceil(tex.lambda[1])));
+         level <= std::min(last, static_cast<int>(std::floor(tex.lambda[2]))); ++level) {
+      extend(level);
+    }
+  }
+  if (!nearest) {
+    // GL implementations keep filtering weights to a few bits (8 on common GPUs and llvmpipe):
+    // with each weight off by up to 2^-9, a bilinear lookup moves by up to 2^-8 of its texels'
+    // spread, and the blend between levels by 2^-9 of theirs.
+    const int first =
+        mipmapped ? std::clamp(static_cast<int>(std::floor(tex.lambda[1])), 0, last) : 0;
+    const int final =
+        mipmapped ? std::clamp(static_cast<int>(std::ceil(tex.lambda[2])), 0, last) : 0;
+    glm::dvec4 spread(0.0);
+    for (int level = first; level <= final; ++level) spread = glm::max(spread, at.level(level).spread);
+    const glm::dvec4 slack = spread * (3.0 / 512.0);
+    tex.color[1] -= slack;
+    tex.color[2] += slack;
+  }
+  if (full && nearest && nearNearestBoundary(texture, st, tex.lambda)) bits |= mask::kNearestTexel;
+  return tex;
+}
+
 // ---- Lighting -------------------------------------------------------------------------------
 
 // The spots that may reach a point, in scene order. A conservative cull, not a formula: a spot
@@ -305,11 +406,30 @@ struct ReachingSpots {
 
 constexpr double kCullMargin = 1e-3;
 
-void reachingSpots(const Frame& f, const glm::dvec3& positionView, ReachingSpots& out) {
+bool nearBand(double x, int levels, double tolerance) {
+  if (levels <= 0) return false;
+  const double scaled = x * levels, k = std::round(scaled);
+  return k >= 1.0 && k <= levels && std::abs(scaled - k) < tolerance * levels;
+}
+
+// The spots reaching positionView and, where `full`, the mask bits of the spots at that point
+// (its cone edges; the terminator of a spot with specular light, on the unit normal N).
+void spotsAt(const Frame& f, const glm::dvec3& positionView, const glm::vec3& N, bool full,
+             ReachingSpots& out, unsigned& bits) {
   out.count = 0;
   for (int i = 0; i < f.rig.spotCount; ++i) {
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
     const double d = glm::length(toLight);
+    if (full && d > 0.0) {
+      const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
+      if (f.config.spotModel == sh::SPOT_OPENGL &&
+          std::abs(glm::dot(Ld, f.maskSpotDirection[i]) - f.spotCullCosine[i]) < kConeTolerance) {
+        bits |= mask::kSpotCone;
+      }
+      if (f.spotSpecular[i] && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
+        bits |= mask::kTerminator;
+      }
+    }
     if (d > 0.0 &&
         glm::dot(toLight / d, -f.rig.spotDirectionView[i]) < f.spotCullCosine[i] - kCullMargin) {
       continue;
@@ -324,93 +444,58 @@ void reachingSpots(const Frame& f, const glm::dvec3& positionView, ReachingSpots
   }
 }
 
-// accumulateLighting's sum with N and O given (for the hypotheses that change them); the
-// per-light terms are the shared functions.
-sh::LightTerms sumWith(const Frame& f, const sh::Material& mat, const glm::vec3& positionView,
-                       const glm::vec3& N, const glm::vec3& O, const ReachingSpots& spots,
-                       const sh::ShadingConfig& cfg) {
-  sh::LightTerms sum = sh::noLight();
-  sum.ambient = f.rig.globalAmbient * mat.ambient;
-  sum = sh::addLightTerms(sum, sh::directionalLightContribution(mat, N, O, f.rig.sun, cfg));
-  for (int i = 0; i < spots.count; ++i) {
-    sum = sh::addLightTerms(
-        sum, sh::spotLightContribution(mat, positionView, N, O, spots.spots[i], cfg));
-  }
-  return sum;
-}
-
-sh::LightTerms lightAt(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
-                       const glm::dvec3& positionWorld, const glm::dvec3& normalView,
-                       const ReachingSpots& spots, const sh::ShadingConfig& cfg) {
-  const glm::vec3 p = toFloat(positionView), n = toFloat(normalView);
-  switch (hypothesisOf(f)) {
-    case Hypothesis::ObserverWorldPosition:
-      return sumWith(f, mat, p, sh::surfaceNormal(n), sh::observerDirection(toFloat(positionWorld)),
-                     spots, cfg);
-    case Hypothesis::NormalizedPerVertex:  // n: interpolated unit normals, not renormalized
-      return sumWith(f, mat, p, n, sh::observerDirection(p), spots, cfg);
-    default:
-      return sh::accumulateLighting(mat, p, n, f.rig.sun, spots.spots, spots.count,
-                                    f.rig.globalAmbient, cfg);
-  }
-}
-
-// Both the banded and the unbanded terms; computed once where the bands change nothing (no sun,
-// or no bands).
-void lightBoth(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
-               const glm::dvec3& positionWorld, const glm::dvec3& normalView,
-               sh::LightTerms& banded, sh::LightTerms& unbanded) {
-  ReachingSpots spots;
-  reachingSpots(f, positionView, spots);
-  banded = lightAt(f, mat, positionView, positionWorld, normalView, spots, f.config);
-  unbanded = f.bandsMatter
-                 ? lightAt(f, mat, positionView, positionWorld, normalView, spots, f.unbanded)
-                 : banded;
-}
-
-bool nearBand(double x, int levels, double tolerance) {
-  if (levels <= 0) return false;
-  const double scaled = x * levels, k = std::round(scaled);
-  return k >= 1.0 && k <= levels && std::abs(scaled - k) < tolerance * levels;
-}
-
-unsigned lightingMask(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
-                      const glm::dvec3& normalView) {
+// The sun's mask bits at a point (cel band thresholds, the terminator), on the unit N and O.
+unsigned sunMask(const Frame& f, const sh::Material& mat, const glm::vec3& N, const glm::vec3& O) {
+  if (!f.sunLit) return 0;
   unsigned bits = 0;
-  const glm::vec3 N = sh::surfaceNormal(toFloat(normalView));
-  const glm::vec3 O = sh::observerDirection(toFloat(positionView));
-  const sh::DirectionalLight& sun = f.rig.sun;
-  const glm::vec3 L = sh::safeNormalize(-sun.direction, glm::vec3(0.0f));
-  const bool sunLit = glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f;
-  if (sunLit) {
-    const int levels = f.config.celLevels;
+  const int levels = f.config.celLevels;
+  const glm::vec3& L = f.sunToLight;
+  if (levels > 0) {
     const double specTolerance = kCelTolerance * (1.0 + 0.01 * mat.shininess);
     if (nearBand(sh::lambertFactor(N, L), levels, kCelTolerance) ||
         nearBand(sh::specularFactor(f.config.specularModel, N, L, O, mat.shininess), levels,
                  specTolerance)) {
       bits |= mask::kCelBand;
     }
-    if (glm::length(sun.specular) > 0.0f && std::abs(glm::dot(N, L)) < kTerminatorTolerance) {
-      bits |= mask::kTerminator;
-    }
   }
-  for (int i = 0; i < f.rig.spotCount; ++i) {
-    const sh::SpotLight& spot = f.rig.spots[i];
-    const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
-    if (!(glm::length(toLight) > 0.0)) continue;
-    const glm::dvec3 Ld = glm::normalize(toLight);
-    if (f.config.spotModel == sh::SPOT_OPENGL) {
-      const glm::dvec3 spotDir = -glm::normalize(glm::dvec3(spot.direction));
-      if (std::abs(glm::dot(Ld, spotDir) - f.spotCullCosine[i]) < kConeTolerance) {
-        bits |= mask::kSpotCone;
-      }
-    }
-    if (glm::length(spot.specular) > 0.0f &&
-        std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
-      bits |= mask::kTerminator;
-    }
-  }
+  if (f.sunSpecular && std::abs(glm::dot(N, L)) < kTerminatorTolerance) bits |= mask::kTerminator;
   return bits;
+}
+
+// The lighting at one point, banded (the frame's cel levels) and unbanded (for the lighting
+// layer), as accumulateLighting sums it: the global ambient, the sun, then each spot in scene
+// order, every term from the shared functions. The per-light terms are evaluated once: the cel
+// bands change only the sun's. A sun that is off (all colours zero) adds exactly 0 and is
+// skipped. Where `full`, the mask bits of the lighting (on N and O as the shaders compute them,
+// whatever the hypothesis).
+void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
+                const glm::dvec3& positionWorld, const glm::dvec3& normalView, bool full,
+                sh::LightTerms& banded, sh::LightTerms& unbanded, unsigned& bits) {
+  const glm::vec3 p = toFloat(positionView), n = toFloat(normalView);
+  const glm::vec3 shaderN = sh::surfaceNormal(n), shaderO = sh::observerDirection(p);
+  glm::vec3 N = shaderN, O = shaderO;
+  if (hypothesisOf(f) == Hypothesis::ObserverWorldPosition) {
+    O = sh::observerDirection(toFloat(positionWorld));
+  } else if (hypothesisOf(f) == Hypothesis::NormalizedPerVertex) {
+    N = n;  // interpolated unit normals, not renormalized
+  }
+  ReachingSpots spots;
+  spotsAt(f, positionView, shaderN, full, spots, bits);
+  if (full) bits |= sunMask(f, mat, shaderN, shaderO);
+
+  sh::LightTerms spotTerms[sh::kMaxSpotLights];
+  for (int i = 0; i < spots.count; ++i) {
+    spotTerms[i] = sh::spotLightContribution(mat, p, N, O, spots.spots[i], f.config);
+  }
+  const auto sum = [&](const sh::ShadingConfig& cfg) {
+    sh::LightTerms s = sh::noLight();
+    s.ambient = f.rig.globalAmbient * mat.ambient;
+    if (f.sunOn) s = sh::addLightTerms(s, sh::directionalLightContribution(mat, N, O, f.rig.sun, cfg));
+    for (int i = 0; i < spots.count; ++i) s = sh::addLightTerms(s, spotTerms[i]);
+    return s;
+  };
+  banded = sum(f.config);
+  unbanded = f.bandsMatter ? sum(f.unbanded) : banded;
 }
 
 // ---- Fragments ------------------------------------------------------------------------------
@@ -443,93 +528,45 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
   return out;
 }
 
-void shade(const Frame& f, const SurfaceLook& look, const TriangleRef& tri, const glm::dvec3& b,
+void shade(const Frame& f, const SurfaceLook& look, const TriangleData& t, const glm::dvec3& b,
            double sx, double sy, bool full, Shaded& out) {
   const Hypothesis h = hypothesisOf(f);
-  glm::dvec3 normalObject[3], normalViewVertex[3];
   glm::dvec3 positionWorld(0.0), normalView(0.0);
   for (int k = 0; k < 3; ++k) {
-    const scenes::Vertex& v = tri.mesh->vertices[tri.index[k]];
-    normalObject[k] = glm::dvec3(v.normal);
-    normalViewVertex[k] = look.normalView * normalObject[k];
-    if (h == Hypothesis::NormalizedPerVertex) {
-      const double length = glm::length(normalViewVertex[k]);
-      if (length > 0.0) normalViewVertex[k] /= length;
-    }
-    positionWorld += b[k] * tri.position(k);
-    normalView += b[k] * normalViewVertex[k];
+    positionWorld += b[k] * t.tri.position(k);
+    normalView += b[k] * t.normalViewVertex[k];
   }
   const glm::dvec3 positionView = glm::dvec3(f.view * glm::dvec4(positionWorld, 1.0));
   out.positionView = positionView;
   out.normalView = normalView;
-  out.uv = uvAt(tri, b);
+  out.uv = uvAt(t, b);
 
   TextureLookup tex;
   const scenes::Texture* texture = h == Hypothesis::NoTexture ? nullptr : look.texture;
-  if (texture) {
-    // Without mipmaps one filter reads level 0 at every lambda (c = 0): lambda matters only
-    // for the NEAREST boundary test's tolerance.
-    const bool mipmapped = texture->sampler.mipmaps && texture->levels.size() > 1;
-    const bool nearest = texture->sampler.filter == scenes::Filter::Nearest;
-    if (mipmapped || (full && nearest)) {
-      levelsOfDetail(f, tri, *texture, sx, sy, mipmapped, tex.lambda);
-    }
-    tex.color[0] = tex.color[1] = tex.color[2] = sampleTexture(*texture, out.uv, tex.lambda[0]);
-    if (mipmapped) {
-      // Trilinear filtering is piecewise linear in lambda, with its kinks at whole levels: the
-      // extremes over [lambda min, lambda max] are at the ends or at the whole levels between.
-      const auto extend = [&](double lambda) {
-        const glm::dvec4 c = sampleTexture(*texture, out.uv, lambda);
-        tex.color[1] = glm::min(tex.color[1], c);
-        tex.color[2] = glm::max(tex.color[2], c);
-      };
-      extend(tex.lambda[1]);
-      extend(tex.lambda[2]);
-      const int last = static_cast<int>(texture->levels.size()) - 1;
-      for (int level = std::max(0, static_cast<int>(std::ceil(tex.lambda[1])));
-           level <= std::min(last, static_cast<int>(std::floor(tex.lambda[2]))); ++level) {
-        extend(level);
-      }
-    }
-    if (!nearest) {
-      // GL implementations keep filtering weights to a few bits (8 on common GPUs and
-      // llvmpipe): with each weight off by up to 2^-9, a bilinear lookup moves by up to 2^-8 of
-      // its texels' spread, and the blend between levels by 2^-9 of theirs.
-      const int last = static_cast<int>(texture->levels.size()) - 1;
-      const int first =
-          mipmapped ? std::clamp(static_cast<int>(std::floor(tex.lambda[1])), 0, last) : 0;
-      const int final =
-          mipmapped ? std::clamp(static_cast<int>(std::ceil(tex.lambda[2])), 0, last) : 0;
-      glm::dvec4 spread(0.0);
-      for (int level = first; level <= final; ++level) {
-        spread = glm::max(
-            spread, linearFootprintSpread(texture->levels[level], texture->sampler.wrap, out.uv));
-      }
-      const glm::dvec4 slack = spread * (3.0 / 512.0);
-      tex.color[1] -= slack;
-      tex.color[2] += slack;
-    }
-    if (full && nearest && nearNearestBoundary(*texture, out.uv, tex.lambda)) {
-      out.mask |= mask::kNearestTexel;
-    }
-  }
+  if (texture) tex = lookUpTexture(f, t, *texture, out.uv, sx, sy, full, out.mask);
 
   sh::LightTerms terms, unbanded;
   if (h == Hypothesis::Gouraud) {
     sh::LightTerms vertexTerms[3], vertexUnbanded[3];
+    unsigned ignored = 0;
     for (int k = 0; k < 3; ++k) {
-      const glm::dvec3 pv = glm::dvec3(f.view * glm::dvec4(tri.position(k), 1.0));
-      lightBoth(f, look.material, pv, tri.position(k), normalViewVertex[k], vertexTerms[k],
-                vertexUnbanded[k]);
+      const glm::dvec3 pv = glm::dvec3(f.view * glm::dvec4(t.tri.position(k), 1.0));
+      lightPoint(f, look.material, pv, t.tri.position(k), t.normalViewVertex[k], false,
+                 vertexTerms[k], vertexUnbanded[k], ignored);
     }
     terms = mixTerms(vertexTerms, b);
     unbanded = mixTerms(vertexUnbanded, b);
+    if (full) {
+      sh::LightTerms unused[2];
+      lightPoint(f, look.material, positionView, positionWorld, normalView, true, unused[0],
+                 unused[1], out.mask);
+    }
   } else {
-    lightBoth(f, look.material, positionView, positionWorld, normalView, terms, unbanded);
+    lightPoint(f, look.material, positionView, positionWorld, normalView, full, terms, unbanded,
+               out.mask);
   }
   for (int i = 0; i < 3; ++i) out.color[i] = compose(look.material, terms, tex.color[i]);
   out.lighting = glm::dvec3(compose(look.material, unbanded, tex.color[0]));
-  if (full) out.mask |= lightingMask(f, look.material, positionView, normalView);
 }
 
 glm::dvec4 blend(const glm::dvec4& src, const glm::dvec4& dst) {
@@ -580,8 +617,8 @@ glm::dvec4 skyColor(const Frame& f, const glm::dvec3& direction, unsigned& bits,
   return sampleCubemap(cube, direction);
 }
 
-void shadeGlass(const Frame& f, const RaySegment& ray, const HitList& hits, double depth, double sx,
-                double sy, bool full, PixelResult& r) {
+void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, const HitList& hits,
+                double depth, double sx, double sy, bool full, PixelResult& r) {
   std::array<GlassFragment, kMaxCollectedHits> fragments;
   int count = 0;
   for (int k = 0; k < hits.count; ++k) {
@@ -604,7 +641,9 @@ void shadeGlass(const Frame& f, const RaySegment& ray, const HitList& hits, doub
       continue;
     }
     g.rank = f.glassLooks[g.tri.surfaceIndex].drawRank;
-    shade(f, f.glassLooks[g.tri.surfaceIndex], g.tri, g.b, sx, sy, full, g.shaded);
+    const SurfaceLook& look = f.glassLooks[g.tri.surfaceIndex];
+    shade(f, look, cache.get(f, f.glass, g.tri.surfaceIndex, g.tri.triangle, look), g.b, sx, sy,
+          full, g.shaded);
     if (full && std::abs(g.t - depth) < kDepthSteps * depthStep(f.camera, g.t) * 2.0) {
       r.mask |= mask::kDepth;
     }
@@ -650,8 +689,16 @@ void shadeGlass(const Frame& f, const RaySegment& ray, const HitList& hits, doub
   }
 }
 
-void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
+// A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
+// glass hits of a packet (12 KB: not to be initialized again for every packet).
+struct Worker {
+  TriangleCache cache;
+  std::array<HitList, kPacketSize> glassHits;
+};
+
+void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 offset, bool full,
                   std::array<PixelResult, kPacketSize>& out) {
+  TriangleCache& cache = worker.cache;
   const CameraModel& camera = f.camera;
   SegmentPacket rays;
   std::array<double, kPacketSize> sampleX{}, sampleY{};
@@ -713,7 +760,9 @@ void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
     bool drawn = false;
     if (opaqueHits[i].surface >= 0) {
       Shaded s;
-      shade(f, f.opaqueLooks[opaqueHits[i].surface], opaqueTri[i], exact[i].b, sx, sy, full, s);
+      const SurfaceLook& look = f.opaqueLooks[opaqueHits[i].surface];
+      shade(f, look, cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look),
+            exact[i].b, sx, sy, full, s);
       for (int k = 0; k < 3; ++k) r.color[k] = s.color[k];
       r.positionView = s.positionView;
       r.normalView = s.normalView;
@@ -758,7 +807,7 @@ void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
   }
 
   if (f.glass.surfaces().empty()) return;
-  std::array<HitList, kPacketSize> glassHits;
+  std::array<HitList, kPacketSize>& glassHits = worker.glassHits;
   traceAll(f.glass, glassRays, glassHits);
   for (int i = 0; i < kPacketSize; ++i) {
     if (!rays[i].active || glassHits[i].count == 0) continue;
@@ -766,7 +815,7 @@ void renderPacket(const Frame& f, int x0, int y0, glm::dvec2 offset, bool full,
       throw UnsupportedScene("more than " + std::to_string(kMaxCollectedHits) +
                              " glass surfaces along one ray: not modelled");
     }
-    shadeGlass(f, rays[i], glassHits[i], depth[i], sampleX[i], sampleY[i], full, out[i]);
+    shadeGlass(f, cache, rays[i], glassHits[i], depth[i], sampleX[i], sampleY[i], full, out[i]);
   }
 }
 
@@ -1015,17 +1064,11 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
 
 // ---- Output ---------------------------------------------------------------------------------
 
+// The frame's output channels, in the order values() fills them; the mask is the last.
+constexpr int kPlaneCount = 29;
+
 struct Planes {
-  float* color[4];
-  float* lodMin[4];
-  float* lodMax[4];
-  float* glassSorted[4];
-  float* position[3];
-  float* normal[3];
-  float* uv[2];
-  float* object;
-  float* lighting[3];
-  float* mask;
+  float* channel[kPlaneCount];
   float* supersampled[4];
 };
 
@@ -1037,46 +1080,60 @@ Planes planesOf(reports::LayeredImage& image, bool supersampled) {
   Planes p{};
   const char* rgba[4] = {"R", "G", "B", "A"};
   const char* xyz[3] = {"X", "Y", "Z"};
+  int k = 0;
+  for (const char* layer :
+       {layers::kColor, layers::kColorLodMin, layers::kColorLodMax, layers::kGlassSorted}) {
+    for (const char* c : rgba) p.channel[k++] = plane(image, layer, c);
+  }
+  for (const char* layer : {layers::kPosition, layers::kNormal}) {
+    for (const char* c : xyz) p.channel[k++] = plane(image, layer, c);
+  }
+  for (int c = 0; c < 3; ++c) p.channel[k++] = plane(image, layers::kLighting, rgba[c]);
+  p.channel[k++] = plane(image, layers::kUv, "U");
+  p.channel[k++] = plane(image, layers::kUv, "V");
+  p.channel[k++] = plane(image, layers::kObject, "id");
+  p.channel[k++] = plane(image, layers::kMask, "bits");
   for (int c = 0; c < 4; ++c) {
-    p.color[c] = plane(image, layers::kColor, rgba[c]);
-    p.lodMin[c] = plane(image, layers::kColorLodMin, rgba[c]);
-    p.lodMax[c] = plane(image, layers::kColorLodMax, rgba[c]);
-    p.glassSorted[c] = plane(image, layers::kGlassSorted, rgba[c]);
     p.supersampled[c] = supersampled ? plane(image, layers::kColorSupersampled, rgba[c]) : nullptr;
   }
-  for (int c = 0; c < 3; ++c) {
-    p.position[c] = plane(image, layers::kPosition, xyz[c]);
-    p.normal[c] = plane(image, layers::kNormal, xyz[c]);
-    p.lighting[c] = plane(image, layers::kLighting, rgba[c]);
-  }
-  p.uv[0] = plane(image, layers::kUv, "U");
-  p.uv[1] = plane(image, layers::kUv, "V");
-  p.object = plane(image, layers::kObject, "id");
-  p.mask = plane(image, layers::kMask, "bits");
   return p;
 }
 
-void write(const Planes& p, std::size_t i, const PixelResult& r) {
-  for (int c = 0; c < 4; ++c) {
-    p.color[c][i] = static_cast<float>(r.color[0][c]);
-    p.lodMin[c][i] = static_cast<float>(r.color[1][c]);
-    p.lodMax[c][i] = static_cast<float>(r.color[2][c]);
-    p.glassSorted[c][i] = static_cast<float>(r.glassSorted[c]);
+// One pixel's output, channel by channel in the order of Planes::channel.
+void values(const PixelResult& r, float (&v)[kPlaneCount]) {
+  int k = 0;
+  for (const glm::dvec4* c : {&r.color[0], &r.color[1], &r.color[2], &r.glassSorted}) {
+    for (int i = 0; i < 4; ++i) v[k++] = static_cast<float>((*c)[i]);
   }
-  if (r.object >= 0) {
+  // Where nothing was drawn the auxiliary layers keep their clear value, 0.
+  const bool drawn = r.object >= 0;
+  glm::dvec3 n(0.0);
+  if (drawn && !r.zeroNormal) {
     const double length = glm::length(r.normalView);
-    glm::dvec3 n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
-    if (r.zeroNormal) n = glm::dvec3(0.0);
-    for (int c = 0; c < 3; ++c) {
-      p.position[c][i] = static_cast<float>(r.positionView[c]);
-      p.normal[c][i] = static_cast<float>(n[c]);
-      p.lighting[c][i] = static_cast<float>(r.lighting[c]);
-    }
-    p.uv[0][i] = static_cast<float>(r.uv.x);
-    p.uv[1][i] = static_cast<float>(r.uv.y);
+    n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
   }
-  p.object[i] = static_cast<float>(r.object);
-  p.mask[i] = static_cast<float>(r.mask);
+  for (int i = 0; i < 3; ++i) v[k++] = drawn ? static_cast<float>(r.positionView[i]) : 0.0f;
+  for (int i = 0; i < 3; ++i) v[k++] = static_cast<float>(n[i]);
+  for (int i = 0; i < 3; ++i) v[k++] = drawn ? static_cast<float>(r.lighting[i]) : 0.0f;
+  v[k++] = drawn ? static_cast<float>(r.uv.x) : 0.0f;
+  v[k++] = drawn ? static_cast<float>(r.uv.y) : 0.0f;
+  v[k++] = static_cast<float>(r.object);
+  v[k++] = static_cast<float>(r.mask);
+}
+
+// Writes one packet's pixels channel after channel (each channel's rows of the tile are
+// contiguous): measured here about 3x faster than pixel after pixel across 29 planes.
+void writePacket(const Planes& p, int x0, int y0, int width, int height,
+                 const std::array<PixelResult, kPacketSize>& results) {
+  float v[kPacketSize][kPlaneCount];
+  for (int i = 0; i < kPacketSize; ++i) values(results[i], v[i]);
+  const int columns = std::min(kTile, width - x0), rows = std::min(kTile, height - y0);
+  for (int k = 0; k < kPlaneCount; ++k) {
+    for (int y = 0; y < rows; ++y) {
+      float* row = p.channel[k] + static_cast<std::size_t>(y0 + y) * width + x0;
+      for (int x = 0; x < columns; ++x) row[x] = v[y * kTile + x][k];
+    }
+  }
 }
 
 }  // namespace
@@ -1107,7 +1164,14 @@ reports::LayeredImage renderReference(const scenes::Scene& scene, int camera, in
   return ReferenceRenderer(scene, settings).render(camera, width, height);
 }
 
-reports::LayeredImage ReferenceRenderer::render(int cameraIndex, int width, int height) const {
+reports::LayeredImage ReferenceRenderer::render(int camera, int width, int height) const {
+  reports::LayeredImage image(1, 1);
+  render(camera, width, height, image);
+  return image;
+}
+
+void ReferenceRenderer::render(int cameraIndex, int width, int height,
+                               reports::LayeredImage& image) const {
   const scenes::Scene& scene = *scene_;
   const ReferenceSettings& settings = settings_;
   validate(scene, cameraIndex, settings);
@@ -1116,7 +1180,7 @@ reports::LayeredImage ReferenceRenderer::render(int cameraIndex, int width, int 
   const RayScene& shells = geometry_->shells;
   const RayScene& glass = geometry_->glass;
 
-  Frame f{scene, camera, settings, opaque, shells, glass, {}, {}, {}, true, {}, {}, {}, {}, {}, {}};
+  Frame f(scene, camera, settings, opaque, shells, glass);
   f.view = camera.viewFromWorld();
   f.eye = glm::dvec3(camera.worldFromView()[3]);
   f.worldFromViewLinear = glm::dmat3(camera.worldFromView());
@@ -1137,8 +1201,14 @@ reports::LayeredImage ReferenceRenderer::render(int cameraIndex, int width, int 
   const sh::DirectionalLight& sun = f.rig.sun;
   f.bandsMatter = f.config.celLevels > 0 &&
                   (glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f);
+  f.sunToLight = sh::safeNormalize(-sun.direction, glm::vec3(0.0f));
+  f.sunLit = glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f;
+  f.sunSpecular = glm::length(sun.specular) > 0.0f;
+  f.sunOn = f.sunLit || glm::length(sun.ambient) > 0.0f;
   for (int i = 0; i < f.rig.spotCount; ++i) {
     const sh::SpotLight& spot = f.rig.spots[i];
+    f.maskSpotDirection[i] = -glm::normalize(glm::dvec3(spot.direction));
+    f.spotSpecular[i] = glm::length(spot.specular) > 0.0f;
     const double cosDelta =
         std::max(std::cos(static_cast<double>(spot.openingAngle) * std::numbers::pi / 180.0), 0.0);
     f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
@@ -1151,7 +1221,10 @@ reports::LayeredImage ReferenceRenderer::render(int cameraIndex, int width, int 
   rankGlass(f, f.glassLooks);
 
   const bool supersampled = settings.samplesPerAxis > 1;
-  reports::LayeredImage image = layers::makeReferenceImage(width, height, supersampled);
+  if (image.width() != width || image.height() != height ||
+      image.channelNames() != layers::makeReferenceImage(1, 1, supersampled).channelNames()) {
+    image = layers::makeReferenceImage(width, height, supersampled);
+  }
   const Planes planes = planesOf(image, supersampled);
   std::vector<EdgeIds> pixels(static_cast<std::size_t>(width) * height);
 
@@ -1161,23 +1234,24 @@ reports::LayeredImage ReferenceRenderer::render(int cameraIndex, int width, int 
       tbb::blocked_range2d<int>(0, tilesY, 0, tilesX), [&](const tbb::blocked_range2d<int>& r) {
         _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
         std::array<PixelResult, kPacketSize> results, samples;
+        Worker worker;
         std::array<glm::dvec4, kPacketSize> sum;
         for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty) {
           for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
             const int x0 = tx * kTile, y0 = ty * kTile;
-            renderPacket(f, x0, y0, {0.5, 0.5}, true, results);
+            renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
+            writePacket(planes, x0, y0, width, height, results);
             for (int i = 0; i < kPacketSize; ++i) {
               const int x = x0 + i % kTile, y = y0 + i / kTile;
               if (x >= width || y >= height) continue;
-              const std::size_t index = static_cast<std::size_t>(y) * width + x;
-              write(planes, index, results[i]);
-              pixels[index] = results[i].ids;
+              pixels[static_cast<std::size_t>(y) * width + x] = results[i].ids;
             }
             if (!supersampled) continue;
             sum.fill(glm::dvec4(0.0));
             for (int sy = 0; sy < n; ++sy) {
               for (int sx = 0; sx < n; ++sx) {
-                renderPacket(f, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
+                renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false,
+                             samples);
                 for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
               }
             }
@@ -1192,8 +1266,7 @@ reports::LayeredImage ReferenceRenderer::render(int cameraIndex, int width, int 
           }
         }
       });
-  markEdges(f, pixels, planes.mask);
-  return image;
+  markEdges(f, pixels, planes.channel[kPlaneCount - 1]);
 }
 
 }  // namespace truelight::rt

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace truelight::rt {
 
@@ -10,6 +12,8 @@ namespace {
 
 int wrapIndex(int i, int size, scenes::Wrap wrap) {
   if (wrap == scenes::Wrap::Repeat) {
+    // Power-of-two sizes (the common case) wrap with a mask: the same index, no division.
+    if ((size & (size - 1)) == 0) return i & (size - 1);
     const int r = i % size;
     return r < 0 ? r + size : r;
   }
@@ -34,34 +38,104 @@ int floorIndex(double u) {
   return static_cast<int>(f);
 }
 
+// The four texels a LINEAR lookup at (s, t) reads and its weights along s and t.
+struct LinearFootprint {
+  glm::dvec4 t00, t10, t01, t11;
+  double a = 0.0, b = 0.0;
+};
+
+LinearFootprint linearFootprint(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
+  const double u = prepare(st.x, wrap) * image.width;
+  const double v = prepare(st.y, wrap) * image.height;
+  const int i0 = floorIndex(u - 0.5), j0 = floorIndex(v - 0.5);
+  LinearFootprint p;
+  p.a = (u - 0.5) - std::floor(u - 0.5);
+  p.b = (v - 0.5) - std::floor(v - 0.5);
+  const int x0 = wrapIndex(i0, image.width, wrap), x1 = wrapIndex(i0 + 1, image.width, wrap);
+  const int y0 = wrapIndex(j0, image.height, wrap), y1 = wrapIndex(j0 + 1, image.height, wrap);
+  p.t00 = texel(image, x0, y0);
+  p.t10 = texel(image, x1, y0);
+  p.t01 = texel(image, x0, y1);
+  p.t11 = texel(image, x1, y1);
+  return p;
+}
+
+glm::dvec4 filtered(const LinearFootprint& p) {
+  const double a = p.a, b = p.b;
+  return (1.0 - a) * (1.0 - b) * p.t00 + a * (1.0 - b) * p.t10 + (1.0 - a) * b * p.t01 +
+         a * b * p.t11;
+}
+
+glm::dvec4 spreadOf(const LinearFootprint& p) {
+  return glm::max(glm::max(p.t00, p.t10), glm::max(p.t01, p.t11)) -
+         glm::min(glm::min(p.t00, p.t10), glm::min(p.t01, p.t11));
+}
+
+glm::dvec4 nearestTexel(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
+  const double u = prepare(st.x, wrap) * image.width;
+  const double v = prepare(st.y, wrap) * image.height;
+  return texel(image, wrapIndex(floorIndex(u), image.width, wrap),
+               wrapIndex(floorIndex(v), image.height, wrap));
+}
+
 }  // namespace
 
 glm::dvec4 sampleLevel(const scenes::Image& image, scenes::Wrap wrap, scenes::Filter filter,
                        glm::dvec2 st) {
-  const double u = prepare(st.x, wrap) * image.width;
-  const double v = prepare(st.y, wrap) * image.height;
-  if (filter == scenes::Filter::Nearest) {
-    return texel(image, wrapIndex(floorIndex(u), image.width, wrap),
-                 wrapIndex(floorIndex(v), image.height, wrap));
-  }
-  const int i0 = floorIndex(u - 0.5), j0 = floorIndex(v - 0.5);
-  const double a = (u - 0.5) - std::floor(u - 0.5);
-  const double b = (v - 0.5) - std::floor(v - 0.5);
-  const int x0 = wrapIndex(i0, image.width, wrap), x1 = wrapIndex(i0 + 1, image.width, wrap);
-  const int y0 = wrapIndex(j0, image.height, wrap), y1 = wrapIndex(j0 + 1, image.height, wrap);
-  return (1.0 - a) * (1.0 - b) * texel(image, x0, y0) + a * (1.0 - b) * texel(image, x1, y0) +
-         (1.0 - a) * b * texel(image, x0, y1) + a * b * texel(image, x1, y1);
+  if (filter == scenes::Filter::Nearest) return nearestTexel(image, wrap, st);
+  return filtered(linearFootprint(image, wrap, st));
 }
 
 glm::dvec4 linearFootprintSpread(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
-  const double u = prepare(st.x, wrap) * image.width;
-  const double v = prepare(st.y, wrap) * image.height;
-  const int i0 = floorIndex(u - 0.5), j0 = floorIndex(v - 0.5);
-  const int x0 = wrapIndex(i0, image.width, wrap), x1 = wrapIndex(i0 + 1, image.width, wrap);
-  const int y0 = wrapIndex(j0, image.height, wrap), y1 = wrapIndex(j0 + 1, image.height, wrap);
-  const glm::dvec4 a = texel(image, x0, y0), b = texel(image, x1, y0);
-  const glm::dvec4 c = texel(image, x0, y1), d = texel(image, x1, y1);
-  return glm::max(glm::max(a, b), glm::max(c, d)) - glm::min(glm::min(a, b), glm::min(c, d));
+  return spreadOf(linearFootprint(image, wrap, st));
+}
+
+TextureAt::TextureAt(const scenes::Texture& texture, glm::dvec2 st)
+    : texture_(&texture), st_(st), mipmapped_(texture.sampler.mipmaps && texture.levels.size() > 1) {
+  if (texture.levels.empty()) throw std::invalid_argument("a texture without levels");
+}
+
+const TextureAt::Level& TextureAt::level(int index) const {
+  if (index < 0 || index >= static_cast<int>(texture_->levels.size())) {
+    throw std::out_of_range("texture level " + std::to_string(index) + " does not exist");
+  }
+  if (index >= kCachedLevels) {
+    overflow_ = compute(index);
+    return overflow_;
+  }
+  if ((known_ & (1u << index)) == 0) {
+    cache_[index] = compute(index);
+    known_ |= 1u << index;
+  }
+  return cache_[index];
+}
+
+TextureAt::Level TextureAt::compute(int index) const {
+  const scenes::Image& image = texture_->levels[index];
+  const scenes::Sampler& sampler = texture_->sampler;
+  Level out;
+  if (sampler.filter == scenes::Filter::Nearest) {
+    out.value = nearestTexel(image, sampler.wrap, st_);
+  } else {
+    const LinearFootprint p = linearFootprint(image, sampler.wrap, st_);
+    out.value = filtered(p);
+    out.spread = spreadOf(p);
+  }
+  return out;
+}
+
+glm::dvec4 TextureAt::sample(double lambda) const {
+  // c = 0: the magnification filter equals the minification one within a level (8.14.3).
+  if (lambda <= 0.0 || !mipmapped_) return level(0).value;
+  const int q = static_cast<int>(texture_->levels.size()) - 1;
+  if (lambda >= q) return level(q).value;
+  const int d1 = static_cast<int>(std::floor(lambda));
+  const double f = lambda - d1;
+  return (1.0 - f) * level(d1).value + f * level(d1 + 1).value;
+}
+
+glm::dvec4 sampleTexture(const scenes::Texture& texture, glm::dvec2 st, double lambda) {
+  return TextureAt(texture, st).sample(lambda);
 }
 
 double nearestTexelBoundaryDistance(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
@@ -85,8 +159,11 @@ double nearestTexelBoundaryDistance(const scenes::Image& image, scenes::Wrap wra
 
 double scaleFactor(const scenes::Image& level0, const UvDerivatives& d) {
   const double w = level0.width, h = level0.height;
-  const double x = std::hypot(w * d.dx.x, h * d.dx.y);
-  const double y = std::hypot(w * d.dy.x, h * d.dy.y);
+  // sqrt of the sum of squares rather than std::hypot (several times slower here): derivatives
+  // of texture coordinates are far from double's overflow and underflow.
+  const double ux = w * d.dx.x, vx = h * d.dx.y, uy = w * d.dy.x, vy = h * d.dy.y;
+  const double x = std::sqrt(ux * ux + vx * vx);
+  const double y = std::sqrt(uy * uy + vy * vy);
   return std::max(x, y);
 }
 
@@ -106,21 +183,6 @@ double levelOfDetail(const scenes::Texture& texture, double rho) {
   // TEXTURE_MIN_LOD / MAX_LOD default to -1000 / 1000; log2(0) = -inf clamps to -1000.
   const double lambda = std::log2(rho) + texture.sampler.lodBias;
   return std::clamp(std::isnan(lambda) ? 0.0 : lambda, -1000.0, 1000.0);
-}
-
-glm::dvec4 sampleTexture(const scenes::Texture& texture, glm::dvec2 st, double lambda) {
-  const scenes::Sampler& sampler = texture.sampler;
-  // c = 0: the magnification filter equals the minification one within a level (8.14.3).
-  if (lambda <= 0.0 || !sampler.mipmaps || texture.levels.size() == 1) {
-    return sampleLevel(texture.levels[0], sampler.wrap, sampler.filter, st);
-  }
-  const int q = static_cast<int>(texture.levels.size()) - 1;
-  if (lambda >= q) return sampleLevel(texture.levels[q], sampler.wrap, sampler.filter, st);
-  const int d1 = static_cast<int>(std::floor(lambda));
-  const double f = lambda - d1;
-  const glm::dvec4 t1 = sampleLevel(texture.levels[d1], sampler.wrap, sampler.filter, st);
-  const glm::dvec4 t2 = sampleLevel(texture.levels[d1 + 1], sampler.wrap, sampler.filter, st);
-  return (1.0 - f) * t1 + f * t2;
 }
 
 int nearestLevel(const scenes::Texture& texture, double lambda) {

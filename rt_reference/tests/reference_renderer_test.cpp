@@ -313,6 +313,30 @@ TEST(ReferenceRenderer, IdenticalBytesOnOneAndTwoThreads) {
   }
 }
 
+// Rendering into an image that holds another frame (another camera, same size) must overwrite
+// every channel of every pixel: the sky, where nothing is drawn, included.
+TEST(ReferenceRenderer, RenderingIntoAUsedImageLeavesNothingOfTheLastFrame) {
+  const scenes::Scene scene =
+      scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
+  const ReferenceRenderer renderer(scene, {});
+  const int close = scene.findCamera("close"), above = scene.findCamera("above");
+  const reports::LayeredImage fresh = renderer.render(close, 160, 90);
+  reports::LayeredImage reused = renderer.render(above, 160, 90);
+  const float* before = reused.channel("color.R").data();
+  renderer.render(close, 160, 90, reused);
+  EXPECT_EQ(reused.channel("color.R").data(), before) << "the image's memory was not reused";
+  ASSERT_EQ(fresh.channelNames(), reused.channelNames());
+  for (const std::string& name : fresh.channelNames()) {
+    const auto& a = fresh.channel(name);
+    const auto& b = reused.channel(name);
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << name;
+  }
+  reports::LayeredImage other(4, 4);  // another layout is replaced
+  renderer.render(close, 160, 90, other);
+  EXPECT_EQ(other.channelNames(), fresh.channelNames());
+  EXPECT_EQ(other.channel("mask.bits"), fresh.channel("mask.bits"));
+}
+
 TEST(ReferenceRenderer, RefusesBadInputWithAClearMessage) {
   scenes::Scene scene = headOnSquare(glm::vec3(1.0f), glm::vec3(1.0f));
   EXPECT_THROW(renderReference(scene, 0, 0, 10, {}), std::invalid_argument);

@@ -59,6 +59,10 @@ class ReferenceRenderer {
 
   // Throws std::invalid_argument for a bad camera index or size (CameraModel's checks).
   reports::LayeredImage render(int camera, int width, int height) const;
+  // The same frame into `image`, reusing its memory where it already has this frame's size and
+  // layers (the frames of a viewer, a benchmark or a sweep); otherwise it is replaced. Every
+  // channel of every pixel is written.
+  void render(int camera, int width, int height, reports::LayeredImage& image) const;
 
  private:
   struct Geometry;

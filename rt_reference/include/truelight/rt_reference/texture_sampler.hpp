@@ -9,6 +9,8 @@
 // LINEAR, floor(t * h) under NEAREST.
 #pragma once
 
+#include <string>
+
 #include <glm/glm.hpp>
 
 #include "truelight/scenes/scene.hpp"
@@ -41,6 +43,35 @@ double scaleFactorUpperBound(const scenes::Image& level0, const UvDerivatives& d
 
 // lambda = log2(rho) + bias, as equation 8.6 computes it (TEXTURE_MIN/MAX_LOD at their defaults).
 double levelOfDetail(const scenes::Texture& texture, double rho);
+
+// One texture at one (s, t), looked up at several levels of detail: each level's filtered value
+// (and, under LINEAR, the spread of its four texels) is computed once, on first use, so that the
+// ends of a LOD range, the whole levels between and the nominal lambda share their texel reads.
+// sample(lambda) is sampleTexture(texture, st, lambda), bit for bit.
+class TextureAt {
+ public:
+  struct Level {
+    glm::dvec4 value{0.0};   // the level filtered with the texture's filter
+    glm::dvec4 spread{0.0};  // LINEAR: per channel, max - min of the four texels read; else 0
+  };
+
+  TextureAt(const scenes::Texture& texture, glm::dvec2 st);
+  const Level& level(int index) const;
+  glm::dvec4 sample(double lambda) const;
+  bool mipmapped() const { return mipmapped_; }
+  int levelCount() const { return static_cast<int>(texture_->levels.size()); }
+
+ private:
+  static constexpr int kCachedLevels = 16;  // a 32768-texel level 0 has 16 levels
+  Level compute(int index) const;
+
+  const scenes::Texture* texture_;
+  glm::dvec2 st_;
+  bool mipmapped_;
+  mutable unsigned known_ = 0;  // bit i: cache_[i] is computed
+  mutable Level cache_[kCachedLevels];
+  mutable Level overflow_;
+};
 
 // The texture at (s, t) with level of detail lambda: magnification for lambda <= 0 (the
 // magnification filter), minification otherwise (the level 0 filter without mipmaps, between
