@@ -66,8 +66,8 @@ struct SurfaceLook {
 };
 
 struct Frame {
-  Frame(const scenes::Scene& s, const CameraModel& c, const ReferenceSettings& st, const RayScene& o,
-        const RayScene& sh, const RayScene& g)
+  Frame(const scenes::Scene& s, const CameraModel& c, const ReferenceSettings& st,
+        const RayScene& o, const RayScene& sh, const RayScene& g)
       : scene(s), camera(c), settings(st), opaque(o), shells(sh), glass(g) {}
   const scenes::Scene& scene;
   const CameraModel& camera;
@@ -85,7 +85,7 @@ struct Frame {
   glm::dvec3 maskSpotDirection[sh::kMaxSpotLights]{};
   bool spotSpecular[sh::kMaxSpotLights]{};
   glm::vec3 sunToLight{0.0f};
-  bool sunOn = false;  // any colour (ambient included) non-zero
+  bool sunOn = false;   // any colour (ambient included) non-zero
   bool sunLit = false;  // diffuse or specular non-zero
   bool sunSpecular = false;
   std::vector<SurfaceLook> opaqueLooks;
@@ -385,7 +385,8 @@ TextureLookup lookUpTexture(const Frame& f, const TriangleData& t, const scenes:
     const int final =
         mipmapped ? std::clamp(static_cast<int>(std::ceil(tex.lambda[2])), 0, last) : 0;
     glm::dvec4 spread(0.0);
-    for (int level = first; level <= final; ++level) spread = glm::max(spread, at.level(level).spread);
+    for (int level = first; level <= final; ++level)
+      spread = glm::max(spread, at.level(level).spread);
     const glm::dvec4 slack = spread * (3.0 / 512.0);
     tex.color[1] -= slack;
     tex.color[2] += slack;
@@ -490,7 +491,8 @@ void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& posit
   const auto sum = [&](const sh::ShadingConfig& cfg) {
     sh::LightTerms s = sh::noLight();
     s.ambient = f.rig.globalAmbient * mat.ambient;
-    if (f.sunOn) s = sh::addLightTerms(s, sh::directionalLightContribution(mat, N, O, f.rig.sun, cfg));
+    if (f.sunOn)
+      s = sh::addLightTerms(s, sh::directionalLightContribution(mat, N, O, f.rig.sun, cfg));
     for (int i = 0; i < spots.count; ++i) s = sh::addLightTerms(s, spotTerms[i]);
     return s;
   };
@@ -1250,8 +1252,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
             sum.fill(glm::dvec4(0.0));
             for (int sy = 0; sy < n; ++sy) {
               for (int sx = 0; sx < n; ++sx) {
-                renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false,
-                             samples);
+                renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
                 for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
               }
             }

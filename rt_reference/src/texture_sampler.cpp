@@ -91,7 +91,9 @@ glm::dvec4 linearFootprintSpread(const scenes::Image& image, scenes::Wrap wrap, 
 }
 
 TextureAt::TextureAt(const scenes::Texture& texture, glm::dvec2 st)
-    : texture_(&texture), st_(st), mipmapped_(texture.sampler.mipmaps && texture.levels.size() > 1) {
+    : texture_(&texture),
+      st_(st),
+      mipmapped_(texture.sampler.mipmaps && texture.levels.size() > 1) {
   if (texture.levels.empty()) throw std::invalid_argument("a texture without levels");
 }
 
