@@ -34,7 +34,9 @@ namespace sh = shading;
 namespace layers = reports::layers;
 namespace mask = reports::layers::mask;
 
-constexpr int kTile = 4;  // 4x4 pixels: one 16-wide packet
+// One 16-wide packet: TILE_W x TILE_H pixels.
+constexpr int kTileW = 4, kTileH = 4;
+static_assert(kTileW * kTileH == kPacketSize);
 // Measured (bench/rt_reference_bench, BM_PrimaryVisibility/0..2, street night, 1 thread):
 // LOW, MEDIUM and HIGH trace the street alike (19.8, 20.2, 20.1 Mrays/s, within noise) and the
 // three scenes build in about 1 ms; the frame's time is shading, not traversal.
@@ -223,7 +225,7 @@ bool continuous(const TriangleRef& a, const TriangleRef& b) {
 // The view-space depth resolution of a 24-bit depth buffer at view depth d (> 0).
 double depthStep(const CameraModel& camera, double d) {
   const double n = camera.near(), fa = camera.far();
-  return std::ldexp(1.0, -24) * (fa - n) * d * d / (fa * n);
+  return 0x1p-24 * (fa - n) * d * d / (fa * n);
 }
 
 // ---- Per-triangle data ----------------------------------------------------------------------
@@ -239,6 +241,13 @@ struct TriangleData {
   ScreenPlane plane;
   glm::dvec3 normalViewVertex[3];
   glm::dvec2 uv[3];
+  // The bounds of the scale factor over a 2x2 quad's fine and coarse derivatives (the same for
+  // its four pixels): the last quads seen, by the parity of their column and row.
+  struct QuadBounds {
+    int column = -1, windowRow = -1;
+    double low = 0.0, high = 0.0;
+  };
+  QuadBounds quads[4];
 };
 
 glm::dvec2 uvAt(const TriangleData& t, const glm::dvec3& b) {
@@ -249,13 +258,14 @@ glm::dvec2 uvAt(const TriangleData& t, const glm::dvec3& b) {
 
 class TriangleCache {
  public:
-  const TriangleData& get(const Frame& f, const RayScene& set, int surface, int triangle,
-                          const SurfaceLook& look) {
+  TriangleData& get(const Frame& f, const RayScene& set, int surface, int triangle,
+                    const SurfaceLook& look) {
     TriangleData& d = entries_[(static_cast<unsigned>(triangle) * 7u + surface) % kEntries];
     if (d.set == &set && d.surface == surface && d.triangle == triangle) return d;
     d.set = &set;
     d.surface = surface;
     d.triangle = triangle;
+    for (TriangleData::QuadBounds& q : d.quads) q = TriangleData::QuadBounds{};
     d.tri = triangleOf(f, set, surface, triangle);
     d.plane = ScreenPlane(f, d.tri);
     for (int k = 0; k < 3; ++k) {
@@ -286,8 +296,8 @@ struct TextureLookup {
 // The range of lambda GL allows: derivatives per 2x2 quad (fine: this row and column; coarse:
 // the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
 // is equation 8.7 with the exact derivatives at the sample.
-void levelsOfDetail(const Frame& f, const TriangleData& t, const scenes::Texture& texture,
-                    double sx, double sy, bool quad, double (&lambda)[3]) {
+void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& texture, double sx,
+                    double sy, bool quad, double (&lambda)[3]) {
   const scenes::Image& level0 = texture.levels[0];
   const ScreenPlane& plane = t.plane;
   const auto uv = [&](double x, double y) {
@@ -311,22 +321,31 @@ void levelsOfDetail(const Frame& f, const TriangleData& t, const scenes::Texture
   // Quads are aligned on even window coordinates; window y grows upwards (row 0 is the top).
   const int column = static_cast<int>(std::floor(sx)), row = static_cast<int>(std::floor(sy));
   const int windowY = f.camera.height() - 1 - row;
-  const double px = (column % 2 == 0) ? 1.0 : -1.0;   // the quad's other column
-  const double py = (windowY % 2 == 0) ? -1.0 : 1.0;  // the quad's other row (image rows)
-  const double cx = column + 0.5, cy = row + 0.5;
-  const glm::dvec2 c = uv(cx, cy), cxo = uv(cx + px, cy), cyo = uv(cx, cy + py);
-  const glm::dvec2 co = uv(cx + px, cy + py);
-  const glm::dvec2 dxFine = (cxo - c) * px, dxCoarse = (co - cyo) * px;
-  const glm::dvec2 dyFine = (cyo - c) * py, dyCoarse = (co - cxo) * py;
-  double low = scaleFactorLowerBound(level0, exact);
-  double high = scaleFactorUpperBound(level0, exact);
-  for (const glm::dvec2& dx : {dxFine, dxCoarse}) {
-    for (const glm::dvec2& dy : {dyFine, dyCoarse}) {
-      const UvDerivatives d{dx, dy};
-      low = std::min(low, scaleFactorLowerBound(level0, d));
-      high = std::max(high, scaleFactorUpperBound(level0, d));
+  TriangleData::QuadBounds& bounds = t.quads[(column & 1) + 2 * (windowY & 1)];
+  if (bounds.column != (column & ~1) || bounds.windowRow != (windowY & ~1)) {
+    // The quad's four centres (its pixels' own and their partners'), as the triangle's plane
+    // extends to them (helper invocations): the same four values for each of its pixels.
+    const double px = (column % 2 == 0) ? 1.0 : -1.0;   // the quad's other column
+    const double py = (windowY % 2 == 0) ? -1.0 : 1.0;  // the quad's other row (image rows)
+    const double cx = column + 0.5, cy = row + 0.5;
+    const glm::dvec2 c = uv(cx, cy), cxo = uv(cx + px, cy), cyo = uv(cx, cy + py);
+    const glm::dvec2 co = uv(cx + px, cy + py);
+    const glm::dvec2 dxFine = (cxo - c) * px, dxCoarse = (co - cyo) * px;
+    const glm::dvec2 dyFine = (cyo - c) * py, dyCoarse = (co - cxo) * py;
+    bounds.low = std::numeric_limits<double>::infinity();
+    bounds.high = -bounds.low;
+    for (const glm::dvec2& dx : {dxFine, dxCoarse}) {
+      for (const glm::dvec2& dy : {dyFine, dyCoarse}) {
+        const UvDerivatives d{dx, dy};
+        bounds.low = std::min(bounds.low, scaleFactorLowerBound(level0, d));
+        bounds.high = std::max(bounds.high, scaleFactorUpperBound(level0, d));
+      }
     }
+    bounds.column = column & ~1;
+    bounds.windowRow = windowY & ~1;
   }
+  const double low = std::min(scaleFactorLowerBound(level0, exact), bounds.low);
+  const double high = std::max(scaleFactorUpperBound(level0, exact), bounds.high);
   lambda[1] = levelOfDetail(texture, low) - kLodSlack;
   lambda[2] = levelOfDetail(texture, high) + kLodSlack;
 }
@@ -350,7 +369,7 @@ bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, const do
 
 // The texture at a fragment: the nominal lookup, and the least and greatest values over the
 // LOD range and the filtering slack; the NEAREST texel-boundary bit where `full`.
-TextureLookup lookUpTexture(const Frame& f, const TriangleData& t, const scenes::Texture& texture,
+TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Texture& texture,
                             glm::dvec2 st, double sx, double sy, bool full, unsigned& bits) {
   TextureLookup tex;
   // Without mipmaps one filter reads level 0 at every lambda (c = 0): lambda matters only for
@@ -406,6 +425,8 @@ struct ReachingSpots {
 };
 
 constexpr double kCullMargin = 1e-3;
+static_assert(kConeTolerance < kCullMargin,
+              "the cone-edge bit is computed for reaching spots only");
 
 bool nearBand(double x, int levels, double tolerance) {
   if (levels <= 0) return false;
@@ -413,13 +434,28 @@ bool nearBand(double x, int levels, double tolerance) {
   return k >= 1.0 && k <= levels && std::abs(scaled - k) < tolerance * levels;
 }
 
-// The spots reaching positionView and, where `full`, the mask bits of the spots at that point
-// (its cone edges; the terminator of a spot with specular light, on the unit normal N).
+// Whether the spot may reach a point toLight away from it: not more than kCullMargin (in
+// cosine) outside its outer cone. dot(toLight / |toLight|, -direction) < k without a square
+// root or a division: the test runs for every spot at every fragment.
+bool mayReach(const glm::dvec3& toLight, const glm::dvec3& direction, double k) {
+  const double c = -glm::dot(toLight, direction), d2 = glm::dot(toLight, toLight);
+  if (!(d2 > 0.0)) return true;  // at the spot itself: the shared functions decide
+  const double kd2 = k * k * d2;
+  const bool outside = k >= 0.0 ? (c < 0.0 || c * c < kd2) : (c < 0.0 && c * c > kd2);
+  return !outside;
+}
+
+// The spots reaching positionView and, where `full`, their mask bits at that point (the cone
+// edge; the terminator of a spot with specular light, on the unit normal N). A spot that does
+// not reach the point adds exactly 0 however close to its edge or terminator the point lies.
 void spotsAt(const Frame& f, const glm::dvec3& positionView, const glm::vec3& N, bool full,
              ReachingSpots& out, unsigned& bits) {
   out.count = 0;
   for (int i = 0; i < f.rig.spotCount; ++i) {
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
+    if (!mayReach(toLight, f.rig.spotDirectionView[i], f.spotCullCosine[i] - kCullMargin)) {
+      continue;
+    }
     const double d = glm::length(toLight);
     if (full && d > 0.0) {
       const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
@@ -430,10 +466,6 @@ void spotsAt(const Frame& f, const glm::dvec3& positionView, const glm::vec3& N,
       if (f.spotSpecular[i] && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
         bits |= mask::kTerminator;
       }
-    }
-    if (d > 0.0 &&
-        glm::dot(toLight / d, -f.rig.spotDirectionView[i]) < f.spotCullCosine[i] - kCullMargin) {
-      continue;
     }
     sh::SpotLight& spot = out.spots[out.count++];
     spot = f.rig.spots[i];
@@ -530,8 +562,8 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
   return out;
 }
 
-void shade(const Frame& f, const SurfaceLook& look, const TriangleData& t, const glm::dvec3& b,
-           double sx, double sy, bool full, Shaded& out) {
+void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::dvec3& b, double sx,
+           double sy, bool full, Shaded& out) {
   const Hypothesis h = hypothesisOf(f);
   glm::dvec3 positionWorld(0.0), normalView(0.0);
   for (int k = 0; k < 3; ++k) {
@@ -599,6 +631,17 @@ struct PixelResult {
   unsigned mask = 0;
   EdgeIds ids;
 };
+
+// What every pixel starts from; the surface values (position, normal, lighting, uv) are set
+// wherever something is drawn and read nowhere else, so they are not cleared (a packet's 16
+// results are 4 KB: clearing them all was a measurable part of the frame).
+void reset(PixelResult& r) {
+  r.color[0] = r.color[1] = r.color[2] = r.glassSorted = glm::dvec4(0.0);
+  r.object = -1;
+  r.zeroNormal = false;
+  r.mask = 0;
+  r.ids = EdgeIds{};
+}
 
 struct GlassFragment {
   TriangleRef tri;
@@ -705,7 +748,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
   SegmentPacket rays;
   std::array<double, kPacketSize> sampleX{}, sampleY{};
   for (int i = 0; i < kPacketSize; ++i) {
-    const int x = x0 + i % kTile, y = y0 + i / kTile;
+    const int x = x0 + i % kTileW, y = y0 + i / kTileW;
     RaySegment& ray = rays[i];
     ray.active = x < camera.width() && y < camera.height();
     sampleX[i] = x + offset.x;
@@ -716,7 +759,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     ray.direction = f.worldFromViewLinear * (view / length);
     ray.tnear = camera.near() * length;
     ray.tfar = camera.far() * length;
-    out[i] = PixelResult{};
+    reset(out[i]);
   }
 
   std::array<SurfaceHit, kPacketSize> opaqueHits, shellHits, fightHits;
@@ -1128,12 +1171,14 @@ void values(const PixelResult& r, float (&v)[kPlaneCount]) {
 void writePacket(const Planes& p, int x0, int y0, int width, int height,
                  const std::array<PixelResult, kPacketSize>& results) {
   float v[kPacketSize][kPlaneCount];
-  for (int i = 0; i < kPacketSize; ++i) values(results[i], v[i]);
-  const int columns = std::min(kTile, width - x0), rows = std::min(kTile, height - y0);
+  const int columns = std::min(kTileW, width - x0), rows = std::min(kTileH, height - y0);
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < columns; ++x) values(results[y * kTileW + x], v[y * kTileW + x]);
+  }
   for (int k = 0; k < kPlaneCount; ++k) {
     for (int y = 0; y < rows; ++y) {
       float* row = p.channel[k] + static_cast<std::size_t>(y0 + y) * width + x0;
-      for (int x = 0; x < columns; ++x) row[x] = v[y * kTile + x][k];
+      for (int x = 0; x < columns; ++x) row[x] = v[y * kTileW + x][k];
     }
   }
 }
@@ -1230,7 +1275,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   const Planes planes = planesOf(image, supersampled);
   std::vector<EdgeIds> pixels(static_cast<std::size_t>(width) * height);
 
-  const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
+  const int tilesX = (width + kTileW - 1) / kTileW, tilesY = (height + kTileH - 1) / kTileH;
   const int n = settings.samplesPerAxis;
   tbb::parallel_for(
       tbb::blocked_range2d<int>(0, tilesY, 0, tilesX), [&](const tbb::blocked_range2d<int>& r) {
@@ -1240,11 +1285,11 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
         std::array<glm::dvec4, kPacketSize> sum;
         for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty) {
           for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
-            const int x0 = tx * kTile, y0 = ty * kTile;
+            const int x0 = tx * kTileW, y0 = ty * kTileH;
             renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
             writePacket(planes, x0, y0, width, height, results);
             for (int i = 0; i < kPacketSize; ++i) {
-              const int x = x0 + i % kTile, y = y0 + i / kTile;
+              const int x = x0 + i % kTileW, y = y0 + i / kTileW;
               if (x >= width || y >= height) continue;
               pixels[static_cast<std::size_t>(y) * width + x] = results[i].ids;
             }
@@ -1257,7 +1302,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
               }
             }
             for (int i = 0; i < kPacketSize; ++i) {
-              const int x = x0 + i % kTile, y = y0 + i / kTile;
+              const int x = x0 + i % kTileW, y = y0 + i / kTileW;
               if (x >= width || y >= height) continue;
               const std::size_t index = static_cast<std::size_t>(y) * width + x;
               for (int c = 0; c < 4; ++c) {

@@ -40,7 +40,8 @@ inline constexpr unsigned kSpotCone = 1u << 2;      // |cos gamma - cos delta| <
 inline constexpr unsigned kCelBand = 1u << 3;       // a sun factor within tolerance of a cel band
 inline constexpr unsigned kNearestTexel = 1u << 4;  // a NEAREST lookup near a texel boundary
 inline constexpr unsigned kOutline = 1u << 5;       // near an edge of an outline shell
-inline constexpr unsigned kTerminator = 1u << 6;    // N.L within 1e-4 of 0 (specular switches)
+inline constexpr unsigned kTerminator = 1u << 6;    // N.L within 1e-4 of 0 for a light that
+                                                    // reaches the point (specular switches)
 inline constexpr unsigned kGlass = 1u << 7;         // glass blended here (aux layers: opaque only)
 inline constexpr unsigned kCubeSeam = 1u << 8;      // sky within one texel of a cubemap face edge
 }  // namespace mask
