@@ -1087,24 +1087,21 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
   const IdPlane opaque{&pixels, &EdgeIds::opaqueSurface, &EdgeIds::opaqueTriangle, &f.opaque};
   const IdPlane shells{&pixels, &EdgeIds::shellSurface, &EdgeIds::shellTriangle, &f.shells};
   const IdPlane glass{&pixels, &EdgeIds::glassSurface, &EdgeIds::glassTriangle, &f.glass};
-  std::vector<unsigned> bits(pixels.size(), 0u);
+  // Each pixel's bits are added by the one task that owns its row; the ids it reads are final.
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
     for (int y = rows.begin(); y != rows.end(); ++y) {
       for (int x = 0; x < w; ++x) {
+        if (!neighbourhoodDiffers(pixels, w, h, x, y)) continue;
+        const std::size_t i = static_cast<std::size_t>(y) * w + x;
         unsigned b = 0;
-        if (neighbourhoodDiffers(pixels, w, h, x, y)) {
-          if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
-          if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
-          b |= probeAround(f, pixels[static_cast<std::size_t>(y) * w + x], x, y);
-        }
-        bits[static_cast<std::size_t>(y) * w + x] = b;
+        if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
+        if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
+        b |= probeAround(f, pixels[i], x, y);
+        if (b != 0) maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | b);
       }
     }
   });
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | bits[i]);
-  }
 }
 
 // ---- Output ---------------------------------------------------------------------------------
@@ -1166,19 +1163,31 @@ void values(const PixelResult& r, float (&v)[kPlaneCount]) {
   v[k++] = static_cast<float>(r.mask);
 }
 
-// Writes one packet's pixels channel after channel (each channel's rows of the tile are
-// contiguous): measured here about 3x faster than pixel after pixel across 29 planes.
-void writePacket(const Planes& p, int x0, int y0, int width, int height,
-                 const std::array<PixelResult, kPacketSize>& results) {
-  float v[kPacketSize][kPlaneCount];
-  const int columns = std::min(kTileW, width - x0), rows = std::min(kTileH, height - y0);
-  for (int y = 0; y < rows; ++y) {
-    for (int x = 0; x < columns; ++x) values(results[y * kTileW + x], v[y * kTileW + x]);
+// Packets side by side, their values written together: each channel's rows of the strip are
+// contiguous, 64 bytes (measured here 2x to 3x faster than writing pixel after pixel across the
+// 29 planes, and faster than one packet's 16-byte rows).
+constexpr int kStripPackets = 4;
+constexpr int kStripWidth = kStripPackets * kTileW;
+
+struct StripValues {
+  float v[kPlaneCount][kTileH][kStripWidth];
+};
+
+void collect(StripValues& strip, int packet, const std::array<PixelResult, kPacketSize>& results) {
+  for (int i = 0; i < kPacketSize; ++i) {
+    float one[kPlaneCount];
+    values(results[i], one);
+    const int x = packet * kTileW + i % kTileW, y = i / kTileW;
+    for (int k = 0; k < kPlaneCount; ++k) strip.v[k][y][x] = one[k];
   }
+}
+
+void writeStrip(const Planes& p, const StripValues& strip, int x0, int y0, int width, int height) {
+  const int columns = std::min(kStripWidth, width - x0), rows = std::min(kTileH, height - y0);
   for (int k = 0; k < kPlaneCount; ++k) {
     for (int y = 0; y < rows; ++y) {
-      float* row = p.channel[k] + static_cast<std::size_t>(y0 + y) * width + x0;
-      for (int x = 0; x < columns; ++x) row[x] = v[y * kTileW + x][k];
+      std::copy_n(strip.v[k][y], columns,
+                  p.channel[k] + static_cast<std::size_t>(y0 + y) * width + x0);
     }
   }
 }
@@ -1273,42 +1282,54 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
     image = layers::makeReferenceImage(width, height, supersampled);
   }
   const Planes planes = planesOf(image, supersampled);
-  std::vector<EdgeIds> pixels(static_cast<std::size_t>(width) * height);
+  // Every pixel's ids are written below: a thread's buffer is kept from frame to frame (22 MB at
+  // 1280x720, whose page faults were a measurable part of the frame).
+  // (A reference: inside the tasks below the name of a thread_local is the worker's own.)
+  thread_local std::vector<EdgeIds> keptIds;
+  std::vector<EdgeIds>& pixels = keptIds;
+  pixels.resize(static_cast<std::size_t>(width) * height);
 
-  const int tilesX = (width + kTileW - 1) / kTileW, tilesY = (height + kTileH - 1) / kTileH;
+  const int stripsX = (width + kStripWidth - 1) / kStripWidth;
+  const int tilesY = (height + kTileH - 1) / kTileH;
   const int n = settings.samplesPerAxis;
   tbb::parallel_for(
-      tbb::blocked_range2d<int>(0, tilesY, 0, tilesX), [&](const tbb::blocked_range2d<int>& r) {
+      tbb::blocked_range2d<int>(0, tilesY, 0, stripsX), [&](const tbb::blocked_range2d<int>& r) {
         _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
         std::array<PixelResult, kPacketSize> results, samples;
         Worker worker;
+        StripValues strip;
         std::array<glm::dvec4, kPacketSize> sum;
         for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty) {
-          for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
-            const int x0 = tx * kTileW, y0 = ty * kTileH;
-            renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
-            writePacket(planes, x0, y0, width, height, results);
-            for (int i = 0; i < kPacketSize; ++i) {
-              const int x = x0 + i % kTileW, y = y0 + i / kTileW;
-              if (x >= width || y >= height) continue;
-              pixels[static_cast<std::size_t>(y) * width + x] = results[i].ids;
-            }
-            if (!supersampled) continue;
-            sum.fill(glm::dvec4(0.0));
-            for (int sy = 0; sy < n; ++sy) {
-              for (int sx = 0; sx < n; ++sx) {
-                renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
-                for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
+          for (int sx0 = r.cols().begin(); sx0 != r.cols().end(); ++sx0) {
+            const int y0 = ty * kTileH;
+            for (int packet = 0; packet < kStripPackets; ++packet) {
+              const int x0 = sx0 * kStripWidth + packet * kTileW;
+              if (x0 >= width) break;
+              renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
+              collect(strip, packet, results);
+              for (int i = 0; i < kPacketSize; ++i) {
+                const int x = x0 + i % kTileW, y = y0 + i / kTileW;
+                if (x >= width || y >= height) continue;
+                pixels[static_cast<std::size_t>(y) * width + x] = results[i].ids;
+              }
+              if (!supersampled) continue;
+              sum.fill(glm::dvec4(0.0));
+              for (int sy = 0; sy < n; ++sy) {
+                for (int sx = 0; sx < n; ++sx) {
+                  renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
+                  for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
+                }
+              }
+              for (int i = 0; i < kPacketSize; ++i) {
+                const int x = x0 + i % kTileW, y = y0 + i / kTileW;
+                if (x >= width || y >= height) continue;
+                const std::size_t index = static_cast<std::size_t>(y) * width + x;
+                for (int c = 0; c < 4; ++c) {
+                  planes.supersampled[c][index] = static_cast<float>(sum[i][c] / (n * n));
+                }
               }
             }
-            for (int i = 0; i < kPacketSize; ++i) {
-              const int x = x0 + i % kTileW, y = y0 + i / kTileW;
-              if (x >= width || y >= height) continue;
-              const std::size_t index = static_cast<std::size_t>(y) * width + x;
-              for (int c = 0; c < 4; ++c) {
-                planes.supersampled[c][index] = static_cast<float>(sum[i][c] / (n * n));
-              }
-            }
+            writeStrip(planes, strip, sx0 * kStripWidth, y0, width, height);
           }
         }
       });
