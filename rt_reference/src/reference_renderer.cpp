@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -1186,8 +1187,12 @@ void writeStrip(const Planes& p, const StripValues& strip, int x0, int y0, int w
   const int columns = std::min(kStripWidth, width - x0), rows = std::min(kTileH, height - y0);
   for (int k = 0; k < kPlaneCount; ++k) {
     for (int y = 0; y < rows; ++y) {
-      std::copy_n(strip.v[k][y], columns,
-                  p.channel[k] + static_cast<std::size_t>(y0 + y) * width + x0);
+      float* row = p.channel[k] + static_cast<std::size_t>(y0 + y) * width + x0;
+      if (columns == kStripWidth) {
+        std::memcpy(row, strip.v[k][y], sizeof(strip.v[k][y]));  // a constant size: inlined
+      } else {
+        std::copy_n(strip.v[k][y], columns, row);
+      }
     }
   }
 }
