@@ -23,11 +23,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 FIGSIZE = (11.0, 4.5)  # inches; at DPI, the PNG is 1100 x 450 pixels
 DPI = 100
 ERROR_FLOOR = 1e-6  # exact points are drawn here on a log axis
+FRACTION_FLOOR = 1e-5  # no unstable pixel over tolerance: drawn here on a log axis
 plt.rcParams["svg.fonttype"] = "none"  # text stays text in the SVG
 
 
 def fmt(value):
     return f"{value:g}"
+
+
+def duration(ms):
+    return f"{ms:.3g} ms" if ms < 1000 else f"{ms / 1000:.3g} s"
 
 
 def span_is_large(values):
@@ -98,70 +103,164 @@ def speed_accuracy(chart, points, axes):
     axes[0].legend(fontsize=8)
 
 
-def failure_point(chart, mine):
-    """The first value whose error passes the threshold, and the last below it before."""
+def judged_metrics(chart):
+    """What a stability chart judges: (label, key function, threshold) per error panel."""
     metric = chart["threshold"]["metric"]
-    threshold = chart["threshold"]["value"]
+    if metric == "gate":
+        t = chart["threshold"]
+        return [
+            (f"stable pixels: max |error|\n(gate: at most {fmt(t['stableMaxError'])})",
+             lambda p: p["gate"]["stableMax"], t["stableMaxError"], "stable max", ERROR_FLOOR),
+            (f"unstable pixels off by > {fmt(t['unstableTolerance'])}\n(fraction; gate: at most "
+             f"{fmt(t['unstableMaxFraction'])})",
+             lambda p: p["gate"]["unstableFraction"], t["unstableMaxFraction"],
+             "unstable over tolerance", FRACTION_FLOOR),
+        ]
+    value = chart["threshold"]["value"]
+    return [(error_label(chart, metric), lambda p: p["error"][metric], value, metric, ERROR_FLOOR)]
+
+
+def fails(chart, p):
+    """The reasons the point fails its chart's threshold (empty: it passes)."""
+    return [(name, key(p), limit) for _, key, limit, name, _ in judged_metrics(chart)
+            if key(p) > limit]
+
+
+def reason(chart, p):
+    return ", ".join(f"{name} {value:.2g} > {fmt(limit)}" for name, value, limit in fails(chart, p))
+
+
+def worst(chart, mine):
+    return ", ".join(f"{name} ≤ {max(key(p) for p in mine):.2g}"
+                     for _, key, _, name, _ in judged_metrics(chart))
+
+
+def verdict(chart, method, mine):
+    """One clause: where the method starts to fail its chart's threshold, from the data."""
+    failing = [p for p in mine if fails(chart, p)]
+    if not failing:
+        return f"{method} passes at every value ({worst(chart, mine)})"
+    first, last = failing[0], failing[-1]
+    at = mine.index(first)
+    if len(failing) == len(mine):
+        return (f"{method} fails at every value (at {fmt(first['parameter'])}: "
+                f"{reason(chart, first)}; at {fmt(last['parameter'])}: {reason(chart, last)})")
+    if len(failing) == len(mine) - at:
+        return (f"{method} passes up to {fmt(mine[at - 1]['parameter'])} and fails from "
+                f"{fmt(first['parameter'])} ({reason(chart, first)})")
+    if at == 0 and failing == mine[:len(failing)]:
+        return (f"{method} fails up to {fmt(last['parameter'])} ({reason(chart, last)}) and "
+                f"passes from {fmt(mine[len(failing)]['parameter'])}")
+    return (f"{method} fails at {len(failing)} of {len(mine)} values, first at "
+            f"{fmt(first['parameter'])} ({reason(chart, first)})")
+
+
+def first_failure(chart, mine):
     for p in mine:
-        if p["error"][metric] > threshold:
+        if fails(chart, p):
             return p
     return None
 
 
 def stability(chart, points, axes):
     param = chart["parameter"] or {"name": "point", "unit": "", "log": False}
-    metric = chart["threshold"]["metric"]
-    threshold = chart["threshold"]["value"]
+    panels = judged_metrics(chart)
     methods = [m["name"] for m in chart["methods"]]
     colours = {m: plt.cm.tab10(i % 10) for i, m in enumerate(methods)}
-    all_x, all_y, all_t = [], [], []
+    error_axes, time_axis = axes[:len(panels)], axes[len(panels)]
+    all_x, all_t = [], []
+    all_y = [[] for _ in panels]
     for method in methods:
         mine = sorted((p for p in points if p["method"] == method), key=lambda p: p["parameter"])
         if not mine:
             continue
         xs = [p["parameter"] for p in mine]
-        ys = [max(p["error"][metric], ERROR_FLOOR) for p in mine]
         ts = [p["time"]["median_ms"] for p in mine]
-        axes[0].plot(xs, ys, "o-", color=colours[method], label=method, markersize=4)
-        axes[1].plot(xs, ts, "o-", color=colours[method], label=method, markersize=4)
+        fail = first_failure(chart, mine)
+        for k, (ax, (_, key, limit, _, floor)) in enumerate(zip(error_axes, panels)):
+            ys = [max(key(p), floor) for p in mine]
+            ax.plot(xs, ys, "o-", color=colours[method], label=method, markersize=4)
+            all_y[k] += ys
+            if fail is not None and key(fail) > limit:
+                y = max(key(fail), floor)
+                ax.plot([fail["parameter"]], [y], "X", color=colours[method], markersize=13,
+                        markeredgecolor="black")
+                ax.annotate(f"{method} fails at {fmt(fail['parameter'])}",
+                            (fail["parameter"], y), textcoords="offset points", xytext=(6, -12),
+                            fontsize=7, color=colours[method])
+        time_axis.plot(xs, ts, "o-", color=colours[method], label=method, markersize=4)
         if param.get("size") and len(xs) > 1:
             # Linear in the pixel count: the time the largest image would predict for the others.
             guide = [ts[-1] * (x / xs[-1]) ** 2 for x in xs]
-            axes[1].plot(xs, guide, ":", color=colours[method], linewidth=1,
-                         label=f"{method}: ∝ pixel count")
-        fail = failure_point(chart, mine)
-        if fail is not None:
-            y = max(fail["error"][metric], ERROR_FLOOR)
-            axes[0].plot([fail["parameter"]], [y], "X", color=colours[method], markersize=13,
-                         markeredgecolor="black")
-            axes[0].annotate(f"{method} fails at {fmt(fail['parameter'])}",
-                             (fail["parameter"], y), textcoords="offset points", xytext=(6, -12),
-                             fontsize=7, color=colours[method])
+            time_axis.plot(xs, guide, ":", color=colours[method], linewidth=1,
+                           label=f"{method}: ∝ pixel count")
         all_x += xs
-        all_y += ys
         all_t += ts
-    axes[0].axhline(threshold, color="red", linestyle="--", linewidth=1.2,
-                    label=f"threshold ({metric} {fmt(threshold)})")
     unit = f" ({param['unit']})" if param.get("unit") else ""
+    for k, (ax, (label, _, limit, name, floor)) in enumerate(zip(error_axes, panels)):
+        ax.axhline(limit, color="red", linestyle="--", linewidth=1.2,
+                   label=f"threshold ({name} {fmt(limit)})")
+        if span_is_large(all_y[k] + [limit]):
+            ax.set_yscale("log")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=7)
     for ax in axes:
         ax.set_xlabel(f"{param['name']}{unit}")
         if param.get("log") or span_is_large(all_x):
             ax.set_xscale("log")
         ax.grid(True, which="both", alpha=0.3)
-    if span_is_large(all_y + [threshold]):
-        axes[0].set_yscale("log")
     if span_is_large(all_t):
-        axes[1].set_yscale("log")
-    axes[0].set_ylabel(error_label(chart, metric))
-    axes[1].set_ylabel("time per frame (ms, median)")
-    axes[0].legend(fontsize=8)
-    axes[1].set_title("time per frame", fontsize=9)
+        time_axis.set_yscale("log")
+    time_axis.set_ylabel("time per frame (ms, median)")
+    time_axis.set_title("time per frame", fontsize=9)
     if param.get("size"):
-        axes[1].legend(fontsize=8)
+        time_axis.legend(fontsize=7)
+
+
+def front_text(front, param, metric):
+    def one(f):
+        p = f[2]
+        label = p["method"] + (f" {param['name']} {fmt(p['parameter'])}"
+                               if param and p.get("parameter") is not None else "")
+        return f"{label} ({duration(f[0])}, {metric} {p['error'][metric]:.2g})"
+    names = [one(f) for f in front]
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def findings(chart, points):
+    """The data's part of the chart's sentence."""
+    mine = measured([p for p in points if p["chart"] == chart["name"]])
+    if not mine:
+        return "no point was measured"
+    param = chart.get("parameter")
+    if chart["kind"] == "speed-accuracy":
+        xy = [(p["time"]["median_ms"], p["error"]["rms"], p) for p in mine]
+        return f"the RMS Pareto front is {front_text(pareto(xy), param, 'rms')}"
+    clauses = []
+    for method in [m["name"] for m in chart["methods"]]:
+        own = sorted((p for p in mine if p["method"] == method), key=lambda p: p["parameter"])
+        if not own:
+            continue
+        clause = verdict(chart, method, own)
+        if param and param.get("size") and len(own) > 1:
+            pixels = (own[-1]["parameter"] / own[0]["parameter"]) ** 2
+            growth = own[-1]["time"]["median_ms"] / own[0]["time"]["median_ms"]
+            clause += f"; its time grows ×{growth:.3g} for ×{pixels:.4g} pixels"
+        clauses.append(clause)
+    return "; ".join(clauses)
+
+
+def sentence(chart, points):
+    """The chart's one sentence: what it shows (the configuration's) and what the data says."""
+    what = chart["sentence"].rstrip().rstrip(".")
+    return f"{what}: {findings(chart, points)}."
 
 
 def draw(chart, points, out_dir):
-    fig, axes = plt.subplots(1, 2, figsize=FIGSIZE, dpi=DPI)
+    panels = 2
+    if chart["kind"] == "stability":
+        panels = len(judged_metrics(chart)) + 1
+    fig, axes = plt.subplots(1, panels, figsize=FIGSIZE, dpi=DPI)
     mine = measured([p for p in points if p["chart"] == chart["name"]])
     if chart["kind"] == "speed-accuracy":
         speed_accuracy(chart, mine, axes)
@@ -180,9 +279,28 @@ def draw(chart, points, out_dir):
     plt.close(fig)
 
 
-def write_index(results, out_dir):
+def write_atomically(path, text):
+    with open(path + ".tmp", "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
+def chart_list(results):
+    """DIR/charts.json: each chart's files and sentence, what `check/gate --sweep DIR` shows."""
+    return {"format": "truelight-sweep-charts/1",
+            "complete": bool(results.get("complete")),
+            "points": len(results["points"]),
+            "started": results.get("started", ""),
+            "gl": results.get("gl", ""),
+            "charts": [{"name": c["name"], "kind": c["kind"], "title": c["title"],
+                        "sentence": sentence(c, results["points"]),
+                        "png": c["name"] + ".png", "svg": c["name"] + ".svg"}
+                       for c in results["charts"]]}
+
+
+def write_index(results, charts, out_dir):
     rows = []
-    for chart in results["charts"]:
+    for chart in charts["charts"]:
         name = html.escape(chart["name"])
         rows.append(
             f'<section><h2>{html.escape(chart["title"])}</h2>'
@@ -202,10 +320,7 @@ def write_index(results, out_dir):
     text = ("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>truelight sweep</title>"
             "<style>body{font-family:sans-serif;max-width:1150px;margin:auto}</style></head>"
             f"<body>{body}</body></html>\n")
-    path = os.path.join(out_dir, "index.html")
-    with open(path + ".tmp", "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(path + ".tmp", path)
+    write_atomically(os.path.join(out_dir, "index.html"), text)
 
 
 def main(argv):
@@ -220,7 +335,10 @@ def main(argv):
     os.makedirs(argv[2], exist_ok=True)
     for chart in results["charts"]:
         draw(chart, results["points"], argv[2])
-    write_index(results, argv[2])
+    charts = chart_list(results)
+    write_index(results, charts, argv[2])
+    # Last: a charts.json names only charts whose files are written.
+    write_atomically(os.path.join(argv[2], "charts.json"), json.dumps(charts, indent=1) + "\n")
     return 0
 
 

@@ -4,6 +4,10 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+
+#include "truelight/reports/suite.hpp"
+#include "truelight/reports/thresholds.hpp"
 
 namespace truelight::sweeps {
 
@@ -186,8 +190,11 @@ Chart readChart(const Reader& r, const json& c, const std::string& at,
   chart.repeats = r.integer(c, at, "repeats", 5, 1, 1000);
   chart.referenceSamplesPerAxis = r.integer(c, at, "referenceSpp", 8, 1, 16);
   chart.metric = r.string(c, at, "metric", "p99");
-  if (chart.metric != "p99" && chart.metric != "rms") {
-    r.fail(at + "/metric", "expected \"p99\" or \"rms\"");
+  if (chart.metric != "p99" && chart.metric != "rms" && chart.metric != "gate") {
+    r.fail(at + "/metric", "expected \"p99\", \"rms\" or \"gate\"");
+  }
+  if (chart.metric == "gate" && c.contains("threshold")) {
+    r.fail(at + "/threshold", "the gate metric uses the configuration's thresholds file");
   }
   chart.threshold = r.number(c, at, "threshold", 0.05);
   if (c.contains("patch")) {
@@ -227,7 +234,7 @@ SweepConfig parseConfig(const std::string& text, const std::filesystem::path& fi
     throw ConfigError(file.string() + ": " + e.what());
   }
   r.object(doc, "");
-  r.onlyKeys(doc, "", {"format", "description", "charts"});
+  r.onlyKeys(doc, "", {"format", "description", "thresholds", "charts"});
   if (r.string(doc, "", "format") != kConfigFormat) {
     r.fail("/format", std::string("expected \"") + kConfigFormat + "\"");
   }
@@ -237,6 +244,15 @@ SweepConfig parseConfig(const std::string& text, const std::filesystem::path& fi
   SweepConfig config;
   config.file = file;
   const std::filesystem::path base = file.parent_path();
+  const std::string thresholds = r.string(doc, "", "thresholds", "");
+  config.thresholdsFile = thresholds.empty()
+                              ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
+                              : resolve(base, thresholds);
+  try {
+    config.thresholds = reports::loadThresholds(config.thresholdsFile);
+  } catch (const std::invalid_argument& e) {
+    r.fail("/thresholds", e.what());
+  }
   std::set<std::string> names;
   for (std::size_t i = 0; i < doc["charts"].size(); ++i) {
     const std::string at = "/charts/" + std::to_string(i);

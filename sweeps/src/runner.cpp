@@ -22,6 +22,7 @@
 #include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
+#include "truelight/reports/compare.hpp"
 #include "truelight/reports/render_layers.hpp"
 #include "truelight/rt_reference/reference_renderer.hpp"
 #include "truelight/scenes/scene_loader.hpp"
@@ -155,7 +156,41 @@ std::string utcNow() {
   return text.str();
 }
 
-json describeChart(const Chart& chart) {
+// The point judged as the gate judges a view (reports::compareViews against the plain
+// reference: its colour, mask and LOD range), with the measured image's best colour in place of
+// its colour (a supersampled reference method is judged by what it would hand in).
+json gateStats(const reports::LayeredImage& measured, const reports::LayeredImage& reference,
+               const reports::Thresholds& thresholds) {
+  const std::string layer = bestColorLayer(measured);
+  const reports::LayeredImage* judged = &measured;
+  reports::LayeredImage copy{1, 1};
+  if (layer != reports::layers::kColor) {
+    copy = measured;
+    for (const char* c : {".R", ".G", ".B", ".A"}) {
+      copy.channel(std::string(reports::layers::kColor) + c) = measured.channel(layer + c);
+    }
+    judged = &copy;
+  }
+  const reports::ViewComparison c = reports::compareViews(*judged, reference, thresholds);
+  return {{"pass", c.pass},
+          {"stableMax", c.stable.max},
+          {"stableMaxPixel", {c.stable.maxX, c.stable.maxY}},
+          {"stablePixels", c.stable.pixels},
+          {"unstableFraction", c.unstable.fractionOver},
+          {"unstablePixels", c.unstable.pixels},
+          {"unstableMax", c.unstable.max}};
+}
+
+json describeThreshold(const Chart& chart, const reports::Thresholds& t) {
+  if (chart.metric != "gate") return {{"metric", chart.metric}, {"value", chart.threshold}};
+  return {{"metric", "gate"},
+          {"value", nullptr},
+          {"stableMaxError", t.stableMaxError},
+          {"unstableTolerance", t.unstableTolerance},
+          {"unstableMaxFraction", t.unstableMaxFraction}};
+}
+
+json describeChart(const Chart& chart, const reports::Thresholds& thresholds) {
   json methods = json::array();
   for (const Method& m : chart.methods) {
     json method = {{"name", m.name}, {"renderer", m.renderer}};
@@ -189,7 +224,7 @@ json describeChart(const Chart& chart) {
           {"cel", chart.cel},
           {"patch", chart.patch},
           {"reference", {{"spp", chart.referenceSamplesPerAxis}}},
-          {"threshold", {{"metric", chart.metric}, {"value", chart.threshold}}},
+          {"threshold", describeThreshold(chart, thresholds)},
           {"parameter", parameter},
           {"methods", methods}};
 }
@@ -280,9 +315,15 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
                   {"started", utcNow()},
                   {"complete", false},
                   {"gl", ""},
+                  {"thresholds",
+                   {{"file", config.thresholdsFile.string()},
+                    {"stableMaxError", config.thresholds.stableMaxError},
+                    {"unstableTolerance", config.thresholds.unstableTolerance},
+                    {"unstableMaxFraction", config.thresholds.unstableMaxFraction}}},
                   {"charts", json::array()},
                   {"points", json::array()}};
-  for (const Chart& chart : config.charts) results["charts"].push_back(describeChart(chart));
+  for (const Chart& chart : config.charts)
+    results["charts"].push_back(describeChart(chart, config.thresholds));
   writeJsonAtomically(resultsFile, results);
 
   GlSession gl;
@@ -357,6 +398,7 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
           point["time"] = timeStats(measured.ms, "frame");
           point["error"] = {
               {"rms", error.rms}, {"p99", error.p99}, {"max", error.max}, {"pixels", error.pixels}};
+          point["gate"] = gateStats(measured.image, reference->second.image, config.thresholds);
           ++summary.points;
         } catch (const EnvironmentError&) {
           progress.finish();

@@ -68,6 +68,40 @@ TEST(SweepConfig, ErrorsNameTheFileAndThePointer) {
   EXPECT_NE(message("{").find("sweep.json: "), std::string::npos);
 }
 
+TEST(SweepConfig, JudgesWithTheGatesThresholds) {
+  std::string text = kMinimal;
+  text.replace(text.find("\"patch\": {\"meshes\""), 0, "\"metric\": \"gate\", ");
+  const SweepConfig config = parseConfig(text, "/cfg/sweep.json");
+  EXPECT_EQ(config.charts[0].metric, "gate");
+  // By default the project's tests/suite/thresholds.json, as the gate reads it.
+  EXPECT_EQ(config.thresholdsFile.filename(), "thresholds.json");
+  EXPECT_EQ(config.thresholdsFile.parent_path().filename(), "suite");
+  EXPECT_GT(config.thresholds.stableMaxError, 0.0);
+  EXPECT_GT(config.thresholds.unstableMaxFraction, 0.0);
+
+  const auto message = [](const std::string& bad) {
+    try {
+      parseConfig(bad, "sweep.json");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string both = text;
+  both.replace(both.find("\"metric\""), 0, "\"threshold\": 0.1, ");
+  EXPECT_EQ(message(both),
+            "sweep.json: /charts/0/threshold: the gate metric uses the configuration's thresholds "
+            "file");
+  std::string wrong = kMinimal;
+  wrong.replace(wrong.find("\"patch\": {\"meshes\""), 0, "\"metric\": \"max\", ");
+  EXPECT_EQ(message(wrong), "sweep.json: /charts/0/metric: expected \"p99\", \"rms\" or \"gate\"");
+  std::string missing = kMinimal;
+  missing.replace(missing.find("\"charts\""), 0, "\"thresholds\": \"nope.json\", ");
+  EXPECT_NE(message(missing).find("sweep.json: /thresholds: nope.json: cannot read"),
+            std::string::npos)
+      << message(missing);
+}
+
 TEST(SweepConfig, TheProjectsConfigurationsLoad) {
   for (const char* name : {"default.json", "tiny.json"}) {
     const SweepConfig config =

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "truelight/reports/compare.hpp"
+
 namespace truelight::sweeps {
 
 inline constexpr const char* kConfigFormat = "truelight-sweep-config/1";
@@ -68,15 +70,22 @@ struct Chart {
   bool cel = true;  // false: no cel bands on either side
   int repeats = 5;  // timed frames per point (the median is reported)
   int referenceSamplesPerAxis = 8;
-  std::string metric = "p99";  // the metric judged against the threshold: "p99" or "rms"
-  double threshold = 0.05;
-  nlohmann::json patch;  // applied to the scene of every point first (null: none)
+  // What a stability chart judges: "p99" or "rms" (over every pixel, against `threshold`), or
+  // "gate": the gate's own judgement against the plain reference (stable pixels' max error and
+  // the fraction of unstable pixels over tolerance, against the configuration's thresholds).
+  std::string metric = "p99";
+  double threshold = 0.05;  // p99 and rms only
+  nlohmann::json patch;     // applied to the scene of every point first (null: none)
   Parameter parameter;
   std::vector<Method> methods;
 };
 
 struct SweepConfig {
   std::filesystem::path file;
+  // The gate's thresholds (the configuration's "thresholds" file, by default the project's
+  // tests/suite/thresholds.json): every point is also judged as the gate would judge it.
+  std::filesystem::path thresholdsFile;
+  reports::Thresholds thresholds;
   std::vector<Chart> charts;
 };
 
