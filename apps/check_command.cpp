@@ -32,7 +32,7 @@ std::vector<std::string> hypothesesToTry() {
 }
 
 struct CheckOptions {
-  std::string scene, variant = "default", camera, size = "640x360", out, thresholds;
+  std::string scene, variant = "default", camera, size = "640x360", out, thresholds, sweep;
   GlRenderSettings gl;
   bool noDiagnosis = false;
 };
@@ -56,11 +56,13 @@ int runCheck(const CheckOptions& o) {
       o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
                            : std::filesystem::path(o.thresholds));
   settings.diagnose = !o.noDiagnosis;
+  const ReportSweep sweep = readReportSweep(o.sweep);
   const scenes::Scene scene = scenes::loadScene(o.scene, o.variant);
   const int camera = findCamera(scene, o.camera, o.scene);
   reports::prepareOutputDir(o.out);
   const reports::ViewResult view = checkView(scene, camera, settings, o.out);
-  reports::writeReport(o.out, {view}, settings.thresholds, "truelight check " + scene.name);
+  reports::writeReport(o.out, {view}, settings.thresholds, "truelight check " + scene.name,
+                       copyReportSweep(sweep, o.out));
   std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
   if (!view.comparison.pass) std::cout << "  diagnosis: " << view.diagnosis.summary << "\n";
   std::cout << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
@@ -68,6 +70,21 @@ int runCheck(const CheckOptions& o) {
 }
 
 }  // namespace
+
+ReportSweep readReportSweep(const std::string& dir) {
+  if (dir.empty()) return {};
+  try {
+    return {dir, sweeps::readSweepSection(dir)};
+  } catch (const sweeps::SweepDirError& e) {
+    throw BadInput("--sweep: " + std::string(e.what()));
+  }
+}
+
+reports::SweepSection copyReportSweep(const ReportSweep& sweep,
+                                      const std::filesystem::path& reportDir) {
+  if (sweep.section.charts.empty()) return {};
+  return sweeps::copySweepSection(sweep.section, sweep.dir, reportDir);
+}
 
 reports::ViewResult checkView(const scenes::Scene& scene, int camera, const CheckSettings& settings,
                               const std::filesystem::path& outDir) {
@@ -128,6 +145,8 @@ void addCheckCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--size", o->size, "The image size, WIDTHxHEIGHT")->capture_default_str();
   c->add_option("--out", o->out, "The folder to write the report into")->required();
   c->add_option("--thresholds", o->thresholds, "The thresholds file (default: the project's)");
+  c->add_option("--sweep", o->sweep,
+                "A finished `truelight sweep` folder whose charts the report shows (copied in)");
   c->add_flag("--no-diagnosis", o->noDiagnosis, "Do not render the hypotheses on failure");
   addGlRenderOptions(*c, o->gl);
   c->callback([o, &run] { run = [o] { return runCheck(*o); }; });

@@ -1,6 +1,7 @@
-// `truelight check SCENE [--variant V] [--camera C] [--shaders DIR] [--size WxH] --out DIR`:
-// renders one view with the rasterizer and the reference, compares them, diagnoses a failure and
-// writes the report. Exit 0 pass, 1 lighting wrong. checkView is what the gate runs per view.
+// `truelight check SCENE [--variant V] [--camera C] [--shaders DIR] [--size WxH] [--sweep SWEEP]
+// --out DIR`: renders one view with the rasterizer and the reference, compares them, diagnoses a
+// failure and writes the report (with a finished sweep's charts where --sweep names one). Exit 0
+// pass, 1 lighting wrong. checkView is what the gate runs per view.
 #pragma once
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include "render_gl.hpp"
 #include "truelight/reports/report.hpp"
+#include "truelight/sweeps/report_section.hpp"
 
 namespace truelight::apps {
 
@@ -24,6 +26,18 @@ struct CheckSettings {
 // Renders, compares and (on failure) diagnoses one view, and writes its files into outDir.
 reports::ViewResult checkView(const scenes::Scene& scene, int camera, const CheckSettings& settings,
                               const std::filesystem::path& outDir);
+
+// The report's sweep section for --sweep DIR: none for an empty DIR; throws BadInput when DIR
+// holds no readable sweep (checked before anything is rendered or written).
+struct ReportSweep {
+  std::filesystem::path dir;
+  reports::SweepSection section;
+};
+ReportSweep readReportSweep(const std::string& dir);
+
+// Copies the sweep's files into the report folder (a no-op without one); the section to write.
+reports::SweepSection copyReportSweep(const ReportSweep& sweep,
+                                      const std::filesystem::path& reportDir);
 
 void addCheckCommand(CLI::App& app, std::function<int()>& run);
 

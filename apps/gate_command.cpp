@@ -17,7 +17,7 @@ namespace truelight::apps {
 namespace {
 
 struct GateOptions {
-  std::string suite, shard = "1/1", size, out, thresholds;
+  std::string suite, shard = "1/1", size, out, thresholds, sweep;
   GlRenderSettings gl;
   bool noDiagnosis = false;
   int diagnoseLimit = -1;
@@ -85,6 +85,7 @@ int runGate(const GateOptions& o) {
     throw BadInput(e.what());
   }
   settings.diagnose = !o.noDiagnosis;
+  const ReportSweep sweep = readReportSweep(o.sweep);
   const std::vector<View> all = expand(suite);
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("truelight-gate") : std::filesystem::path(o.out);
@@ -107,7 +108,8 @@ int runGate(const GateOptions& o) {
     results.push_back(std::move(view));
   }
   reports::writeReport(out, results, settings.thresholds,
-                       "truelight gate " + suite.file.filename().string());
+                       "truelight gate " + suite.file.filename().string(),
+                       copyReportSweep(sweep, out));
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << (failures == 0 ? "gate: PASS " : "gate: FAIL ") << results.size() - failures << "/"
@@ -131,6 +133,8 @@ void addGateCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--size", o->size, "The image size, WIDTHxHEIGHT (default: the suite's)");
   c->add_option("--out", o->out, "The folder to write the report into (default: truelight-gate)");
   c->add_option("--thresholds", o->thresholds, "The thresholds file (default: the suite's)");
+  c->add_option("--sweep", o->sweep,
+                "A finished `truelight sweep` folder whose charts the report shows (copied in)");
   c->add_flag("--no-diagnosis", o->noDiagnosis, "Do not render the hypotheses on failure");
   c->add_option("--diagnose-limit", o->diagnoseLimit,
                 "Diagnose at most N failed views (the others are only compared; -1: all)")

@@ -3,6 +3,7 @@
 add_library(sweeps STATIC
   src/config.cpp
   src/image_error.cpp
+  src/report_section.cpp
   src/runner.cpp)
 target_include_directories(sweeps PUBLIC include)
 target_link_libraries(sweeps PUBLIC nlohmann_json::nlohmann_json reports scenes
@@ -10,7 +11,7 @@ target_link_libraries(sweeps PUBLIC nlohmann_json::nlohmann_json reports scenes
 target_compile_definitions(sweeps PRIVATE TRUELIGHT_SWEEPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 truelight_add_test(sweeps_test LABEL cpu SOURCES tests/config_test.cpp tests/image_error_test.cpp
-                   LIBS sweeps)
+                   tests/report_section_test.cpp LIBS sweeps)
 
 # The tiny configuration end to end through the truelight command: results.json, the SVG and PNG
 # charts, index.html. Exit 77 (skipped) where no EGL context can be made.

@@ -184,8 +184,30 @@ void statsCells(std::ostringstream& h, const ErrorStats& s) {
     << "</td><td>" << sci(s.fractionOver) << "</td>";
 }
 
+// The sweep's charts, speed-accuracy first, each linked to its SVG with its sentence.
+void sweepSection(std::ostringstream& h, const SweepSection& sweep) {
+  h << "<section class=\"sweep\" id=\"sweep\">\n<h2>Speed and accuracy / Stability</h2>\n<p>"
+    << escape(sweep.summary) << ". Raw data: <a href=\"" << escape(sweep.results) << "\">"
+    << escape(sweep.results) << "</a>; click a chart for its SVG.</p>\n";
+  for (const auto& [kind, heading] :
+       {std::pair<std::string, std::string>{"speed-accuracy", "Speed and accuracy"},
+        {"stability", "Stability"}}) {
+    bool any = false;
+    for (const SweepChart& c : sweep.charts) {
+      if (c.kind != kind) continue;
+      if (!any) h << "<h3>" << heading << "</h3>\n";
+      any = true;
+      h << "<figure class=\"chart\" id=\"chart-" << escape(c.name) << "\"><a href=\""
+        << escape(c.svg) << "\"><img class=\"chart\" src=\"" << escape(c.png) << "\" alt=\""
+        << escape(c.title) << "\"></a><figcaption><b>" << escape(c.title) << ".</b> "
+        << escape(c.sentence) << "</figcaption></figure>\n";
+    }
+  }
+  h << "</section>\n";
+}
+
 std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
-                 const std::string& title) {
+                 const std::string& title, const SweepSection& sweep) {
   int failures = 0;
   for (const ViewResult& v : views) failures += v.comparison.pass ? 0 : 1;
   std::ostringstream h;
@@ -199,10 +221,14 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
     << ".swap:hover img.ref{opacity:1}\nimg{width:100%;display:block;image-rendering:pixelated}\n"
     << "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px "
        "6px}\n"
+    << "figure.chart{margin:12px 0}img.chart{max-width:1100px;image-rendering:auto}\n"
     << "</style></head><body>\n<h1>" << escape(title) << "</h1>\n<p id=\"summary\">"
     << views.size() - failures << " of " << views.size() << " views pass; thresholds: stable max "
     << sci(t.stableMaxError) << ", unstable tolerance " << sci(t.unstableTolerance)
-    << " on at most " << sci(t.unstableMaxFraction) << " of the unstable pixels.</p>\n";
+    << " on at most " << sci(t.unstableMaxFraction) << " of the unstable pixels."
+    << (sweep.charts.empty() ? ""
+                             : " <a href=\"#sweep\">Speed and accuracy / Stability charts</a>.")
+    << "</p>\n";
   for (const ViewResult& v : views) {
     const ViewComparison& c = v.comparison;
     h << "<section class=\"view\" id=\"" << escape(v.name) << "\">\n<h2 class=\""
@@ -255,6 +281,7 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
     }
     h << "</table>\n</section>\n";
   }
+  if (!sweep.charts.empty()) sweepSection(h, sweep);
   h << "</body></html>\n";
   return h.str();
 }
@@ -307,7 +334,8 @@ std::string summaryLine(const ViewResult& v, const Thresholds& t) {
 }
 
 void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
-                 const Thresholds& thresholds, const std::string& title) {
+                 const Thresholds& thresholds, const std::string& title,
+                 const SweepSection& sweep) {
   nlohmann::json j{{"schema", kReportSchema},
                    {"title", title},
                    {"thresholds",
@@ -323,7 +351,7 @@ void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
   j["pass"] = pass;
   writeTextFile(dir / "report.json", j.dump(2) + "\n");
   writeTextFile(dir / "junit.xml", junit(views, thresholds, title));
-  writeTextFile(dir / "index.html", html(views, thresholds, title));
+  writeTextFile(dir / "index.html", html(views, thresholds, title, sweep));
 }
 
 }  // namespace truelight::reports

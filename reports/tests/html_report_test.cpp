@@ -1,5 +1,6 @@
 // index.html in headless Chromium (Debian's /usr/bin/chromium): the page opens from disk, shows
-// every view with its images, table and diagnosis, and renders to a non-blank screenshot.
+// every view with its images, table and diagnosis, and renders to a non-blank screenshot; with a
+// sweep, its "Speed and accuracy / Stability" section shows every chart, each image loaded.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -96,6 +97,90 @@ TEST(HtmlReport, OpensFromDiskInHeadlessChromium) {
   long long dark = 0;
   for (const float v : g) dark += v < 0.5f ? 1 : 0;
   EXPECT_GT(dark, 2000) << "the screenshot looks blank";
+  fs::remove_all(dir);
+}
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(HtmlReport, ShowsTheSweepsChartsWithImagesThatLoad) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is absent (apt-get install chromium)";
+  const fs::path dir =
+      fs::temp_directory_path() / ("truelight-html-sweep-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path report = dir / "report";
+  prepareOutputDir(report / "sweep");
+  std::vector<ViewResult> views(1);
+  views[0].scene = "plane";
+  views[0].variant = "default";
+  views[0].camera = "front";
+  views[0].name = "plane-default-front";
+  views[0].comparison = compareViews(gradient(false, 0.0f), gradient(true, 0.0f), Thresholds{});
+  writeViewFiles(report, views[0]);
+
+  // Two charts as the sweep copies them in (PNG and SVG under sweep/), and one whose PNG is
+  // missing: the page must show it, and the check below must see that it does not load.
+  SweepSection sweep;
+  sweep.summary = "3 charts, 12 points";
+  sweep.results = "sweep/results.json";
+  std::ofstream(report / "sweep" / "results.json") << "{}";
+  for (const char* name : {"speed-a", "stability-b", "stability-missing"}) {
+    SweepChart c;
+    c.name = name;
+    c.kind = std::string(name).rfind("speed", 0) == 0 ? "speed-accuracy" : "stability";
+    c.title = std::string("Chart ") + name;
+    c.sentence = std::string("What ") + name + " shows: gl phong passes at every value.";
+    c.png = "sweep/" + c.name + ".png";
+    c.svg = "sweep/" + c.name + ".svg";
+    if (c.name != "stability-missing") {
+      writePngPreview(report / c.png, gradient(false, 0.0f), "color");
+      std::ofstream(report / c.svg) << "<svg xmlns=\"http://www.w3.org/2000/svg\"/>";
+    }
+    sweep.charts.push_back(c);
+  }
+  writeReport(report, views, Thresholds{}, "html sweep test", sweep);
+  const std::string page = readText(report / "index.html");
+  EXPECT_NE(page.find("Speed and accuracy / Stability"), std::string::npos);
+  EXPECT_LT(page.find("<h3>Speed and accuracy</h3>"), page.find("<h3>Stability</h3>"));
+
+  // A copy of the page that records, once loaded, whether each chart image decoded.
+  const std::string probe =
+      "<script>window.addEventListener('load', () => { document.body.setAttribute('data-charts', "
+      "[...document.querySelectorAll('#sweep img')].map(i => (i.complete && i.naturalWidth > 0 ? "
+      "'loaded:' : 'broken:') + i.getAttribute('src')).join(' ')); });</script></body>";
+  std::string probed = page;
+  probed.replace(probed.rfind("</body>"), 7, probe);
+  std::ofstream(report / "probe.html") << probed;
+  const fs::path dom = dir / "dom.html";
+  ASSERT_EQ(std::system((chromium(dir / "p1", "--virtual-time-budget=5000 --dump-dom file://" +
+                                                  (report / "probe.html").string()) +
+                         " > " + dom.string())
+                            .c_str()),
+            0);
+  const std::string s = readText(dom);
+  EXPECT_NE(s.find("<h2>Speed and accuracy / Stability</h2>"), std::string::npos)
+      << s.substr(0, 500);
+  EXPECT_NE(s.find("What stability-b shows: gl phong passes at every value."), std::string::npos);
+  EXPECT_NE(s.find("loaded:sweep/speed-a.png"), std::string::npos) << s.substr(s.find("<body"));
+  EXPECT_NE(s.find("loaded:sweep/stability-b.png"), std::string::npos);
+  EXPECT_NE(s.find("broken:sweep/stability-missing.png"), std::string::npos);
+  EXPECT_NE(s.find("href=\"sweep/stability-b.svg\""), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(HtmlReport, HasNoSweepSectionWithoutASweep) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("truelight-html-nosweep-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  prepareOutputDir(dir);
+  writeReport(dir, {}, Thresholds{}, "no sweep");
+  const std::string page = readText(dir / "index.html");
+  EXPECT_EQ(page.find("id=\"sweep\""), std::string::npos);
+  EXPECT_EQ(page.find("Speed and accuracy"), std::string::npos);
   fs::remove_all(dir);
 }
 

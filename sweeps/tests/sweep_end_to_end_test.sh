@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # truelight sweep on sweeps/configs/tiny.json, end to end: exit 0, results.json in the
 # truelight-sweep/1 schema with every point measured, and each chart as an SVG that parses as XML
-# with its axis labels and a PNG of the expected size; index.html names every chart.
+# with its axis labels and a PNG of the expected size; index.html names every chart with a
+# sentence true to its points; then `check --sweep DIR` shows the charts in its report (images
+# loading in headless Chromium), and check/gate refuse a folder without a finished sweep.
 # Usage: sweep_end_to_end_test.sh TRUELIGHT SWEEPS_DIR. Exits 77 (skipped) without EGL.
 set -u
 truelight=$1
@@ -68,3 +70,76 @@ assert all("error" in p and "time" in p for p in r["points"]), "a point without 
 assert len(r["points"]) < 4000, "not interrupted"
 print(f"ok: interrupted after {len(r['points'])} points, results.json readable")
 PY
+
+# The check report links the sweep: `check --sweep DIR` copies the charts into the report folder
+# and shows each with its sentence under "Speed and accuracy / Stability"; in headless Chromium
+# every chart image of the page loads from disk.
+scene=$sweeps/../scenes/focused/spot_falloff.json
+"$truelight" check "$scene" --camera above --size 64x36 --no-diagnosis --sweep "$out" \
+  --out "$out/report" >"$out/check.txt" 2>&1
+rc=$?
+if [ $rc -ne 0 ]; then
+  echo "check --sweep exited $rc, expected 0"
+  cat "$out/check.txt"
+  exit 1
+fi
+python3 - "$out" <<'PY' || exit 1
+import filecmp, html, json, os, sys
+out = sys.argv[1]
+charts = json.load(open(os.path.join(out, "charts.json")))["charts"]
+page = open(os.path.join(out, "report", "index.html"), encoding="utf-8").read()
+assert "<h2>Speed and accuracy / Stability</h2>" in page, "no sweep section in the report"
+assert filecmp.cmp(os.path.join(out, "results.json"),
+                   os.path.join(out, "report", "sweep", "results.json"), shallow=False)
+for c in charts:
+    for ext in ("png", "svg"):
+        copy = os.path.join(out, "report", "sweep", f"{c['name']}.{ext}")
+        assert filecmp.cmp(os.path.join(out, f"{c['name']}.{ext}"), copy, shallow=False), copy
+    assert f'src="sweep/{c["name"]}.png"' in page, c["name"]
+    assert c["sentence"] in html.unescape(page), c["sentence"]
+print(f"ok: the check report shows the sweep's {len(charts)} charts")
+PY
+if [ -x /usr/bin/chromium ]; then
+  python3 - "$out/report" <<'PY' || exit 1
+import os, sys
+report = sys.argv[1]
+page = open(os.path.join(report, "index.html"), encoding="utf-8").read()
+probe = ("<script>window.addEventListener('load', () => document.body.setAttribute('data-charts',"
+         " [...document.querySelectorAll('#sweep img')].map(i => (i.complete && i.naturalWidth > 0"
+         " ? 'loaded:' : 'broken:') + i.getAttribute('src')).join(' ')));</script></body>")
+open(os.path.join(report, "probe.html"), "w", encoding="utf-8").write(
+    page.replace("</body>", probe))
+PY
+  /usr/bin/chromium --headless --no-sandbox --disable-gpu --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$out/chromium" --virtual-time-budget=5000 \
+    --dump-dom "file://$out/report/probe.html" >"$out/dom.html" 2>/dev/null
+  loaded=$(grep -o 'loaded:sweep/[a-z-]*\.png' "$out/dom.html" | sort -u | wc -l)
+  expected=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['charts']))" \
+    "$out/charts.json")
+  if [ "$loaded" -ne "$expected" ] || grep -q 'broken:sweep/' "$out/dom.html"; then
+    echo "headless Chromium loaded $loaded of $expected chart images of the report"
+    exit 1
+  fi
+  echo "ok: headless Chromium loads the report's $loaded chart images"
+fi
+
+# A folder without a finished sweep (the interrupted one has no charts.json, a missing one
+# nothing): exit 2 naming the file, before anything is rendered or written.
+"$truelight" check "$scene" --camera above --size 64x36 --sweep "$out/interrupted" \
+  --out "$out/report2" >"$out/bad-check.txt" 2>&1
+rc=$?
+if [ $rc -ne 2 ] || ! grep -q "interrupted/charts.json" "$out/bad-check.txt" ||
+  [ -e "$out/report2" ]; then
+  echo "check --sweep without charts: exit $rc (expected 2, naming charts.json, nothing written):"
+  cat "$out/bad-check.txt"
+  exit 1
+fi
+"$truelight" gate --sweep "$out/none" --out "$out/gate2" >"$out/bad-gate.txt" 2>&1
+rc=$?
+if [ $rc -ne 2 ] || ! grep -q "none: no such folder" "$out/bad-gate.txt" || [ -e "$out/gate2" ]; then
+  echo "gate --sweep of a missing folder: exit $rc (expected 2, nothing written):"
+  cat "$out/bad-gate.txt"
+  exit 1
+fi
+echo "ok: check and gate refuse a folder without a sweep (exit 2, nothing written)"

@@ -25,13 +25,29 @@ struct ViewResult {
   std::string exrFile, rasterPng, referencePng, heatPng;
 };
 
+// A finished sweep's charts shown in index.html under "Speed and accuracy / Stability" (`check`
+// and `gate --sweep DIR`; sweeps/report_section.hpp reads and copies them).
+struct SweepChart {
+  std::string name, kind, title;  // kind: "speed-accuracy" or "stability"
+  std::string sentence;           // what the chart shows, one sentence
+  std::string png, svg;           // relative to the report folder
+};
+
+struct SweepSection {
+  std::string summary;  // charts, points, configuration, date, rasterizer
+  std::string results;  // results.json, relative to the report folder
+  std::vector<SweepChart> charts;
+};
+
 // Writes DIR/NAME.exr (every error layer) and DIR/NAME-{raster,reference,heat}.png, each under a
 // temporary name then renamed, and fills the file names of `view`.
 void writeViewFiles(const std::filesystem::path& dir, ViewResult& view);
 
-// Writes report.json, junit.xml and index.html into dir (temporary names, then renames).
+// Writes report.json, junit.xml and index.html into dir (temporary names, then renames);
+// index.html ends with the sweep's charts where `sweep` has any.
 void writeReport(const std::filesystem::path& dir, const std::vector<ViewResult>& views,
-                 const Thresholds& thresholds, const std::string& title);
+                 const Thresholds& thresholds, const std::string& title,
+                 const SweepSection& sweep = {});
 
 // A line per view for the terminal: PASS/FAIL, the name, the stable max error and its margin, the
 // unstable fraction over tolerance.
