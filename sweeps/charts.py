@@ -1,13 +1,18 @@
 #!/usr/bin/env python3
-"""Charts of a `truelight sweep` run: DIR/NAME.svg and DIR/NAME.png per chart, and DIR/index.html.
+"""Charts of a `truelight sweep` run: DIR/NAME.svg and DIR/NAME.png per chart, DIR/index.html,
+and last DIR/charts.json (truelight-sweep-charts/1: each chart's files and sentence, what
+`truelight check|gate --sweep DIR` shows in its report).
 
 usage: charts.py RESULTS_JSON OUT_DIR
 
 Speed-accuracy charts: the time per frame (x) against the error (y: RMS, and the 99th
 percentile of the per-pixel error), one marker per method and parameter value, the Pareto front
 (no other point both faster and more accurate) drawn as a line and its points ringed.
-Stability charts: the parameter (x) against each method's error (y), the threshold drawn, the
-first value where each method's error passes it marked; beside it, the time per frame.
+Stability charts: the parameter (x) against each method's error (y) with the threshold drawn:
+with the "gate" metric, the stable pixels' max error and the fraction of unstable pixels over
+tolerance, each against the gate's threshold; else the chart's p99 or RMS. The first value
+where each method fails is marked; beside it, the time per frame.
+Each chart's sentence is the configuration's, followed by what the data says (findings()).
 """
 import html
 import json
