@@ -435,6 +435,22 @@ bool nearBand(double x, int levels, double tolerance) {
   return k >= 1.0 && k <= levels && std::abs(scaled - k) < tolerance * levels;
 }
 
+// x^s (the specular factor) is ill-conditioned where s is large: float rounding of x (R.O or
+// B.N, a few ulps near 1) moves it by about s x^s 2^-22, which GL implementations' pow (exp2 of
+// s log2 x, llvmpipe's with an absolute error in log2) magnifies alike (measured: 2e-3 at
+// s = 10 000, shared_shading's parity test). Flagged where that, times the light's and the
+// material's specular colours, may exceed kPowerTolerance; never below s = 419 for colours <= 1.
+constexpr double kPowerTolerance = 1e-4;
+
+bool powerIllConditioned(const Frame& f, const sh::Material& mat, const glm::vec3& lightSpecular,
+                         const glm::vec3& N, const glm::vec3& L, const glm::vec3& O) {
+  const glm::vec3 colour = lightSpecular * mat.specular;
+  const double bound = mat.shininess * 0x1p-22 * std::max({colour.r, colour.g, colour.b});
+  if (!(bound > kPowerTolerance)) return false;  // no highlight of this light can be
+  return bound * sh::specularFactor(f.config.specularModel, N, L, O, mat.shininess) >
+         kPowerTolerance;
+}
+
 // Whether the spot may reach a point toLight away from it: not more than kCullMargin (in
 // cosine) outside its outer cone. dot(toLight / |toLight|, -direction) < k without a square
 // root or a division: the test runs for every spot at every fragment.
@@ -447,10 +463,12 @@ bool mayReach(const glm::dvec3& toLight, const glm::dvec3& direction, double k) 
 }
 
 // The spots reaching positionView and, where `full`, their mask bits at that point (the cone
-// edge; the terminator of a spot with specular light, on the unit normal N). A spot that does
-// not reach the point adds exactly 0 however close to its edge or terminator the point lies.
-void spotsAt(const Frame& f, const glm::dvec3& positionView, const glm::vec3& N, bool full,
-             ReachingSpots& out, unsigned& bits) {
+// edge; the terminator and the specular power of a spot with specular light, on the unit N, O). A
+// spot that does not reach the point adds exactly 0 however close to its edge or terminator the
+// point lies.
+void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
+             const glm::vec3& N, const glm::vec3& O, bool full, ReachingSpots& out,
+             unsigned& bits) {
   out.count = 0;
   for (int i = 0; i < f.rig.spotCount; ++i) {
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
@@ -466,6 +484,10 @@ void spotsAt(const Frame& f, const glm::dvec3& positionView, const glm::vec3& N,
       }
       if (f.spotSpecular[i] && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
         bits |= mask::kTerminator;
+      }
+      if (f.spotSpecular[i] &&
+          powerIllConditioned(f, mat, f.rig.spots[i].specular, N, toFloat(Ld), O)) {
+        bits |= mask::kSpecularPower;
       }
     }
     sh::SpotLight& spot = out.spots[out.count++];
@@ -493,6 +515,9 @@ unsigned sunMask(const Frame& f, const sh::Material& mat, const glm::vec3& N, co
     }
   }
   if (f.sunSpecular && std::abs(glm::dot(N, L)) < kTerminatorTolerance) bits |= mask::kTerminator;
+  if (f.sunSpecular && powerIllConditioned(f, mat, f.rig.sun.specular, N, L, O)) {
+    bits |= mask::kSpecularPower;
+  }
   return bits;
 }
 
@@ -514,7 +539,7 @@ void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& posit
     N = n;  // interpolated unit normals, not renormalized
   }
   ReachingSpots spots;
-  spotsAt(f, positionView, shaderN, full, spots, bits);
+  spotsAt(f, mat, positionView, shaderN, shaderO, full, spots, bits);
   if (full) bits |= sunMask(f, mat, shaderN, shaderO);
 
   sh::LightTerms spotTerms[sh::kMaxSpotLights];

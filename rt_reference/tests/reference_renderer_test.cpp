@@ -62,6 +62,23 @@ TEST(ReferenceRenderer, PlaneLitHeadOnBySunHasItsExactColour) {
   EXPECT_EQ(covered, 13 * 13);
 }
 
+// x^s magnifies the rounding of x by s: the highlight of a very shiny surface is flagged
+// ill-conditioned (mask bit kSpecularPower), its dark surroundings and an ordinary shininess are
+// not.
+TEST(ReferenceRenderer, VeryShinyHighlightIsMaskedAsIllConditioned) {
+  const auto powerBits = [](float shininess, int x, int y) {
+    scenes::Scene scene = headOnSquare(glm::vec3(0.1f), glm::vec3(0.1f));
+    scene.materials[0].specular = glm::vec3(1.0f);
+    scene.materials[0].shininess = shininess;
+    scene.lights.sun->specular = glm::vec3(1.0f);
+    const reports::LayeredImage image = renderReference(scene, 0, 33, 33, {});
+    return static_cast<unsigned>(value(image, "mask.bits", x, y)) & layers::mask::kSpecularPower;
+  };
+  EXPECT_NE(powerBits(10000.0f, 16, 16), 0u);  // the highlight's centre: x^s near 1
+  EXPECT_EQ(powerBits(10000.0f, 11, 11), 0u);  // 5 pixels off the axis: x^s below 1e-30
+  EXPECT_EQ(powerBits(300.0f, 16, 16), 0u);    // below s = 419 nothing is flagged
+}
+
 TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {
   scenes::Scene scene = headOnSquare(glm::vec3(0.4f), glm::vec3(1.0f));
   scene.lights.sun.reset();

@@ -32,18 +32,20 @@ inline constexpr const char* kColorSupersampled = "colorSupersampled";
 // The bits of mask.bits: why the exact answer at a pixel is ill-conditioned (a tiny
 // perturbation changes it a lot). A pixel with no bit set is stable.
 namespace mask {
-inline constexpr unsigned kEdge = 1u << 0;          // centre within 0.01 px of an edge that
-                                                    // changes the visible surface
-inline constexpr unsigned kDepth = 1u << 1;         // two surfaces within 2 steps of a 24-bit
-                                                    // depth buffer of each other
-inline constexpr unsigned kSpotCone = 1u << 2;      // |cos gamma - cos delta| < 1e-4 (OpenGL spot)
-inline constexpr unsigned kCelBand = 1u << 3;       // a sun factor within tolerance of a cel band
-inline constexpr unsigned kNearestTexel = 1u << 4;  // a NEAREST lookup near a texel boundary
-inline constexpr unsigned kOutline = 1u << 5;       // near an edge of an outline shell
-inline constexpr unsigned kTerminator = 1u << 6;    // N.L within 1e-4 of 0 for a light that
-                                                    // reaches the point (specular switches)
-inline constexpr unsigned kGlass = 1u << 7;         // glass blended here (aux layers: opaque only)
-inline constexpr unsigned kCubeSeam = 1u << 8;      // sky within one texel of a cubemap face edge
+inline constexpr unsigned kEdge = 1u << 0;           // centre within 0.01 px of an edge that
+                                                     // changes the visible surface
+inline constexpr unsigned kDepth = 1u << 1;          // two surfaces within 2 steps of a 24-bit
+                                                     // depth buffer of each other
+inline constexpr unsigned kSpotCone = 1u << 2;       // |cos gamma - cos delta| < 1e-4 (OpenGL spot)
+inline constexpr unsigned kCelBand = 1u << 3;        // a sun factor within tolerance of a cel band
+inline constexpr unsigned kNearestTexel = 1u << 4;   // a NEAREST lookup near a texel boundary
+inline constexpr unsigned kOutline = 1u << 5;        // near an edge of an outline shell
+inline constexpr unsigned kTerminator = 1u << 6;     // N.L within 1e-4 of 0 for a light that
+                                                     // reaches the point (specular switches)
+inline constexpr unsigned kGlass = 1u << 7;          // glass blended here (aux layers: opaque only)
+inline constexpr unsigned kCubeSeam = 1u << 8;       // sky within one texel of a cubemap face edge
+inline constexpr unsigned kSpecularPower = 1u << 9;  // shininess x specular term x 2^-22 > 1e-4:
+                                                     // x^s magnifies float rounding (s >= 419)
 }  // namespace mask
 
 // An image of the given size with the layers both renderers write, all zero but object.id (-1).
