@@ -104,14 +104,17 @@ rt::ReferenceSettings referenceSettings(int samplesPerAxis, const std::string& h
   return settings;
 }
 
-// The reference's frame: its Embree scenes are built once, outside the time.
+// The reference's frame, as the rasterizer's: its Embree scenes built and one frame rendered
+// first, untimed; the timed frames are rendered into that frame's image, as GL's into its
+// framebuffer.
 Timed renderRt(const scenes::Scene& scene, int camera, int width, int height,
                const rt::ReferenceSettings& settings, int repeats) {
   const rt::ReferenceRenderer renderer(scene, settings);
   Timed timed;
+  timed.image = renderer.render(camera, width, height);
   for (int i = 0; i < repeats; ++i) {
     const auto start = Clock::now();
-    timed.image = renderer.render(camera, width, height);
+    renderer.render(camera, width, height, timed.image);
     timed.ms.push_back(millisecondsSince(start));
   }
   return timed;
@@ -381,7 +384,8 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
                           chart.scene, chart.variant);
             Timed timed =
                 renderRt(referenceScene, findCamera(referenceScene, chart), width, height,
-                         referenceSettings(chart.referenceSamplesPerAxis, "none", chart.cel), 1);
+                         referenceSettings(chart.referenceSamplesPerAxis, "none", chart.cel),
+                         0);  // its image only: no timed frame
             reference = run.references.emplace(key, std::move(timed)).first;
           }
 
