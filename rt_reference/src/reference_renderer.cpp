@@ -1189,38 +1189,70 @@ void values(const PixelResult& r, float (&v)[kPlaneCount]) {
   v[k++] = static_cast<float>(r.mask);
 }
 
-// Packets side by side, their values written together: each channel's rows of the strip are
-// contiguous, 64 bytes (measured here 2x to 3x faster than writing pixel after pixel across the
-// 29 planes, and faster than one packet's 16-byte rows).
-constexpr int kStripPackets = 4;
-constexpr int kStripWidth = kStripPackets * kTileW;
-
-struct StripValues {
-  float v[kPlaneCount][kTileH][kStripWidth];
-};
-
-void collect(StripValues& strip, int packet, const std::array<PixelResult, kPacketSize>& results) {
-  for (int i = 0; i < kPacketSize; ++i) {
-    float one[kPlaneCount];
-    values(results[i], one);
-    const int x = packet * kTileW + i % kTileW, y = i / kTileW;
-    for (int k = 0; k < kPlaneCount; ++k) strip.v[k][y][x] = one[k];
+// A band of kTileH rows, its values gathered channel by channel and written to the planes at
+// the end, 29 x kTileH long contiguous runs. Each packet's values are transposed in a strip that
+// stays in L1 and copied into the band (L2) a strip at a time. Measured here: stores spread
+// across the 29 planes pixel by pixel, or 64-byte strips written to them between packets, cost
+// 2x to 3x a memset of the same bytes; gathering straight into the band missed L1 as much.
+class BandValues {
+ public:
+  // The band's storage is the calling thread's, kept from task to task and frame to frame (a
+  // new 600 KB buffer per task was a measurable count of page faults).
+  explicit BandValues(int width) : width_(width), v_(kept()) {
+    v_.resize(static_cast<std::size_t>(kPlaneCount) * kTileH * width);
   }
-}
 
-void writeStrip(const Planes& p, const StripValues& strip, int x0, int y0, int width, int height) {
-  const int columns = std::min(kStripWidth, width - x0), rows = std::min(kTileH, height - y0);
-  for (int k = 0; k < kPlaneCount; ++k) {
-    for (int y = 0; y < rows; ++y) {
-      float* row = p.channel[k] + static_cast<std::size_t>(y0 + y) * width + x0;
-      if (columns == kStripWidth) {
-        std::memcpy(row, strip.v[k][y], sizeof(strip.v[k][y]));  // a constant size: inlined
-      } else {
-        std::copy_n(strip.v[k][y], columns, row);
+  // Packet x0 / kTileW of the band; packets come left to right.
+  void collect(int x0, const std::array<PixelResult, kPacketSize>& results) {
+    const int slot = (x0 / kTileW) % kStripPackets;
+    for (int i = 0; i < kPacketSize; ++i) {
+      float one[kPlaneCount];
+      values(results[i], one);
+      const int x = slot * kTileW + i % kTileW, y = i / kTileW;
+      for (int k = 0; k < kPlaneCount; ++k) strip_[k][y][x] = one[k];
+    }
+    if (slot == kStripPackets - 1 || x0 + kTileW >= width_) flush(x0 - slot * kTileW);
+  }
+
+  void write(const Planes& p, int y0, int height) const {
+    const int rows = std::min(kTileH, height - y0);
+    for (int k = 0; k < kPlaneCount; ++k) {
+      for (int y = 0; y < rows; ++y) {
+        std::copy_n(at(k, y), width_, p.channel[k] + static_cast<std::size_t>(y0 + y) * width_);
       }
     }
   }
-}
+
+ private:
+  static constexpr int kStripPackets = 4;
+  static constexpr int kStripWidth = kStripPackets * kTileW;
+
+  void flush(int x0) {
+    const int columns = std::min(kStripWidth, width_ - x0);
+    for (int k = 0; k < kPlaneCount; ++k) {
+      for (int y = 0; y < kTileH; ++y) {
+        if (columns == kStripWidth) {
+          std::memcpy(at(k, y) + x0, strip_[k][y], sizeof(strip_[k][y]));  // constant: inlined
+        } else {
+          std::copy_n(strip_[k][y], columns, at(k, y) + x0);
+        }
+      }
+    }
+  }
+  float* at(int k, int y) { return &v_[(static_cast<std::size_t>(k) * kTileH + y) * width_]; }
+  const float* at(int k, int y) const {
+    return &v_[(static_cast<std::size_t>(k) * kTileH + y) * width_];
+  }
+
+  static std::vector<float>& kept() {
+    thread_local std::vector<float> storage;
+    return storage;
+  }
+
+  int width_;
+  std::vector<float>& v_;
+  float strip_[kPlaneCount][kTileH][kStripWidth];
+};
 
 }  // namespace
 
@@ -1319,50 +1351,45 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   std::vector<EdgeIds>& pixels = keptIds;
   pixels.resize(static_cast<std::size_t>(width) * height);
 
-  const int stripsX = (width + kStripWidth - 1) / kStripWidth;
-  const int tilesY = (height + kTileH - 1) / kTileH;
+  const int tilesX = (width + kTileW - 1) / kTileW, tilesY = (height + kTileH - 1) / kTileH;
   const int n = settings.samplesPerAxis;
-  tbb::parallel_for(
-      tbb::blocked_range2d<int>(0, tilesY, 0, stripsX), [&](const tbb::blocked_range2d<int>& r) {
-        _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
-        std::array<PixelResult, kPacketSize> results, samples;
-        Worker worker;
-        StripValues strip;
-        std::array<glm::dvec4, kPacketSize> sum;
-        for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty) {
-          for (int sx0 = r.cols().begin(); sx0 != r.cols().end(); ++sx0) {
-            const int y0 = ty * kTileH;
-            for (int packet = 0; packet < kStripPackets; ++packet) {
-              const int x0 = sx0 * kStripWidth + packet * kTileW;
-              if (x0 >= width) break;
-              renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
-              collect(strip, packet, results);
-              for (int i = 0; i < kPacketSize; ++i) {
-                const int x = x0 + i % kTileW, y = y0 + i / kTileW;
-                if (x >= width || y >= height) continue;
-                pixels[static_cast<std::size_t>(y) * width + x] = results[i].ids;
-              }
-              if (!supersampled) continue;
-              sum.fill(glm::dvec4(0.0));
-              for (int sy = 0; sy < n; ++sy) {
-                for (int sx = 0; sx < n; ++sx) {
-                  renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
-                  for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
-                }
-              }
-              for (int i = 0; i < kPacketSize; ++i) {
-                const int x = x0 + i % kTileW, y = y0 + i / kTileW;
-                if (x >= width || y >= height) continue;
-                const std::size_t index = static_cast<std::size_t>(y) * width + x;
-                for (int c = 0; c < 4; ++c) {
-                  planes.supersampled[c][index] = static_cast<float>(sum[i][c] / (n * n));
-                }
-              }
-            }
-            writeStrip(planes, strip, sx0 * kStripWidth, y0, width, height);
+  tbb::parallel_for(tbb::blocked_range<int>(0, tilesY), [&](const tbb::blocked_range<int>& r) {
+    _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
+    std::array<PixelResult, kPacketSize> results, samples;
+    Worker worker;
+    BandValues band(width);
+    std::array<glm::dvec4, kPacketSize> sum;
+    for (int ty = r.begin(); ty != r.end(); ++ty) {
+      const int y0 = ty * kTileH;
+      for (int tx = 0; tx < tilesX; ++tx) {
+        const int x0 = tx * kTileW;
+        renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
+        band.collect(x0, results);
+        for (int i = 0; i < kPacketSize; ++i) {
+          const int x = x0 + i % kTileW, y = y0 + i / kTileW;
+          if (x >= width || y >= height) continue;
+          pixels[static_cast<std::size_t>(y) * width + x] = results[i].ids;
+        }
+        if (!supersampled) continue;
+        sum.fill(glm::dvec4(0.0));
+        for (int sy = 0; sy < n; ++sy) {
+          for (int sx = 0; sx < n; ++sx) {
+            renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
+            for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
           }
         }
-      });
+        for (int i = 0; i < kPacketSize; ++i) {
+          const int x = x0 + i % kTileW, y = y0 + i / kTileW;
+          if (x >= width || y >= height) continue;
+          const std::size_t index = static_cast<std::size_t>(y) * width + x;
+          for (int c = 0; c < 4; ++c) {
+            planes.supersampled[c][index] = static_cast<float>(sum[i][c] / (n * n));
+          }
+        }
+      }
+      band.write(planes, y0, height);
+    }
+  });
   markEdges(f, pixels, planes.channel[kPlaneCount - 1]);
 }
 
