@@ -1214,12 +1214,18 @@ class BandValues {
     if (slot == kStripPackets - 1 || x0 + kTileW >= width_) flush(x0 - slot * kTileW);
   }
 
+  // Each plane's rows of the band are one contiguous run, in the band as in the plane: copied
+  // with streaming stores (the planes are not read back by the frame; glibc's memmove uses
+  // ordinary stores at this size, which read every line before writing it). The caller fences.
   void write(const Planes& p, int y0, int height) const {
-    const int rows = std::min(kTileH, height - y0);
+    const std::size_t count = static_cast<std::size_t>(std::min(kTileH, height - y0)) * width_;
     for (int k = 0; k < kPlaneCount; ++k) {
-      for (int y = 0; y < rows; ++y) {
-        std::copy_n(at(k, y), width_, p.channel[k] + static_cast<std::size_t>(y0 + y) * width_);
-      }
+      const float* from = at(k, 0);
+      float* to = p.channel[k] + static_cast<std::size_t>(y0) * width_;
+      std::size_t i = 0;
+      for (; i < count && reinterpret_cast<std::uintptr_t>(to + i) % 16 != 0; ++i) to[i] = from[i];
+      for (; i + 4 <= count; i += 4) _mm_stream_ps(to + i, _mm_loadu_ps(from + i));
+      for (; i < count; ++i) to[i] = from[i];
     }
   }
 
@@ -1389,6 +1395,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
       }
       band.write(planes, y0, height);
     }
+    _mm_sfence();  // the band's streaming stores are visible before the task ends
   });
   markEdges(f, pixels, planes.channel[kPlaneCount - 1]);
 }

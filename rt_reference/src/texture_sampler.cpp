@@ -118,6 +118,7 @@ TextureAt::Level TextureAt::compute(int index) const {
   Level out;
   if (sampler.filter == scenes::Filter::Nearest) {
     out.value = nearestTexel(image, sampler.wrap, st_);
+    out.spread = glm::dvec4(0.0);
   } else {
     const LinearFootprint p = linearFootprint(image, sampler.wrap, st_);
     out.value = filtered(p);

@@ -50,9 +50,11 @@ double levelOfDetail(const scenes::Texture& texture, double rho);
 // sample(lambda) is sampleTexture(texture, st, lambda), bit for bit.
 class TextureAt {
  public:
+  // No member initializers: the cache below is filled on first use, not cleared for every
+  // lookup (clearing 16 levels per fragment was a measurable part of the reference's frame).
   struct Level {
-    glm::dvec4 value{0.0};   // the level filtered with the texture's filter
-    glm::dvec4 spread{0.0};  // LINEAR: per channel, max - min of the four texels read; else 0
+    glm::dvec4 value;   // the level filtered with the texture's filter
+    glm::dvec4 spread;  // LINEAR: per channel, max - min of the four texels read; else 0
   };
 
   TextureAt(const scenes::Texture& texture, glm::dvec2 st);
