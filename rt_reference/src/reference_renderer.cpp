@@ -1091,21 +1091,20 @@ unsigned probeAround(const Frame& f, const EdgeIds& centre, int x, int y) {
   return bits;
 }
 
+bool sameIds(const EdgeIds& a, const EdgeIds& b) {
+  static_assert(sizeof(EdgeIds) == 6 * sizeof(std::int32_t), "EdgeIds compares as bytes");
+  return std::memcmp(&a, &b, sizeof(EdgeIds)) == 0;  // three 8-byte compares, no branches
+}
+
 bool neighbourhoodDiffers(const std::vector<EdgeIds>& pixels, int w, int h, int x, int y) {
   const EdgeIds& p = pixels[static_cast<std::size_t>(y) * w + x];
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int qx = x + dx, qy = y + dy;
-      if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
-      const EdgeIds& q = pixels[static_cast<std::size_t>(qy) * w + qx];
-      if (q.opaqueSurface != p.opaqueSurface || q.opaqueTriangle != p.opaqueTriangle ||
-          q.shellSurface != p.shellSurface || q.shellTriangle != p.shellTriangle ||
-          q.glassSurface != p.glassSurface || q.glassTriangle != p.glassTriangle) {
-        return true;
-      }
-    }
+  const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, w - 1);
+  bool differs = false;
+  for (int qy = std::max(y - 1, 0); qy <= std::min(y + 1, h - 1); ++qy) {
+    const EdgeIds* row = &pixels[static_cast<std::size_t>(qy) * w];
+    for (int qx = x0; qx <= x1; ++qx) differs |= !sameIds(row[qx], p);
   }
-  return false;
+  return differs;
 }
 
 void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPlane) {
