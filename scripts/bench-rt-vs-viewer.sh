@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs the reference's primary visibility benchmark side by side with Embree's own `viewer`
-# (package embree-tools) on the same geometry (truelight scene export-obj), camera and size.
+# (package embree-tools) on the same geometry (truelight scene export-obj), camera and size,
+# and the full shaded frame (bench/rt_reference_bench), and prints the ratios of this one run.
 # Usage: scripts/bench-rt-vs-viewer.sh [BUILD_DIR] [CAMERA]   (defaults: build, overview)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -25,10 +26,36 @@ PY
 fov=$(python3 -c "import json,sys; print(json.load(open('$scene'))['cameras']['$camera']['fovY'])")
 echo "== Embree viewer, $threads threads"
 viewer -i "$tmp/street.obj" --vp ${vp//,/ } --vi ${vi//,/ } --vu 0 1 0 --fov "$fov" \
-  --size 1280 720 --threads "$threads" --benchmark 3 10 2>&1 | grep -E "MRAYPS_(AVG|MAX)|RENDER_AVG "
+  --size 1280 720 --threads "$threads" --benchmark 3 10 >"$tmp/viewer.txt" 2>&1
+grep -E "MRAYPS_(AVG|MAX)|RENDER_AVG " "$tmp/viewer.txt"
 echo "== truelight primary visibility, $threads threads"
 TRUELIGHT_THREADS=$threads "$build/bench/rt_visibility_bench" --benchmark_repetitions=5 \
-  --benchmark_report_aggregates_only=true 2>&1 | grep -E "median|mean"
+  --benchmark_report_aggregates_only=true --benchmark_out="$tmp/visibility.json" 2>&1 |
+  grep -E "median"
 echo "== truelight shaded reference frame, $threads threads"
 TRUELIGHT_THREADS=$threads "$build/bench/rt_reference_bench" --benchmark_repetitions=3 \
-  --benchmark_report_aggregates_only=true 2>&1 | grep -E "median"
+  --benchmark_report_aggregates_only=true --benchmark_out="$tmp/reference.json" 2>&1 |
+  grep -E "median"
+echo "== ratios (the same run)"
+python3 - "$tmp/viewer.txt" "$tmp/visibility.json" "$tmp/reference.json" <<'PY'
+import json, re, sys
+text = open(sys.argv[1]).read()
+fps = float(re.search(r"BENCHMARK_RENDER_AVG\s+([0-9.]+)", text).group(1))
+mrays = float(re.search(r"BENCHMARK_RENDER_MRAYPS_AVG\s+([0-9.]+)", text).group(1))
+def medians(path):
+    out = {}
+    for b in json.load(open(path))["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            out[b["run_name"]] = b
+    return out
+vis, ref = medians(sys.argv[2]), medians(sys.argv[3])
+viewer_ms = 1000.0 / fps
+print(f"viewer: {mrays:.1f} Mrays/s, {viewer_ms:.1f} ms a frame")
+for name, b in vis.items():
+    if "Mrays/s" in b:
+        print(f"{name}: {b['Mrays/s']:.1f} Mrays/s = {b['Mrays/s'] / mrays:.2f}x the viewer's (target >= 0.9)")
+for name, b in ref.items():
+    if "ReferenceFrame" in name:
+        ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
+        print(f"{name}: {ms:.0f} ms = {ms / viewer_ms:.1f}x the viewer's frame (target <= 3)")
+PY
