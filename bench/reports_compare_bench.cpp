@@ -6,11 +6,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <system_error>
+#include <vector>
 
+#include <OpenImageIO/imageio.h>
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "truelight/reports/compare.hpp"
+#include "truelight/reports/layered_image.hpp"
 #include "truelight/reports/render_layers.hpp"
 #include "truelight/reports/report.hpp"
 #include "truelight/rt_reference/reference_renderer.hpp"
@@ -30,6 +35,14 @@ const Pair& pair() {
     Pair out;
     out.dir = fs::temp_directory_path() / ("truelight-compare-bench-" + std::to_string(::getpid()));
     fs::create_directories(out.dir);
+    // Removed at exit (destroyed after `p`, whose construction completes later).
+    static const struct Cleanup {
+      fs::path dir;
+      ~Cleanup() {
+        std::error_code ignored;
+        fs::remove_all(dir, ignored);
+      }
+    } cleanup{out.dir};
     const scenes::Scene scene = scenes::loadScene(
         std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
     const int camera = scene.findCamera("close");
@@ -70,6 +83,7 @@ void BM_TruelightCompare(benchmark::State& state) {
 BENCHMARK(BM_TruelightCompare)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->Iterations(10)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
@@ -86,6 +100,7 @@ void BM_CompareOnly(benchmark::State& state) {
 BENCHMARK(BM_CompareOnly)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->Iterations(10)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
@@ -101,7 +116,11 @@ void BM_WriteFilesOnly(benchmark::State& state) {
     reports::writeReport(p.dir, {view}, reports::Thresholds{}, "bench");
   }
 }
-BENCHMARK(BM_WriteFilesOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_WriteFilesOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(5);
 
 void BM_ReadPairOnly(benchmark::State& state) {
   const Pair& p = pair();
@@ -110,20 +129,151 @@ void BM_ReadPairOnly(benchmark::State& state) {
                              reports::readImage(p.reference).width());
   }
 }
-BENCHMARK(BM_ReadPairOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_ReadPairOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(5);
+
+// The lossless codecs on the two kinds of EXR the tool writes: a view's error layers (24
+// channels) and a reference render (29 channels), written, then read back.
+const reports::ExrCompression kCodecs[] = {
+    reports::ExrCompression::kPiz, reports::ExrCompression::kZip, reports::ExrCompression::kZips,
+    reports::ExrCompression::kRle, reports::ExrCompression::kNone};
+const char* const kCodecNames[] = {"piz", "zip", "zips", "rle", "none"};
+
+const reports::LayeredImage& codecImage(int which) {
+  static const reports::LayeredImage errors =
+      reports::compareViews(reports::readImage(pair().raster), reports::readImage(pair().reference),
+                            reports::Thresholds{})
+          .layers;
+  static const reports::LayeredImage reference = reports::readImage(pair().reference);
+  return which == 0 ? errors : reference;
+}
+
+void BM_WriteExr(benchmark::State& state) {
+  const auto codec = kCodecs[state.range(0)];
+  const reports::LayeredImage& image = codecImage(static_cast<int>(state.range(1)));
+  const fs::path file = pair().dir / (std::string("codec-") + kCodecNames[state.range(0)] + ".exr");
+  for (auto _ : state) reports::writeExr(file, image, codec);
+  state.SetLabel(std::string(kCodecNames[state.range(0)]) +
+                 (state.range(1) == 0 ? " error layers " : " reference render ") +
+                 std::to_string(fs::file_size(file) / 1000000) + " MB");
+}
+BENCHMARK(BM_WriteExr)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(3);
+
+void BM_ReadExr(benchmark::State& state) {
+  const fs::path file = pair().dir / (std::string("codec-") + kCodecNames[state.range(0)] + ".exr");
+  reports::writeExr(file, codecImage(static_cast<int>(state.range(1))), kCodecs[state.range(0)]);
+  for (auto _ : state) benchmark::DoNotOptimize(reports::readImage(file).width());
+  state.SetLabel(std::string(kCodecNames[state.range(0)]) +
+                 (state.range(1) == 0 ? " error layers" : " reference render"));
+}
+BENCHMARK(BM_ReadExr)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(3);
+
+void BM_WritePng(benchmark::State& state) {
+  const reports::LayeredImage& image = codecImage(0);
+  for (auto _ : state) reports::writePngPreview(pair().dir / "preview.png", image, "raster");
+  state.SetLabel(std::to_string(fs::file_size(pair().dir / "preview.png") / 1000) + " kB");
+}
+BENCHMARK(BM_WritePng)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(5);
+
+// The previous I/O path, for a ratio in the same run: OpenImageIO reading every channel
+// interleaved, then copied into planes; planes copied into one interleaved buffer, then written
+// by OpenImageIO with PIZ.
+reports::LayeredImage readThroughOiio(const fs::path& file) {
+  auto in = OIIO::ImageInput::open(file.string());
+  const OIIO::ImageSpec& spec = in->spec();
+  const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
+  std::vector<float> interleaved(pixels * spec.nchannels);
+  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, interleaved.data());
+  reports::LayeredImage image(spec.width, spec.height);
+  for (int c = 0; c < spec.nchannels; ++c) {
+    const std::string& name = spec.channelnames[c];
+    const auto dot = name.rfind('.');
+    image.addLayer(name.substr(0, dot), {name.substr(dot + 1)});
+    std::vector<float>& plane = image.channel(name);
+    for (std::size_t p = 0; p < pixels; ++p) plane[p] = interleaved[p * spec.nchannels + c];
+  }
+  return image;
+}
+
+void BM_ReadPairThroughOiio(benchmark::State& state) {
+  const Pair& p = pair();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(readThroughOiio(p.raster).width() +
+                             readThroughOiio(p.reference).width());
+  }
+}
+BENCHMARK(BM_ReadPairThroughOiio)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(5);
+
+void BM_WriteExrThroughOiio(benchmark::State& state) {
+  const reports::LayeredImage& image = codecImage(0);
+  const std::size_t pixels = static_cast<std::size_t>(image.width()) * image.height();
+  const std::size_t channels = image.channelNames().size();
+  for (auto _ : state) {
+    std::vector<float> interleaved(pixels * channels);
+    for (std::size_t c = 0; c < channels; ++c) {
+      const std::vector<float>& plane = image.channel(image.channelNames()[c]);
+      for (std::size_t q = 0; q < pixels; ++q) interleaved[q * channels + c] = plane[q];
+    }
+    OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(channels),
+                         OIIO::TypeDesc::FLOAT);
+    spec.channelnames = image.channelNames();
+    spec.attribute("compression", "piz");
+    auto out = OIIO::ImageOutput::create("exr");
+    out->open((pair().dir / "oiio.exr").string(), spec);
+    out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data());
+    out->close();
+  }
+}
+BENCHMARK(BM_WriteExrThroughOiio)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(3);
 
 void BM_Idiff(benchmark::State& state) {
   const Pair& p = pair();
   const std::string command = "idiff " + p.raster.string() + " " + p.reference.string() + " -o " +
                               (p.dir / "idiff.exr").string() + " -abs > /dev/null 2>&1";
+  const auto childSeconds = [] {
+    rusage usage{};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+           1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  };
+  const double before = childSeconds();
   for (auto _ : state) {
     // idiff exits 2 ("FAILURE") when the images differ: any exit status is a finished run.
     benchmark::DoNotOptimize(std::system(command.c_str()));
   }
+  // The CPU column counts this process only: idiff's own CPU time, per run, in ms.
+  state.counters["idiff_cpu_ms"] =
+      1e3 * (childSeconds() - before) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_Idiff)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->Iterations(10)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);

@@ -1,8 +1,23 @@
 #include "truelight/reports/layered_image.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <optional>
 #include <system_error>
+#include <thread>
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStdIO.h>
+#include <OpenEXR/ImfTestFile.h>
+#include <OpenEXR/ImfThreading.h>
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
@@ -45,20 +60,22 @@ const std::vector<float>& LayeredImage::channel(const std::string& fullName) con
 
 namespace {
 
-// Writes `pixels` (interleaved, of spec.format) to a temporary file beside `file`, then renames it.
-void writeAtomically(const std::filesystem::path& file, const char* format,
-                     const OIIO::ImageSpec& spec, const void* pixels) {
-  const std::filesystem::path temporary =
-      file.parent_path() / ("." + file.filename().string() + ".tmp" + std::to_string(getpid()));
-  auto out = OIIO::ImageOutput::create(format);
-  if (!out) throw ImageIoError(file.string() + ": no " + format + " writer: " + OIIO::geterror());
-  if (!out->open(temporary.string(), spec) || !out->write_image(spec.format, pixels) ||
-      !out->close()) {
-    const std::string reason = out->geterror();
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw ImageIoError(file.string() + ": cannot write: " + reason);
-  }
+// OpenEXR compresses and decompresses line blocks on its global thread pool; without one it
+// works on the calling thread alone.
+void useAllCoresForExr() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (Imf::globalThreadCount() < cores) Imf::setGlobalThreadCount(cores);
+  });
+}
+
+std::filesystem::path temporaryBeside(const std::filesystem::path& file) {
+  return file.parent_path() / ("." + file.filename().string() + ".tmp" + std::to_string(getpid()));
+}
+
+// Renames the finished `temporary` onto `file`; removes it and throws if that fails.
+void moveIntoPlace(const std::filesystem::path& temporary, const std::filesystem::path& file) {
   std::error_code ec;
   std::filesystem::rename(temporary, file, ec);
   if (ec) {
@@ -69,22 +86,138 @@ void writeAtomically(const std::filesystem::path& file, const char* format,
   }
 }
 
+[[noreturn]] void failWrite(const std::filesystem::path& temporary,
+                            const std::filesystem::path& file, const std::string& reason) {
+  std::error_code ignored;
+  std::filesystem::remove(temporary, ignored);
+  throw ImageIoError(file.string() + ": cannot write: " + reason);
+}
+
+// Writes `pixels` (interleaved, of spec.format) to a temporary file beside `file`, then renames it.
+void writeAtomically(const std::filesystem::path& file, const char* format,
+                     const OIIO::ImageSpec& spec, const void* pixels) {
+  const std::filesystem::path temporary = temporaryBeside(file);
+  auto out = OIIO::ImageOutput::create(format);
+  if (!out) throw ImageIoError(file.string() + ": no " + format + " writer: " + OIIO::geterror());
+  if (!out->open(temporary.string(), spec) || !out->write_image(spec.format, pixels) ||
+      !out->close()) {
+    failWrite(temporary, file, out->geterror());
+  }
+  moveIntoPlace(temporary, file);
+}
+
+// The layer and channel of an EXR channel name: "raster.R" is ("raster", "R"); a channel without
+// a layer (a plain "R", as in a PNG) goes to the layer "image".
+std::pair<std::string, std::string> splitChannelName(const std::string& name) {
+  const auto dot = name.rfind('.');
+  if (dot == std::string::npos) return {"image", name};
+  return {name.substr(0, dot), name.substr(dot + 1)};
+}
+
+// Reads an EXR through OpenEXR straight into the planes: one slice per channel, converted to
+// float by the library, no interleaved copy. Returns nothing, having read nothing, for what it
+// leaves to OpenImageIO: deep or multi-part files and subsampled channels.
+std::optional<LayeredImage> readExrPlanes(const std::filesystem::path& file) {
+  bool tiled = false, deep = false, multiPart = false;
+  if (!Imf::isOpenExrFile(file.c_str(), tiled, deep, multiPart) || deep || multiPart) {
+    return std::nullopt;
+  }
+  Imf::InputFile in(file.c_str());
+  const Imf::Header& header = in.header();
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+    if (it.channel().xSampling != 1 || it.channel().ySampling != 1) return std::nullopt;
+  }
+  const Imath::Box2i window = header.dataWindow();
+  LayeredImage image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+    const auto [layer, channel] = splitChannelName(it.name());
+    image.addLayer(layer, {channel});
+  }
+  if (image.channelNames().empty()) throw ImageIoError(file.string() + ": empty image");
+  Imf::FrameBuffer frame;
+  auto it = header.channels().begin();
+  for (const std::string& name : image.channelNames()) {
+    frame.insert(it.name(), Imf::Slice::Make(Imf::FLOAT, image.channel(name).data(), window));
+    ++it;
+  }
+  in.setFrameBuffer(frame);
+  in.readPixels(window.min.y, window.max.y);
+  return image;
+}
+
+LayeredImage readWithOiio(const std::filesystem::path& file) {
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) throw ImageIoError(file.string() + ": cannot read: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+    throw ImageIoError(file.string() + ": empty image");
+  }
+  std::vector<float> interleaved(static_cast<std::size_t>(spec.width) * spec.height *
+                                 spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, interleaved.data())) {
+    throw ImageIoError(file.string() + ": cannot read: " + in->geterror());
+  }
+  LayeredImage image(spec.width, spec.height);
+  const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
+  for (int c = 0; c < spec.nchannels; ++c) {
+    const auto [layer, channel] = splitChannelName(spec.channelnames[c]);
+    image.addLayer(layer, {channel});
+    std::vector<float>& plane = image.channel(layer + "." + channel);
+    for (std::size_t p = 0; p < pixels; ++p) plane[p] = interleaved[p * spec.nchannels + c];
+  }
+  return image;
+}
+
+Imf::Compression toImf(ExrCompression c) {
+  switch (c) {
+    case ExrCompression::kNone:
+      return Imf::NO_COMPRESSION;
+    case ExrCompression::kRle:
+      return Imf::RLE_COMPRESSION;
+    case ExrCompression::kZips:
+      return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::kZip:
+      return Imf::ZIP_COMPRESSION;
+    case ExrCompression::kPiz:
+      break;
+  }
+  return Imf::PIZ_COMPRESSION;
+}
+
 }  // namespace
 
-void writeExr(const std::filesystem::path& file, const LayeredImage& image) {
-  const std::size_t channels = image.channelNames().size();
-  if (channels == 0) throw ImageIoError(file.string() + ": an image needs at least one channel");
-  const std::size_t pixels = static_cast<std::size_t>(image.width()) * image.height();
-  std::vector<float> interleaved(pixels * channels);
-  for (std::size_t c = 0; c < channels; ++c) {
-    const std::vector<float>& plane = image.channel(image.channelNames()[c]);
-    for (std::size_t p = 0; p < pixels; ++p) interleaved[p * channels + c] = plane[p];
+void writeExr(const std::filesystem::path& file, const LayeredImage& image,
+              ExrCompression compression) {
+  const std::vector<std::string>& names = image.channelNames();
+  if (names.empty()) throw ImageIoError(file.string() + ": an image needs at least one channel");
+  useAllCoresForExr();
+  Imf::Header header(image.width(), image.height());
+  header.compression() = toImf(compression);
+  Imf::FrameBuffer frame;
+  for (const std::string& name : names) {
+    header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    // OpenEXR only reads from a frame buffer given to an OutputFile.
+    char* plane = const_cast<char*>(reinterpret_cast<const char*>(image.channel(name).data()));
+    frame.insert(name, Imf::Slice(Imf::FLOAT, plane, sizeof(float),
+                                  sizeof(float) * static_cast<std::size_t>(image.width())));
   }
-  OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(channels),
-                       OIIO::TypeDesc::FLOAT);
-  spec.channelnames = image.channelNames();
-  spec.attribute("compression", "piz");
-  writeAtomically(file, "exr", spec, interleaved.data());
+  const std::filesystem::path temporary = temporaryBeside(file);
+  std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+  if (!stream) failWrite(temporary, file, std::strerror(errno));
+  try {
+    Imf::StdOFStream exrStream(stream, temporary.c_str());
+    // The file's last part (the offsets of the line blocks) is written when `out` is destroyed,
+    // which reports no error: the stream's state, checked below, does.
+    Imf::OutputFile out(exrStream, header);
+    out.setFrameBuffer(frame);
+    out.writePixels(image.height());
+  } catch (const std::exception& e) {
+    stream.close();
+    failWrite(temporary, file, e.what());
+  }
+  stream.close();
+  if (!stream) failWrite(temporary, file, "the file could not be completed");
+  moveIntoPlace(temporary, file);
 }
 
 void writePngPreview(const std::filesystem::path& file, const LayeredImage& image,
@@ -106,34 +239,24 @@ void writePngPreview(const std::filesystem::path& file, const LayeredImage& imag
   }
   OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(planes.size()),
                        OIIO::TypeDesc::UINT8);
+  // No row filter (libpng's PNG_FILTER_NONE) and zlib level 3: measured on a 1280x720 preview,
+  // 22 ms for 234 kB, where libpng's defaults (every filter tried per row, level 6) take 64 ms
+  // for 149 kB.
+  spec.attribute("png:compressionLevel", 3);
+  spec.attribute("png:filter", 8);
   writeAtomically(file, "png", spec, bytes.data());
 }
 
 LayeredImage readImage(const std::filesystem::path& file) {
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) throw ImageIoError(file.string() + ": cannot read: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-    throw ImageIoError(file.string() + ": empty image");
+  useAllCoresForExr();
+  try {
+    if (std::optional<LayeredImage> image = readExrPlanes(file)) return std::move(*image);
+  } catch (const ImageIoError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ImageIoError(file.string() + ": cannot read: " + e.what());
   }
-  std::vector<float> interleaved(static_cast<std::size_t>(spec.width) * spec.height *
-                                 spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, interleaved.data())) {
-    throw ImageIoError(file.string() + ": cannot read: " + in->geterror());
-  }
-  LayeredImage image(spec.width, spec.height);
-  const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
-  for (int c = 0; c < spec.nchannels; ++c) {
-    const std::string& name = spec.channelnames[c];
-    const auto dot = name.rfind('.');
-    // A channel without a layer (a plain "R", as in a PNG) goes to the layer "image".
-    const std::string layer = dot == std::string::npos ? "image" : name.substr(0, dot);
-    const std::string channel = dot == std::string::npos ? name : name.substr(dot + 1);
-    image.addLayer(layer, {channel});
-    std::vector<float>& plane = image.channel(layer + "." + channel);
-    for (std::size_t p = 0; p < pixels; ++p) plane[p] = interleaved[p * spec.nchannels + c];
-  }
-  return image;
+  return readWithOiio(file);
 }
 
 }  // namespace truelight::reports

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <future>
 #include <iomanip>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -282,14 +285,30 @@ void writeViewFiles(const fs::path& dir, ViewResult& view) {
   view.referencePng = view.name + "-reference.png";
   view.heatPng = view.name + "-heat.png";
   const LayeredImage& L = view.comparison.layers;
-  // The four files are independent: the previews are written while the EXR is compressed.
-  auto previews = std::async(std::launch::async, [&] {
-    writePngPreview(dir / view.rasterPng, L, "raster");
-    writePngPreview(dir / view.referencePng, L, "reference");
-    writePngPreview(dir / view.heatPng, L, "heat");
-  });
-  writeExr(dir / view.exrFile, L);
-  previews.get();
+  // The four files are independent: the previews are written while the EXR is compressed (on
+  // OpenEXR's threads). RLE: measured on a 1280x720 view's 24 error layers, 164 ms for 30 MB,
+  // where ZIP took 390 ms (level 1) to 900 ms (level 6) for 11 MB and PIZ 1.2 s for 21 MB.
+  const std::pair<const std::string*, const char*> pngs[] = {
+      {&view.rasterPng, "raster"}, {&view.referencePng, "reference"}, {&view.heatPng, "heat"}};
+  std::vector<std::future<void>> previews;
+  for (const auto& png : pngs) {
+    previews.push_back(std::async(
+        std::launch::async, [&dir, &L, png] { writePngPreview(dir / *png.first, L, png.second); }));
+  }
+  std::exception_ptr failure;
+  try {
+    writeExr(dir / view.exrFile, L, ExrCompression::kRle);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  for (auto& preview : previews) {
+    try {
+      preview.get();
+    } catch (...) {
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
 }
 
 std::string summaryLine(const ViewResult& v, const Thresholds& t) {

@@ -64,6 +64,62 @@ TEST_F(LayeredImageTest, WritesFloatPizWithLayerDotChannelNames) {
   EXPECT_NE(std::find(names.begin(), names.end(), "mask.Y"), names.end());
 }
 
+TEST_F(LayeredImageTest, EveryLosslessCodecRoundTripsExactly) {
+  const LayeredImage image = sampleImage();
+  const std::pair<ExrCompression, const char*> codecs[] = {{ExrCompression::kPiz, "piz"},
+                                                           {ExrCompression::kZip, "zip"},
+                                                           {ExrCompression::kZips, "zips"},
+                                                           {ExrCompression::kRle, "rle"},
+                                                           {ExrCompression::kNone, "none"}};
+  for (const auto& [codec, name] : codecs) {
+    const auto file = dir_ / (std::string(name) + ".exr");
+    writeExr(file, image, codec);
+    auto in = OIIO::ImageInput::open(file.string());
+    ASSERT_TRUE(in) << name;
+    EXPECT_EQ(in->spec().format, OIIO::TypeDesc::FLOAT) << name;
+    EXPECT_EQ(in->spec().get_string_attribute("compression"), name);
+    const LayeredImage back = readImage(file);
+    for (const std::string& channel : image.channelNames()) {
+      ASSERT_TRUE(back.hasChannel(channel)) << name << " " << channel;
+      EXPECT_EQ(back.channel(channel), image.channel(channel)) << name << " " << channel;
+    }
+  }
+}
+
+// EXRs written by other tools: channels without a layer, a data window away from the origin,
+// half floats.
+TEST_F(LayeredImageTest, ReadsForeignExrs) {
+  OIIO::ImageSpec spec(3, 2, 3, OIIO::TypeDesc::HALF);
+  spec.x = 5;
+  spec.y = 7;
+  spec.attribute("compression", "zip");
+  const float pixels[18] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17};
+  const auto file = dir_ / "foreign.exr";
+  auto out = OIIO::ImageOutput::create("exr");
+  ASSERT_TRUE(out && out->open(file.string(), spec) &&
+              out->write_image(OIIO::TypeDesc::FLOAT, pixels) && out->close());
+  const LayeredImage back = readImage(file);
+  ASSERT_EQ(back.width(), 3);
+  ASSERT_EQ(back.height(), 2);
+  EXPECT_EQ(back.channel("image.R"), (std::vector<float>{0, 3, 6, 9, 12, 15}));
+  EXPECT_EQ(back.channel("image.B"), (std::vector<float>{2, 5, 8, 11, 14, 17}));
+}
+
+TEST_F(LayeredImageTest, TruncatedExrIsAnErrorNamingTheFile) {
+  const auto whole = dir_ / "whole.exr";
+  writeExr(whole, sampleImage(), ExrCompression::kNone);
+  const auto cut = dir_ / "cut.exr";
+  std::filesystem::copy_file(whole, cut);
+  std::filesystem::resize_file(cut, std::filesystem::file_size(whole) / 2);
+  try {
+    readImage(cut);
+    FAIL() << "a truncated EXR should not read";
+  } catch (const ImageIoError& e) {
+    EXPECT_NE(std::string(e.what()).find(cut.string() + ": cannot read"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(LayeredImageTest, FailureNamesTheFileAndLeavesNothingBehind) {
   const auto file = dir_ / "missing_folder" / "views.exr";
   try {

@@ -38,10 +38,14 @@ class LayeredImage {
   std::vector<std::vector<float>> planes_;
 };
 
-// Writes `image` as one 32-bit float EXR with PIZ compression (lossless; measured the fastest
-// lossless codec for float here). The file is written under a temporary name in the same
-// folder and renamed into place, so a failure never leaves a half-written file.
-void writeExr(const std::filesystem::path& file, const LayeredImage& image);
+// The lossless EXR codecs (the lossy ones, DWAA/DWAB, B44 and PXR24, destroy small errors).
+enum class ExrCompression { kPiz, kZip, kZips, kRle, kNone };
+
+// Writes `image` as one 32-bit float EXR through OpenEXR, its line blocks compressed on every
+// core. The file is written under a temporary name in the same folder and renamed into place,
+// so a failure never leaves a half-written file.
+void writeExr(const std::filesystem::path& file, const LayeredImage& image,
+              ExrCompression compression = ExrCompression::kPiz);
 
 // Writes the colour channels `layer.R/G/B[/A]` as an 8-bit PNG preview: the linear values
 // clamped to [0, 1], without sRGB encoding (textures are used as linear too). Written under a
@@ -49,7 +53,8 @@ void writeExr(const std::filesystem::path& file, const LayeredImage& image);
 void writePngPreview(const std::filesystem::path& file, const LayeredImage& image,
                      const std::string& layer);
 
-// Reads every channel of an image file (any format OpenImageIO reads) as float.
+// Reads every channel of an image file as float: an EXR through OpenEXR (decompressed on every
+// core), any other format OpenImageIO reads through OpenImageIO.
 LayeredImage readImage(const std::filesystem::path& file);
 
 }  // namespace truelight::reports
