@@ -129,7 +129,7 @@ struct Accumulator {
 };
 
 void addErrorLayers(ViewComparison& out, const LayeredImage& raster, const LayeredImage& reference,
-                    const std::vector<float>& mask) {
+                    const float* mask) {
   LayeredImage& L = out.layers;
   const std::size_t n = static_cast<std::size_t>(out.width) * out.height;
   L.addLayer("raster", {"R", "G", "B", "A"});
@@ -157,7 +157,7 @@ void addErrorLayers(ViewComparison& out, const LayeredImage& raster, const Layer
     }
   }
   L.channel("error.Y") = out.error;
-  L.channel("mask.bits") = mask;
+  std::copy(mask, mask + n, L.channel("mask.bits").begin());
   auto& hr = L.channel("heat.R");
   auto& hg = L.channel("heat.G");
   auto& hb = L.channel("heat.B");
@@ -248,15 +248,17 @@ void addAuxLayers(ViewComparison& out, const LayeredImage& raster, const Layered
 }
 
 // Pixels the comparison also judges with the neighbourhood tolerance although the reference's
-// mask calls them stable, counted in the result so that the report shows them:
-// - texture LOD: the reference's colorLodMin and colorLodMax differ there (texture filtering and
-//   the LOD are implementation-defined in GL; measured on llvmpipe, the street's road at grazing
-//   angles lies up to 1.4e-2 outside the reference's LOD range);
-// - silhouettes the mask misses: a different object id, or a black (outline) pixel, next to the
-//   pixel in the reference (measured: one pixel per street view at an outline edge, error 0.9).
-std::vector<char> supplementaryUnstable(const LayeredImage& reference,
-                                        const std::vector<float>& mask, const Intervals& iv,
-                                        ViewComparison& out) {
+// mask calls them stable, counted in the result so that the report shows them: silhouettes the
+// mask misses, a different object id, or a black (outline) pixel, next to the pixel in the
+// reference (measured: one pixel per street view at an outline edge, error 0.9).
+//
+// A texture LOD range is not a reason: those pixels are judged strictly against the range
+// (distanceToInterval). Measured on llvmpipe with the reference's LOD slack of 1/16 (the gate's
+// eight street views at 640x360, day and night: 1.13 million stable pixels with a LOD range,
+// 110 000 to 199 000 per view), the rasterizer lies at most 7.5e-7 outside the range, 1 300x
+// under the strict threshold.
+std::vector<char> supplementaryUnstable(const LayeredImage& reference, const float* mask,
+                                        const Intervals& iv, ViewComparison& out) {
   const int w = reference.width(), h = reference.height();
   const std::size_t n = static_cast<std::size_t>(w) * h;
   std::vector<char> extra(n, 0);
@@ -270,13 +272,6 @@ std::vector<char> supplementaryUnstable(const LayeredImage& reference,
     for (int x = 0; x < w; ++x) {
       const std::size_t p = static_cast<std::size_t>(y) * w + x;
       if (mask[p] != 0.0f) continue;
-      bool lod = false;
-      for (int k = 0; k < 3; ++k) lod = lod || iv.hi[k][p] - iv.lo[k][p] > 1e-6f;
-      if (lod) {
-        extra[p] = 1;
-        ++out.lodUnstable;
-        continue;
-      }
       bool edge = false;
       for (int dy = -1; dy <= 1 && !edge; ++dy) {
         for (int dx = -1; dx <= 1 && !edge; ++dx) {
@@ -289,6 +284,13 @@ std::vector<char> supplementaryUnstable(const LayeredImage& reference,
       if (edge) {
         extra[p] = 1;
         ++out.edgeUnstable;
+        continue;
+      }
+      for (int k = 0; k < 3; ++k) {
+        if (iv.hi[k][p] - iv.lo[k][p] > 1e-6f) {
+          ++out.lodRange;
+          break;
+        }
       }
     }
   }
@@ -343,12 +345,13 @@ ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& refe
   const int w = out.width, h = out.height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
 
+  // The reference's mask and ids where it has them (all stable, all sky where it has not).
   const std::string maskName = channelOf(layers::kMask, "bits");
-  const std::vector<float> mask =
-      reference.hasChannel(maskName) ? reference.channel(maskName) : std::vector<float>(n, 0.0f);
+  const std::vector<float> noMask(reference.hasChannel(maskName) ? 0 : n, 0.0f);
+  const float* mask = noMask.empty() ? reference.channel(maskName).data() : noMask.data();
   const std::string idName = channelOf(layers::kObject, "id");
-  const std::vector<float> ids =
-      reference.hasChannel(idName) ? reference.channel(idName) : std::vector<float>(n, -1.0f);
+  const std::vector<float> noIds(reference.hasChannel(idName) ? 0 : n, -1.0f);
+  const float* ids = noIds.empty() ? reference.channel(idName).data() : noIds.data();
 
   const Intervals iv = referenceIntervals(reference);
   const Rgb r(raster), f(reference);

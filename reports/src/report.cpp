@@ -93,7 +93,7 @@ nlohmann::json toJson(const ViewResult& v) {
                    {"unstable", toJson(c.unstable)},
                    {"stableMargin", finite(c.stableMargin)},
                    {"unstableMargin", finite(c.unstableMargin)},
-                   {"lodUnstablePixels", c.lodUnstable},
+                   {"lodRangePixels", c.lodRange},
                    {"edgeUnstablePixels", c.edgeUnstable},
                    {"diagnosis", toJson(v.diagnosis)},
                    {"files",

@@ -113,8 +113,26 @@ TEST(Compare, LodRangeAcceptsAnythingBetween) {
   for (const char* c : {"color.R", "color.G", "color.B"}) raster.channel(c)[at(1, 1)] = 0.58f;
   const ViewComparison c = compareViews(raster, reference, Thresholds{});
   EXPECT_TRUE(c.pass);
-  EXPECT_EQ(c.lodUnstable, 1);
+  EXPECT_EQ(c.lodRange, 1);
+  EXPECT_EQ(c.unstable.pixels, 0);
   EXPECT_EQ(c.error[at(1, 1)], 0.0f);
+}
+
+TEST(Compare, LodRangePixelsAreJudgedStrictly) {
+  // 0.02 outside the range: within the neighbourhood tolerance (0.05), over the strict 1e-3.
+  LayeredImage reference = grey(0.5f, true);
+  for (const char* c : {"colorLodMin.R", "colorLodMin.G", "colorLodMin.B"})
+    reference.channel(c)[at(1, 1)] = 0.4f;
+  for (const char* c : {"colorLodMax.R", "colorLodMax.G", "colorLodMax.B"})
+    reference.channel(c)[at(1, 1)] = 0.6f;
+  LayeredImage raster = grey(0.5f, false);
+  raster.channel("color.G")[at(1, 1)] = 0.62f;
+  const ViewComparison c = compareViews(raster, reference, Thresholds{});
+  EXPECT_FALSE(c.pass);
+  EXPECT_EQ(c.unstable.pixels, 0);
+  EXPECT_NEAR(c.stable.max, 0.02, 1e-6);
+  EXPECT_EQ(c.stable.maxX, 1);
+  EXPECT_EQ(c.stable.maxY, 1);
 }
 
 TEST(Compare, NonFiniteRasterIsAnError) {

@@ -59,9 +59,10 @@ struct ViewComparison {
   ErrorStats unstable;
   std::vector<ObjectStats> objects;  // by id, the sky (-1) first; only ids that occur
   AuxStats aux;
-  // Pixels the mask calls stable but the comparison judges as unstable (compare.cpp says why):
-  // a texture LOD range in the reference, or an object or outline edge next to them.
-  long long lodUnstable = 0;
+  // Stable pixels judged strictly against a texture LOD range (the reference's colorLodMin and
+  // colorLodMax differ there), and pixels the mask calls stable but the comparison judges as
+  // unstable (an object or outline edge next to them; compare.cpp says why).
+  long long lodRange = 0;
   long long edgeUnstable = 0;
   bool pass = false;
   double stableMargin = 0.0;    // threshold / measured (large: far from failing)
