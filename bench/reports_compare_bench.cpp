@@ -5,6 +5,7 @@
 // differences on the highlights), the raster one with the raster's layers only.
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -12,6 +13,7 @@
 #include <OpenImageIO/imageio.h>
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include "truelight/reports/compare.hpp"
@@ -92,12 +94,20 @@ void BM_CompareOnly(benchmark::State& state) {
   const Pair& p = pair();
   const reports::LayeredImage raster = reports::readImage(p.raster);
   const reports::LayeredImage reference = reports::readImage(p.reference);
+  // The argument: TBB's threads (0: as many as it chooses).
+  std::optional<tbb::global_control> limit;
+  if (state.range(0) > 0) {
+    limit.emplace(tbb::global_control::max_allowed_parallelism,
+                  static_cast<std::size_t>(state.range(0)));
+  }
   for (auto _ : state) {
     const auto c = reports::compareViews(raster, reference, reports::Thresholds{});
     benchmark::DoNotOptimize(c.stable.max);
   }
 }
 BENCHMARK(BM_CompareOnly)
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()

@@ -8,7 +8,7 @@ add_library(reports STATIC
   src/suite.cpp
   src/thresholds.cpp)
 target_include_directories(reports PUBLIC include)
-target_link_libraries(reports PUBLIC OpenImageIO::OpenImageIO PRIVATE OpenEXR::OpenEXR nlohmann_json::nlohmann_json
+target_link_libraries(reports PUBLIC OpenImageIO::OpenImageIO PRIVATE OpenEXR::OpenEXR TBB::tbb nlohmann_json::nlohmann_json
                                                                       truelight_warnings)
 
 target_compile_definitions(reports PRIVATE TRUELIGHT_SUITE_DIR="${PROJECT_SOURCE_DIR}/tests/suite")

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 #include "truelight/reports/render_layers.hpp"
 
 namespace truelight::reports {
@@ -13,6 +15,22 @@ namespace {
 constexpr float kNonFiniteError = 1e9f;
 
 const std::array<std::string, 3> kRgb{"R", "G", "B"};
+
+// The loops over pixels run on TBB's threads in fixed blocks of rows: sums kept per block and
+// added in block order come out the same on every run, whatever the threads did.
+constexpr int kRowsPerBlock = 8;
+
+int rowBlocks(int h) {
+  return (h + kRowsPerBlock - 1) / kRowsPerBlock;
+}
+
+// Calls body(block, firstRow, endRow) for every block of rows, in parallel.
+template <class Body>
+void forEachRowBlock(int h, const Body& body) {
+  tbb::parallel_for(0, rowBlocks(h), [&](int b) {
+    body(b, b * kRowsPerBlock, std::min(h, (b + 1) * kRowsPerBlock));
+  });
+}
 
 std::string channelOf(const char* layer, const std::string& c) {
   return std::string(layer) + "." + c;
@@ -28,17 +46,24 @@ Intervals referenceIntervals(const LayeredImage& reference) {
   Intervals out;
   const bool lod = reference.hasChannel(channelOf(layers::kColorLodMin, "R")) &&
                    reference.hasChannel(channelOf(layers::kColorLodMax, "R"));
+  const int w = reference.width();
   for (int c = 0; c < 3; ++c) {
     const auto& ref = reference.channel(channelOf(layers::kColor, kRgb[c]));
-    out.lo[c] = ref;
-    out.hi[c] = ref;
-    if (!lod) continue;
+    if (!lod) {
+      out.lo[c] = ref;
+      out.hi[c] = ref;
+      continue;
+    }
+    out.lo[c].resize(ref.size());
+    out.hi[c].resize(ref.size());
     const auto& a = reference.channel(channelOf(layers::kColorLodMin, kRgb[c]));
     const auto& b = reference.channel(channelOf(layers::kColorLodMax, kRgb[c]));
-    for (std::size_t i = 0; i < ref.size(); ++i) {
-      out.lo[c][i] = std::min({ref[i], a[i], b[i]});
-      out.hi[c][i] = std::max({ref[i], a[i], b[i]});
-    }
+    forEachRowBlock(reference.height(), [&](int, int y0, int y1) {
+      for (std::size_t i = std::size_t(y0) * w; i < std::size_t(y1) * w; ++i) {
+        out.lo[c][i] = std::min({ref[i], a[i], b[i]});
+        out.hi[c][i] = std::max({ref[i], a[i], b[i]});
+      }
+    });
   }
   return out;
 }
@@ -116,6 +141,16 @@ struct Accumulator {
       }
     }
   }
+  // Adds the sums of pixels that come after this one's (the first maximum stays).
+  void merge(const Accumulator& later) {
+    n += later.n;
+    sum += later.sum;
+    sumSq += later.sumSq;
+    over += later.over;
+    if (later.stats.maxX >= 0 && (stats.maxX < 0 || later.stats.max > stats.max)) {
+      stats = later.stats;
+    }
+  }
   ErrorStats finish() const {
     ErrorStats s = stats;
     s.pixels = n;
@@ -144,29 +179,30 @@ void addErrorLayers(ViewComparison& out, const LayeredImage& raster, const Layer
   L.addLayer("error", {"Y"});
   L.addLayer("heat", {"R", "G", "B"});
   L.addLayer("mask", {"bits"});
-  auto& rel = L.channel("relerr.Y");
+  float* rel = L.channel("relerr.Y").data();
+  const float *r[3], *f[3];
+  float *d[3], *a[3], *heat[3];
   for (int k = 0; k < 3; ++k) {
-    const auto& r = L.channel("raster." + kRgb[k]);
-    const auto& f = L.channel("reference." + kRgb[k]);
-    auto& d = L.channel("diff." + kRgb[k]);
-    auto& a = L.channel("absdiff." + kRgb[k]);
-    for (std::size_t i = 0; i < n; ++i) {
-      d[i] = r[i] - f[i];
-      a[i] = std::abs(d[i]);
-      rel[i] = std::max(rel[i], a[i] / std::max(std::abs(f[i]), 1e-2f));
-    }
+    r[k] = L.channel("raster." + kRgb[k]).data();
+    f[k] = L.channel("reference." + kRgb[k]).data();
+    d[k] = L.channel("diff." + kRgb[k]).data();
+    a[k] = L.channel("absdiff." + kRgb[k]).data();
+    heat[k] = L.channel("heat." + kRgb[k]).data();
   }
   L.channel("error.Y") = out.error;
   std::copy(mask, mask + n, L.channel("mask.bits").begin());
-  auto& hr = L.channel("heat.R");
-  auto& hg = L.channel("heat.G");
-  auto& hb = L.channel("heat.B");
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto h = heatColor(out.error[i]);
-    hr[i] = h[0];
-    hg[i] = h[1];
-    hb[i] = h[2];
-  }
+  const std::size_t w = static_cast<std::size_t>(out.width);
+  forEachRowBlock(out.height, [&](int, int y0, int y1) {
+    for (std::size_t i = y0 * w; i < y1 * w; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        d[k][i] = r[k][i] - f[k][i];
+        a[k][i] = std::abs(d[k][i]);
+        rel[i] = std::max(rel[i], a[k][i] / std::max(std::abs(f[k][i]), 1e-2f));
+      }
+      const auto h = heatColor(out.error[i]);
+      for (int k = 0; k < 3; ++k) heat[k][i] = h[k];
+    }
+  });
 }
 
 bool hasAll(const LayeredImage& image, const char* layer, std::initializer_list<const char*> cs) {
@@ -213,32 +249,55 @@ void addAuxLayers(ViewComparison& out, const LayeredImage& raster, const Layered
   auto& pos = L.channel("positionError.Y");
   auto& uv = L.channel("uvError.Y");
   auto& mismatch = L.channel("objectMismatch.Y");
+  // Per block of rows: the sums (in the mean fields), the maxima, the mismatches and the number
+  // of pixels where both sides drew the same object.
+  struct Partial {
+    AuxStats stats;
+    long long same = 0;
+  };
+  std::vector<Partial> blocks(static_cast<std::size_t>(rowBlocks(out.height)));
+  const std::size_t w = static_cast<std::size_t>(out.width);
+  forEachRowBlock(out.height, [&](int b, int y0, int y1) {
+    AuxStats& t = blocks[b].stats;
+    for (std::size_t i = y0 * w; i < y1 * w; ++i) {
+      if (ra[i] != fa[i]) {
+        mismatch[i] = 1.0f;
+        ++t.objectMismatches;
+        continue;
+      }
+      if (fa[i] < 0.0f) continue;  // the sky on both sides
+      ++blocks[b].same;
+      double dot = 0.0, lr = 0.0, lf = 0.0, dp = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        dot += double(rn[k][i]) * fn[k][i];
+        lr += double(rn[k][i]) * rn[k][i];
+        lf += double(fn[k][i]) * fn[k][i];
+        dp += (double(rp[k][i]) - fp[k][i]) * (double(rp[k][i]) - fp[k][i]);
+      }
+      const double cosA =
+          (lr > 0 && lf > 0) ? std::clamp(dot / std::sqrt(lr * lf), -1.0, 1.0) : 1.0;
+      angle[i] = static_cast<float>(std::acos(cosA) * 180.0 / 3.14159265358979323846);
+      pos[i] = static_cast<float>(std::sqrt(dp));
+      uv[i] = std::hypot(ru[0][i] - fu[0][i], ru[1][i] - fu[1][i]);
+      t.meanNormalAngleDeg += angle[i];
+      t.maxNormalAngleDeg = std::max(t.maxNormalAngleDeg, double(angle[i]));
+      t.meanPositionError += pos[i];
+      t.maxPositionError = std::max(t.maxPositionError, double(pos[i]));
+      t.meanUvError += uv[i];
+      t.maxUvError = std::max(t.maxUvError, double(uv[i]));
+    }
+  });
   long long same = 0;
-  for (std::size_t i = 0; i < ra.size(); ++i) {
-    if (ra[i] != fa[i]) {
-      mismatch[i] = 1.0f;
-      ++s.objectMismatches;
-      continue;
-    }
-    if (fa[i] < 0.0f) continue;  // the sky on both sides
-    ++same;
-    double dot = 0.0, lr = 0.0, lf = 0.0, dp = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      dot += double(rn[k][i]) * fn[k][i];
-      lr += double(rn[k][i]) * rn[k][i];
-      lf += double(fn[k][i]) * fn[k][i];
-      dp += (double(rp[k][i]) - fp[k][i]) * (double(rp[k][i]) - fp[k][i]);
-    }
-    const double cosA = (lr > 0 && lf > 0) ? std::clamp(dot / std::sqrt(lr * lf), -1.0, 1.0) : 1.0;
-    angle[i] = static_cast<float>(std::acos(cosA) * 180.0 / 3.14159265358979323846);
-    pos[i] = static_cast<float>(std::sqrt(dp));
-    uv[i] = std::hypot(ru[0][i] - fu[0][i], ru[1][i] - fu[1][i]);
-    s.meanNormalAngleDeg += angle[i];
-    s.maxNormalAngleDeg = std::max(s.maxNormalAngleDeg, double(angle[i]));
-    s.meanPositionError += pos[i];
-    s.maxPositionError = std::max(s.maxPositionError, double(pos[i]));
-    s.meanUvError += uv[i];
-    s.maxUvError = std::max(s.maxUvError, double(uv[i]));
+  for (const Partial& block : blocks) {
+    const AuxStats& t = block.stats;
+    same += block.same;
+    s.objectMismatches += t.objectMismatches;
+    s.meanNormalAngleDeg += t.meanNormalAngleDeg;
+    s.maxNormalAngleDeg = std::max(s.maxNormalAngleDeg, t.maxNormalAngleDeg);
+    s.meanPositionError += t.meanPositionError;
+    s.maxPositionError = std::max(s.maxPositionError, t.maxPositionError);
+    s.meanUvError += t.meanUvError;
+    s.maxUvError = std::max(s.maxUvError, t.maxUvError);
   }
   if (same > 0) {
     s.meanNormalAngleDeg /= same;
@@ -268,31 +327,38 @@ std::vector<char> supplementaryUnstable(const LayeredImage& reference, const flo
   const auto black = [&](std::size_t q) {
     return f.c[0][q] == 0.0f && f.c[1][q] == 0.0f && f.c[2][q] == 0.0f;
   };
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const std::size_t p = static_cast<std::size_t>(y) * w + x;
-      if (mask[p] != 0.0f) continue;
-      bool edge = false;
-      for (int dy = -1; dy <= 1 && !edge; ++dy) {
-        for (int dx = -1; dx <= 1 && !edge; ++dx) {
-          const int xx = x + dx, yy = y + dy;
-          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
-          const std::size_t q = static_cast<std::size_t>(yy) * w + xx;
-          edge = (id && id[q] != id[p]) || black(q) != black(p);
+  std::vector<std::array<long long, 2>> counts(static_cast<std::size_t>(rowBlocks(h)));
+  forEachRowBlock(h, [&](int b, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * w + x;
+        if (mask[p] != 0.0f) continue;
+        bool edge = false;
+        for (int dy = -1; dy <= 1 && !edge; ++dy) {
+          for (int dx = -1; dx <= 1 && !edge; ++dx) {
+            const int xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+            const std::size_t q = static_cast<std::size_t>(yy) * w + xx;
+            edge = (id && id[q] != id[p]) || black(q) != black(p);
+          }
         }
-      }
-      if (edge) {
-        extra[p] = 1;
-        ++out.edgeUnstable;
-        continue;
-      }
-      for (int k = 0; k < 3; ++k) {
-        if (iv.hi[k][p] - iv.lo[k][p] > 1e-6f) {
-          ++out.lodRange;
-          break;
+        if (edge) {
+          extra[p] = 1;
+          ++counts[b][0];
+          continue;
+        }
+        for (int k = 0; k < 3; ++k) {
+          if (iv.hi[k][p] - iv.lo[k][p] > 1e-6f) {
+            ++counts[b][1];
+            break;
+          }
         }
       }
     }
+  });
+  for (const auto& c : counts) {
+    out.edgeUnstable += c[0];
+    out.lodRange += c[1];
   }
   return extra;
 }
@@ -328,10 +394,12 @@ std::vector<float> neighbourhoodError(const LayeredImage& raster, const LayeredI
   const Intervals iv = referenceIntervals(candidate);
   const Rgb r(raster);
   std::vector<float> out(static_cast<std::size_t>(w) * h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x)
-      out[static_cast<std::size_t>(y) * w + x] = neighbourhoodDistance(r, x, y, w, h, iv);
-  }
+  forEachRowBlock(h, [&](int, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 0; x < w; ++x)
+        out[static_cast<std::size_t>(y) * w + x] = neighbourhoodDistance(r, x, y, w, h, iv);
+    }
+  });
   return out;
 }
 
@@ -357,31 +425,56 @@ ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& refe
   const Rgb r(raster), f(reference);
   const std::vector<char> extra = supplementaryUnstable(reference, mask, iv, out);
   out.error.resize(n);
+  // Per block of rows: the view's two sets, and both per object by id + 1 (the sky is -1; ids
+  // are small indices into the scene's objects).
+  struct Partial {
+    Accumulator stable, unstable;
+    std::vector<std::pair<Accumulator, Accumulator>> objects;
+    std::vector<char> seen;
+  };
+  std::vector<Partial> blocks(static_cast<std::size_t>(rowBlocks(h)));
+  forEachRowBlock(h, [&](int b, int y0, int y1) {
+    Partial& part = blocks[b];
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * w + x;
+        const bool isStable = mask[p] == 0.0f && !extra[p];
+        const float e =
+            isStable ? distanceToInterval(r, p, iv, p) : neighbourhoodDistance(r, x, y, w, h, iv);
+        out.error[p] = e;
+        const std::size_t slot =
+            static_cast<std::size_t>(std::max(0, static_cast<int>(ids[p]) + 1));
+        if (slot >= part.objects.size()) {
+          part.objects.resize(slot + 1);
+          part.seen.resize(slot + 1, 0);
+        }
+        part.seen[slot] = 1;
+        auto& object = part.objects[slot];
+        if (isStable) {
+          part.stable.add(e, thresholds.stableMaxError, p, w, r, f);
+          object.first.add(e, thresholds.stableMaxError, p, w, r, f);
+        } else {
+          part.unstable.add(e, thresholds.unstableTolerance, p, w, r, f);
+          object.second.add(e, thresholds.unstableTolerance, p, w, r, f);
+        }
+      }
+    }
+  });
   Accumulator stable, unstable;
-  // By id + 1 (the sky is -1): ids are small indices into the scene's objects.
   std::vector<std::pair<Accumulator, Accumulator>> objects;
   std::vector<char> seen;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const std::size_t p = static_cast<std::size_t>(y) * w + x;
-      const bool isStable = mask[p] == 0.0f && !extra[p];
-      const float e =
-          isStable ? distanceToInterval(r, p, iv, p) : neighbourhoodDistance(r, x, y, w, h, iv);
-      out.error[p] = e;
-      const std::size_t slot = static_cast<std::size_t>(std::max(0, static_cast<int>(ids[p]) + 1));
-      if (slot >= objects.size()) {
-        objects.resize(slot + 1);
-        seen.resize(slot + 1, 0);
-      }
+  for (const Partial& part : blocks) {
+    stable.merge(part.stable);
+    unstable.merge(part.unstable);
+    if (part.objects.size() > objects.size()) {
+      objects.resize(part.objects.size());
+      seen.resize(part.objects.size(), 0);
+    }
+    for (std::size_t slot = 0; slot < part.objects.size(); ++slot) {
+      if (!part.seen[slot]) continue;
       seen[slot] = 1;
-      auto& object = objects[slot];
-      if (isStable) {
-        stable.add(e, thresholds.stableMaxError, p, w, r, f);
-        object.first.add(e, thresholds.stableMaxError, p, w, r, f);
-      } else {
-        unstable.add(e, thresholds.unstableTolerance, p, w, r, f);
-        object.second.add(e, thresholds.unstableTolerance, p, w, r, f);
-      }
+      objects[slot].first.merge(part.objects[slot].first);
+      objects[slot].second.merge(part.objects[slot].second);
     }
   }
   out.stable = stable.finish();
