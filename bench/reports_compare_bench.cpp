@@ -90,6 +90,34 @@ BENCHMARK(BM_TruelightCompare)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
 
+// What `truelight check` and `gate` do after rendering: the two images are in memory (no EXR to
+// read), compared, and the error EXR, the previews and the report written.
+void BM_CompareAndWriteInMemory(benchmark::State& state) {
+  const Pair& p = pair();
+  const reports::LayeredImage raster = reports::readImage(p.raster);
+  const reports::LayeredImage reference = reports::readImage(p.reference);
+  const fs::path out = p.dir / "in-memory";
+  for (auto _ : state) {
+    reports::ViewResult view;
+    view.scene = "street";
+    view.variant = "night";
+    view.camera = "close";
+    view.name = "street-night-close";
+    view.comparison = reports::compareViews(raster, reference, reports::Thresholds{});
+    reports::prepareOutputDir(out);
+    reports::writeViewFiles(out, view);
+    reports::writeReport(out, {view}, reports::Thresholds{}, "bench");
+    benchmark::DoNotOptimize(view.comparison.stable.max);
+  }
+}
+BENCHMARK(BM_CompareAndWriteInMemory)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(10)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+
 void BM_CompareOnly(benchmark::State& state) {
   const Pair& p = pair();
   const reports::LayeredImage raster = reports::readImage(p.raster);
