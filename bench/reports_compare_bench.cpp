@@ -64,22 +64,25 @@ const Pair& pair() {
   return p;
 }
 
+// Compares the pair and writes the error EXR, the previews and the report into `out`.
+void compareAndWrite(const reports::LayeredImage& raster, const reports::LayeredImage& reference,
+                     const fs::path& out) {
+  reports::ViewResult view;
+  view.scene = "street";
+  view.variant = "night";
+  view.camera = "close";
+  view.name = "street-night-close";
+  view.comparison = reports::compareViews(raster, reference, reports::Thresholds{});
+  reports::prepareOutputDir(out);
+  reports::writeViewFiles(out, view);
+  reports::writeReport(out, {view}, reports::Thresholds{}, "bench");
+  benchmark::DoNotOptimize(view.comparison.stable.max);
+}
+
 void BM_TruelightCompare(benchmark::State& state) {
   const Pair& p = pair();
-  const fs::path out = p.dir / "ours";
   for (auto _ : state) {
-    const reports::LayeredImage raster = reports::readImage(p.raster);
-    const reports::LayeredImage reference = reports::readImage(p.reference);
-    reports::ViewResult view;
-    view.scene = "street";
-    view.variant = "night";
-    view.camera = "close";
-    view.name = "street-night-close";
-    view.comparison = reports::compareViews(raster, reference, reports::Thresholds{});
-    reports::prepareOutputDir(out);
-    reports::writeViewFiles(out, view);
-    reports::writeReport(out, {view}, reports::Thresholds{}, "bench");
-    benchmark::DoNotOptimize(view.comparison.stable.max);
+    compareAndWrite(reports::readImage(p.raster), reports::readImage(p.reference), p.dir / "ours");
   }
 }
 BENCHMARK(BM_TruelightCompare)
@@ -96,19 +99,7 @@ void BM_CompareAndWriteInMemory(benchmark::State& state) {
   const Pair& p = pair();
   const reports::LayeredImage raster = reports::readImage(p.raster);
   const reports::LayeredImage reference = reports::readImage(p.reference);
-  const fs::path out = p.dir / "in-memory";
-  for (auto _ : state) {
-    reports::ViewResult view;
-    view.scene = "street";
-    view.variant = "night";
-    view.camera = "close";
-    view.name = "street-night-close";
-    view.comparison = reports::compareViews(raster, reference, reports::Thresholds{});
-    reports::prepareOutputDir(out);
-    reports::writeViewFiles(out, view);
-    reports::writeReport(out, {view}, reports::Thresholds{}, "bench");
-    benchmark::DoNotOptimize(view.comparison.stable.max);
-  }
+  for (auto _ : state) compareAndWrite(raster, reference, p.dir / "in-memory");
 }
 BENCHMARK(BM_CompareAndWriteInMemory)
     ->Unit(benchmark::kMillisecond)
