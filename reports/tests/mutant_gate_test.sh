@@ -34,7 +34,7 @@ python3 - "$source" "$name" "$out/report.json" "$code" <<'PY'
 import json, sys
 source, name, report, code = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
 r = json.load(open(report))
-assert r["schema"] == "truelight-report/1", r["schema"]
+assert r["schema"] == "truelight-report/2", r["schema"]
 t = r["thresholds"]
 if name == "correct":
     assert code == 0, f"the gate failed the project's shaders (exit {code})"

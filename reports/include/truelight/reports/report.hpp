@@ -1,5 +1,5 @@
 // The report of a comparison run: per view one multi-layer error EXR and PNG previews, and for
-// the whole run report.json (schema "truelight-report/1"), junit.xml (one test case per scene and
+// the whole run report.json (schema "truelight-report/2"), junit.xml (one test case per scene and
 // view) and index.html (self-contained: opens from disk, images linked by relative paths).
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace truelight::reports {
 
-inline constexpr const char* kReportSchema = "truelight-report/1";
+inline constexpr const char* kReportSchema = "truelight-report/2";
 
 struct ViewResult {
   std::string scene, variant, camera;
