@@ -306,10 +306,13 @@ void addAuxLayers(ViewComparison& out, const LayeredImage& raster, const Layered
   }
 }
 
-// Pixels the comparison also judges with the neighbourhood tolerance although the reference's
-// mask calls them stable, counted in the result so that the report shows them: silhouettes the
-// mask misses, a different object id, or a black (outline) pixel, next to the pixel in the
-// reference (measured: one pixel per street view at an outline edge, error 0.9).
+// Where the reference has no conditioning mask (an image that is not a truelight reference), the
+// pixels next to an edge in it (a different object id, or a black outline pixel, in their 3x3
+// neighbourhood) are judged with the neighbourhood tolerance too, counted in the result so that
+// the report shows them. A reference's own mask already marks its edges: measured after the
+// reference's probes around edges, on the gate's 21 views and on 16 street views at 1280x720
+// and 640x360, no pixel its mask calls stable shows another object than the raster's, and
+// without this rule our shaders pass every view with the same stable maxima (within 1.5e-7).
 //
 // A texture LOD range is not a reason: those pixels are judged strictly against the range
 // (distanceToInterval). Measured on llvmpipe with the reference's LOD slack of 1/16 (the gate's
@@ -317,7 +320,7 @@ void addAuxLayers(ViewComparison& out, const LayeredImage& raster, const Layered
 // 110 000 to 199 000 per view), the rasterizer lies at most 7.5e-7 outside the range, 1 300x
 // under the strict threshold.
 std::vector<char> supplementaryUnstable(const LayeredImage& reference, const float* mask,
-                                        const Intervals& iv, ViewComparison& out) {
+                                        bool edgeRule, const Intervals& iv, ViewComparison& out) {
   const int w = reference.width(), h = reference.height();
   const std::size_t n = static_cast<std::size_t>(w) * h;
   std::vector<char> extra(n, 0);
@@ -334,7 +337,7 @@ std::vector<char> supplementaryUnstable(const LayeredImage& reference, const flo
         const std::size_t p = static_cast<std::size_t>(y) * w + x;
         if (mask[p] != 0.0f) continue;
         bool edge = false;
-        for (int dy = -1; dy <= 1 && !edge; ++dy) {
+        for (int dy = -1; dy <= 1 && edgeRule && !edge; ++dy) {
           for (int dx = -1; dx <= 1 && !edge; ++dx) {
             const int xx = x + dx, yy = y + dy;
             if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
@@ -423,7 +426,7 @@ ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& refe
 
   const Intervals iv = referenceIntervals(reference);
   const Rgb r(raster), f(reference);
-  const std::vector<char> extra = supplementaryUnstable(reference, mask, iv, out);
+  const std::vector<char> extra = supplementaryUnstable(reference, mask, !noMask.empty(), iv, out);
   out.error.resize(n);
   // Per block of rows: the view's two sets, and both per object by id + 1 (the sky is -1; ids
   // are small indices into the scene's objects).

@@ -103,6 +103,35 @@ TEST(Compare, UnstablePixelPassesWhenANeighbourMatches) {
   EXPECT_NEAR(strict.stable.max, 0.5, 1e-6);
 }
 
+// Next to an object edge (ids 0 | 1 at x = 4) the raster is one pixel off. A reference with a
+// mask that calls the pixel stable is believed (strict: fails); an image without a mask gets the
+// neighbourhood tolerance at its edges (passes).
+TEST(Compare, EdgesAreLooseOnlyWhereTheReferenceHasNoMask) {
+  const auto edged = [](LayeredImage image, int from) {
+    for (int y = 0; y < kH; ++y) {
+      for (int x = from; x < kW; ++x) {
+        for (const char* c : {"color.R", "color.G", "color.B"}) image.channel(c)[at(x, y)] = 1.0f;
+        image.channel("object.id")[at(x, y)] = 1.0f;
+      }
+    }
+    return image;
+  };
+  const LayeredImage raster = edged(grey(0.5f, false), 3);
+  const ViewComparison withoutMask = compareViews(raster, edged(grey(0.5f, false), 4), {});
+  EXPECT_TRUE(withoutMask.pass);
+  EXPECT_EQ(withoutMask.edgeUnstable, 2 * kH);  // columns 3 and 4
+  LayeredImage reference = edged(grey(0.5f, true), 4);
+  for (const char* l : {"colorLodMin", "colorLodMax"}) {
+    for (const char* c : {".R", ".G", ".B", ".A"}) {
+      reference.channel(std::string(l) + c) = reference.channel(std::string("color") + c);
+    }
+  }
+  const ViewComparison withMask = compareViews(raster, reference, {});
+  EXPECT_FALSE(withMask.pass);
+  EXPECT_EQ(withMask.edgeUnstable, 0);
+  EXPECT_NEAR(withMask.stable.max, 0.5, 1e-6);
+}
+
 TEST(Compare, LodRangeAcceptsAnythingBetween) {
   LayeredImage reference = grey(0.5f, true);
   for (const char* c : {"colorLodMin.R", "colorLodMin.G", "colorLodMin.B"})

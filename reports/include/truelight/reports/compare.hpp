@@ -60,8 +60,8 @@ struct ViewComparison {
   std::vector<ObjectStats> objects;  // by id, the sky (-1) first; only ids that occur
   AuxStats aux;
   // Stable pixels judged strictly against a texture LOD range (the reference's colorLodMin and
-  // colorLodMax differ there), and pixels the mask calls stable but the comparison judges as
-  // unstable (an object or outline edge next to them; compare.cpp says why).
+  // colorLodMax differ there), and, where the reference has no mask, pixels judged as unstable
+  // for an object or outline edge next to them (compare.cpp says why).
   long long lodRange = 0;
   long long edgeUnstable = 0;
   bool pass = false;
