@@ -521,6 +521,18 @@ unsigned sunMask(const Frame& f, const sh::Material& mat, const glm::vec3& N, co
   return bits;
 }
 
+// The mask bits of the lighting alone at a fragment (on N and O as the shaders compute them),
+// for the per-vertex hypothesis, whose lighting is evaluated at the vertices.
+unsigned lightingBits(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
+                      const glm::dvec3& normalView) {
+  const glm::vec3 N = sh::surfaceNormal(toFloat(normalView));
+  const glm::vec3 O = sh::observerDirection(toFloat(positionView));
+  unsigned bits = sunMask(f, mat, N, O);
+  ReachingSpots unused;
+  spotsAt(f, mat, positionView, N, O, true, unused, bits);
+  return bits;
+}
+
 // The lighting at one point, banded (the frame's cel levels) and unbanded (for the lighting
 // layer), as accumulateLighting sums it: the global ambient, the sun, then each spot in scene
 // order, every term from the shared functions. The per-light terms are evaluated once: the cel
@@ -616,11 +628,7 @@ void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::
     }
     terms = mixTerms(vertexTerms, b);
     unbanded = mixTerms(vertexUnbanded, b);
-    if (full) {
-      sh::LightTerms unused[2];
-      lightPoint(f, look.material, positionView, positionWorld, normalView, true, unused[0],
-                 unused[1], out.mask);
-    }
+    if (full) out.mask |= lightingBits(f, look.material, positionView, normalView);
   } else {
     lightPoint(f, look.material, positionView, positionWorld, normalView, full, terms, unbanded,
                out.mask);
