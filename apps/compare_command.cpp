@@ -22,8 +22,7 @@ int runCompare(const CompareOptions& o) {
   const reports::Thresholds thresholds = reports::loadThresholds(
       o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
                            : std::filesystem::path(o.thresholds));
-  const reports::LayeredImage raster = reports::readImage(o.raster);
-  const reports::LayeredImage reference = reports::readImage(o.reference);
+  const auto [raster, reference] = reports::readImages(o.raster, o.reference);
   reports::ViewResult view;
   // No scene here: the view is named after the two files.
   view.scene = "compare";

@@ -82,7 +82,8 @@ void compareAndWrite(const reports::LayeredImage& raster, const reports::Layered
 void BM_TruelightCompare(benchmark::State& state) {
   const Pair& p = pair();
   for (auto _ : state) {
-    compareAndWrite(reports::readImage(p.raster), reports::readImage(p.reference), p.dir / "ours");
+    const auto [raster, reference] = reports::readImages(p.raster, p.reference);
+    compareAndWrite(raster, reference, p.dir / "ours");
   }
 }
 BENCHMARK(BM_TruelightCompare)
@@ -154,8 +155,8 @@ BENCHMARK(BM_WriteFilesOnly)
 void BM_ReadPairOnly(benchmark::State& state) {
   const Pair& p = pair();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(reports::readImage(p.raster).width() +
-                             reports::readImage(p.reference).width());
+    const auto [raster, reference] = reports::readImages(p.raster, p.reference);
+    benchmark::DoNotOptimize(raster.width() + reference.width());
   }
 }
 BENCHMARK(BM_ReadPairOnly)

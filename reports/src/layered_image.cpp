@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <system_error>
@@ -61,12 +62,15 @@ const std::vector<float>& LayeredImage::channel(const std::string& fullName) con
 namespace {
 
 // OpenEXR compresses and decompresses line blocks on its global thread pool; without one it
-// works on the calling thread alone.
+// works on the calling thread alone. Two threads per core: a file keeps two line buffers per
+// thread in flight, and RLE's buffers are one scanline each, too short to keep a core busy
+// between hand-overs. Measured here (2 cores, reports_compare_bench): the error EXR's RLE write
+// 223-238 ms with 2 threads, 145-196 ms with 4, 149 ms with 8; reading a PIZ pair unchanged.
 void useAllCoresForExr() {
   static std::once_flag once;
   std::call_once(once, [] {
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    if (Imf::globalThreadCount() < cores) Imf::setGlobalThreadCount(cores);
+    const int threads = 2 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (Imf::globalThreadCount() < threads) Imf::setGlobalThreadCount(threads);
   });
 }
 
@@ -257,6 +261,21 @@ LayeredImage readImage(const std::filesystem::path& file) {
     throw ImageIoError(file.string() + ": cannot read: " + e.what());
   }
   return readWithOiio(file);
+}
+
+std::pair<LayeredImage, LayeredImage> readImages(const std::filesystem::path& first,
+                                                 const std::filesystem::path& second) {
+  useAllCoresForExr();
+  std::future<LayeredImage> other =
+      std::async(std::launch::async, [&] { return readImage(second); });
+  std::optional<LayeredImage> a;
+  try {
+    a = readImage(first);
+  } catch (...) {
+    other.wait();  // the second file's reading ends before its path goes out of scope
+    throw;
+  }
+  return {std::move(*a), other.get()};
 }
 
 }  // namespace truelight::reports

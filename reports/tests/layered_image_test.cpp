@@ -120,6 +120,42 @@ TEST_F(LayeredImageTest, TruncatedExrIsAnErrorNamingTheFile) {
   }
 }
 
+TEST_F(LayeredImageTest, ReadsTwoFilesAtOnceEachWhole) {
+  const auto a = dir_ / "a.exr", b = dir_ / "b.exr";
+  const LayeredImage sample = sampleImage();
+  writeExr(a, sample);
+  LayeredImage other(5, 4);
+  other.addLayer("reference", {"R", "G", "B"});
+  for (std::size_t p = 0; p < 20; ++p) other.channel("reference.G")[p] = static_cast<float>(p);
+  writeExr(b, other, ExrCompression::kRle);
+  const auto [first, second] = readImages(a, b);
+  ASSERT_EQ(first.channelNames().size(), sample.channelNames().size());
+  for (const std::string& name : sample.channelNames()) {
+    ASSERT_TRUE(first.hasChannel(name)) << name;
+    EXPECT_EQ(first.channel(name), sample.channel(name)) << name;
+  }
+  ASSERT_EQ(second.width(), 5);
+  EXPECT_EQ(second.channel("reference.G"), other.channel("reference.G"));
+}
+
+TEST_F(LayeredImageTest, ReadingTwoFilesNamesTheOneThatFails) {
+  const auto good = dir_ / "good.exr", missing = dir_ / "missing.exr";
+  const auto missingToo = dir_ / "missing-too.exr";
+  writeExr(good, sampleImage());
+  const auto failure = [](const std::filesystem::path& x, const std::filesystem::path& y) {
+    try {
+      readImages(x, y);
+    } catch (const ImageIoError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(failure(good, missing).find(missing.string()), std::string::npos);
+  EXPECT_NE(failure(missing, good).find(missing.string()), std::string::npos);
+  // Both unreadable: the first one's error.
+  EXPECT_NE(failure(missing, missingToo).find(missing.string() + ":"), std::string::npos);
+}
+
 TEST_F(LayeredImageTest, FailureNamesTheFileAndLeavesNothingBehind) {
   const auto file = dir_ / "missing_folder" / "views.exr";
   try {

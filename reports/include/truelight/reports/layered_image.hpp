@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace truelight::reports {
@@ -56,5 +57,11 @@ void writePngPreview(const std::filesystem::path& file, const LayeredImage& imag
 // Reads every channel of an image file as float: an EXR through OpenEXR (decompressed on every
 // core), any other format OpenImageIO reads through OpenImageIO.
 LayeredImage readImage(const std::filesystem::path& file);
+
+// Reads two image files at once (each as readImage does): one file's decompression keeps the
+// cores busy while the other's blocks are read and its planes are allocated. Throws the first
+// file's error if both fail.
+std::pair<LayeredImage, LayeredImage> readImages(const std::filesystem::path& first,
+                                                 const std::filesystem::path& second);
 
 }  // namespace truelight::reports
