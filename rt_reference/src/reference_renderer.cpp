@@ -243,7 +243,8 @@ struct TriangleData {
   glm::dvec3 normalViewVertex[3];
   glm::dvec2 uv[3];
   // The bounds of the scale factor over a 2x2 quad's fine and coarse derivatives (the same for
-  // its four pixels): the last quads seen, by the parity of their column and row.
+  // its four pixels): the last quads seen, by the parity of the quad's column and row (a packet's
+  // rows visit two quads side by side, two rows at a time).
   struct QuadBounds {
     int column = -1, windowRow = -1;
     double low = 0.0, high = 0.0;
@@ -322,7 +323,7 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
   // Quads are aligned on even window coordinates; window y grows upwards (row 0 is the top).
   const int column = static_cast<int>(std::floor(sx)), row = static_cast<int>(std::floor(sy));
   const int windowY = f.camera.height() - 1 - row;
-  TriangleData::QuadBounds& bounds = t.quads[(column & 1) + 2 * (windowY & 1)];
+  TriangleData::QuadBounds& bounds = t.quads[((column >> 1) & 1) + 2 * ((windowY >> 1) & 1)];
   if (bounds.column != (column & ~1) || bounds.windowRow != (windowY & ~1)) {
     // The quad's four centres (its pixels' own and their partners'), as the triangle's plane
     // extends to them (helper invocations): the same four values for each of its pixels.
