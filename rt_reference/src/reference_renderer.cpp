@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -423,6 +424,7 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
 // functions give all its terms exactly 0, so the sums are unchanged bit for bit.
 struct ReachingSpots {
   sh::SpotLight spots[sh::kMaxSpotLights];
+  bool terminator[sh::kMaxSpotLights];  // where `full`: N.L within the tolerance of 0
   int count = 0;
 };
 
@@ -477,6 +479,7 @@ void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& position
       continue;
     }
     const double d = glm::length(toLight);
+    out.terminator[out.count] = false;
     if (full && d > 0.0) {
       const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
       if (f.config.spotModel == sh::SPOT_OPENGL &&
@@ -485,6 +488,7 @@ void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& position
       }
       if (f.spotSpecular[i] && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
         bits |= mask::kTerminator;
+        out.terminator[out.count] = true;
       }
       if (f.spotSpecular[i] &&
           powerIllConditioned(f, mat, f.rig.spots[i].specular, N, toFloat(Ld), O)) {
@@ -534,15 +538,46 @@ unsigned lightingBits(const Frame& f, const sh::Material& mat, const glm::dvec3&
   return bits;
 }
 
+// The banded lighting's range over the sides of the terminators the point lies on (where
+// `active`): the least and greatest of each term, channel by channel.
+struct TermsRange {
+  bool active = false;
+  sh::LightTerms low, high;
+};
+
+// A light at the terminator (N.L within kTerminatorTolerance of 0) lights the point with its
+// specular term on one side and without it on the other: rounding in any implementation may put
+// the point on either. Its terms with N tilted a little towards and away from L (twice the
+// tolerance, so that N.L takes each sign) bound what it may add; `range` grows by the difference
+// of each to the nominal terms.
+void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTerms& nominal,
+                       const std::function<sh::LightTerms(const glm::vec3&)>& terms,
+                       TermsRange& range) {
+  constexpr float kTilt = static_cast<float>(2.0 * kTerminatorTolerance);
+  for (const float sign : {1.0f, -1.0f}) {
+    const glm::vec3 tilted = sh::safeNormalize(N + sign * kTilt * L, N);
+    const sh::LightTerms t = terms(tilted);
+    const auto widen = [](glm::vec3 nominalTerm, glm::vec3 other, glm::vec3& low, glm::vec3& high) {
+      low += glm::min(other - nominalTerm, glm::vec3(0.0f));
+      high += glm::max(other - nominalTerm, glm::vec3(0.0f));
+    };
+    widen(nominal.ambient, t.ambient, range.low.ambient, range.high.ambient);
+    widen(nominal.diffuse, t.diffuse, range.low.diffuse, range.high.diffuse);
+    widen(nominal.specular, t.specular, range.low.specular, range.high.specular);
+  }
+  range.active = true;
+}
+
 // The lighting at one point, banded (the frame's cel levels) and unbanded (for the lighting
 // layer), as accumulateLighting sums it: the global ambient, the sun, then each spot in scene
 // order, every term from the shared functions. The per-light terms are evaluated once: the cel
 // bands change only the sun's. A sun that is off (all colours zero) adds exactly 0 and is
 // skipped. Where `full`, the mask bits of the lighting (on N and O as the shaders compute them,
-// whatever the hypothesis).
+// whatever the hypothesis) and, where a light is at the terminator, the banded terms' range.
 void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
                 const glm::dvec3& positionWorld, const glm::dvec3& normalView, bool full,
-                sh::LightTerms& banded, sh::LightTerms& unbanded, unsigned& bits) {
+                sh::LightTerms& banded, sh::LightTerms& unbanded, unsigned& bits,
+                TermsRange& range) {
   const glm::vec3 p = toFloat(positionView), n = toFloat(normalView);
   const glm::vec3 shaderN = sh::surfaceNormal(n), shaderO = sh::observerDirection(p);
   glm::vec3 N = shaderN, O = shaderO;
@@ -569,6 +604,29 @@ void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& posit
   };
   banded = sum(f.config);
   unbanded = f.bandsMatter ? sum(f.unbanded) : banded;
+  if (!full) return;
+  range.low = range.high = sh::noLight();
+  for (int i = 0; i < spots.count; ++i) {
+    if (!spots.terminator[i]) continue;
+    const sh::SpotLight& spot = spots.spots[i];
+    const glm::vec3 L = sh::safeNormalize(spot.position - p, glm::vec3(0.0f));
+    widenAtTerminator(
+        N, L, spotTerms[i],
+        [&](const glm::vec3& tilted) {
+          return sh::spotLightContribution(mat, p, tilted, O, spot, f.config);
+        },
+        range);
+  }
+  if (f.sunSpecular && std::abs(glm::dot(shaderN, f.sunToLight)) < kTerminatorTolerance) {
+    const auto sun = [&](const glm::vec3& tilted) {
+      return sh::directionalLightContribution(mat, tilted, O, f.rig.sun, f.config);
+    };
+    widenAtTerminator(N, f.sunToLight, sun(N), sun, range);
+  }
+  if (range.active) {
+    range.low = sh::addLightTerms(range.low, banded);
+    range.high = sh::addLightTerms(range.high, banded);
+  }
 }
 
 // ---- Fragments ------------------------------------------------------------------------------
@@ -619,22 +677,35 @@ void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::
   if (texture) tex = lookUpTexture(f, t, *texture, out.uv, sx, sy, full, out.mask);
 
   sh::LightTerms terms, unbanded;
+  TermsRange range;
   if (h == Hypothesis::Gouraud) {
     sh::LightTerms vertexTerms[3], vertexUnbanded[3];
     unsigned ignored = 0;
+    TermsRange unused;
     for (int k = 0; k < 3; ++k) {
       const glm::dvec3 pv = glm::dvec3(f.view * glm::dvec4(t.tri.position(k), 1.0));
       lightPoint(f, look.material, pv, t.tri.position(k), t.normalViewVertex[k], false,
-                 vertexTerms[k], vertexUnbanded[k], ignored);
+                 vertexTerms[k], vertexUnbanded[k], ignored, unused);
     }
     terms = mixTerms(vertexTerms, b);
     unbanded = mixTerms(vertexUnbanded, b);
     if (full) out.mask |= lightingBits(f, look.material, positionView, normalView);
   } else {
     lightPoint(f, look.material, positionView, positionWorld, normalView, full, terms, unbanded,
-               out.mask);
+               out.mask, range);
   }
   for (int i = 0; i < 3; ++i) out.color[i] = compose(look.material, terms, tex.color[i]);
+  if (range.active) {
+    // Either side of a terminator, anywhere in the LOD range: composeColor is linear in the
+    // terms and in the texture, so the extremes are among the four corners.
+    for (const sh::LightTerms* lighting : {&range.low, &range.high}) {
+      for (const glm::dvec4* texel : {&tex.color[1], &tex.color[2]}) {
+        const glm::dvec4 c = compose(look.material, *lighting, *texel);
+        out.color[1] = glm::min(out.color[1], c);
+        out.color[2] = glm::max(out.color[2], c);
+      }
+    }
+  }
   out.lighting = glm::dvec3(compose(look.material, unbanded, tex.color[0]));
 }
 

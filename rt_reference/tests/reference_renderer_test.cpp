@@ -79,6 +79,46 @@ TEST(ReferenceRenderer, VeryShinyHighlightIsMaskedAsIllConditioned) {
   EXPECT_EQ(powerBits(300.0f, 16, 16), 0u);    // below s = 419 nothing is flagged
 }
 
+// At the terminator (N.L within 1e-4 of 0) rounding decides whether a light's specular term is
+// on: the colour range layers hold both sides. The square lit by a sun travelling along it (N.L =
+// 0 everywhere): its range must contain the colours of the sun tilted just above and just below
+// the surface (N.L = +-5e-5, nominally on and off), and the highlight must widen it visibly.
+TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
+  const auto render = [](float tilt) {
+    scenes::Scene scene = headOnSquare(glm::vec3(0.2f), glm::vec3(0.6f));
+    scene.materials[0].specular = glm::vec3(1.0f);
+    scene.materials[0].shininess = 2.0f;
+    scene.lights.sun->specular = glm::vec3(1.0f);
+    scene.lights.sun->direction = {1.0f, 0.0f, -tilt};  // tilt > 0: the lit side
+    ReferenceSettings settings;
+    settings.celLevels = 0;  // the plain highlight (4 cel bands would round it to 0 here)
+    return renderReference(scene, 0, 33, 33, settings);
+  };
+  const reports::LayeredImage grazing = render(0.0f), lit = render(5e-5f), dark = render(-5e-5f);
+  int flagged = 0;
+  double widest = 0.0;
+  for (int y = 0; y < 33; ++y) {
+    for (int x = 0; x < 33; ++x) {
+      if (value(grazing, "object.id", x, y) < 0) continue;
+      const unsigned bits = static_cast<unsigned>(value(grazing, "mask.bits", x, y));
+      ASSERT_NE(bits & layers::mask::kTerminator, 0u) << x << "," << y;
+      ++flagged;
+      const glm::dvec4 low = pixel(grazing, layers::kColorLodMin, x, y);
+      const glm::dvec4 high = pixel(grazing, layers::kColorLodMax, x, y);
+      for (const reports::LayeredImage* side : {&lit, &dark}) {
+        const glm::dvec4 c = pixel(*side, layers::kColor, x, y);
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_LE(low[k], c[k] + 1e-6) << x << "," << y;
+          EXPECT_GE(high[k], c[k] - 1e-6) << x << "," << y;
+        }
+      }
+      widest = std::max(widest, high.r - low.r);
+    }
+  }
+  EXPECT_EQ(flagged, 13 * 13);
+  EXPECT_GT(widest, 0.05);  // the highlight on the square's left half (R.O up to 0.37, s = 2)
+}
+
 TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {
   scenes::Scene scene = headOnSquare(glm::vec3(0.4f), glm::vec3(1.0f));
   scene.lights.sun.reset();
