@@ -16,6 +16,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_support.hpp"
 #include "truelight/raster_gl/egl_context.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
@@ -33,18 +34,7 @@ constexpr int kHeight = 720;
 constexpr int kIterations = 5;
 constexpr int kRepetitions = 5;
 
-const scenes::Scene& streetScene(const std::string& variant) {
-  static std::map<std::string, scenes::Scene> scenes;
-  auto found = scenes.find(variant);
-  if (found == scenes.end()) {
-    found = scenes
-                .emplace(variant, scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) +
-                                                        "/scenes/street/street.json",
-                                                    variant))
-                .first;
-  }
-  return found->second;
-}
+using bench::streetScene;
 
 // The night scene's lights, materials and camera, and one plane filling the screen 2 units in
 // front of the camera (placed by the camera's inverse view, as transform steps).

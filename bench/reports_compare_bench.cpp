@@ -16,6 +16,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include "bench_support.hpp"
 #include "truelight/reports/compare.hpp"
 #include "truelight/reports/layered_image.hpp"
 #include "truelight/reports/render_layers.hpp"
@@ -45,8 +46,7 @@ const Pair& pair() {
         fs::remove_all(dir, ignored);
       }
     } cleanup{out.dir};
-    const scenes::Scene scene = scenes::loadScene(
-        std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
+    const scenes::Scene& scene = bench::streetScene("night");
     const int camera = scene.findCamera("close");
     rt::ReferenceSettings settings;
     const reports::LayeredImage reference = rt::renderReference(scene, camera, 1280, 720, settings);
@@ -310,4 +310,10 @@ BENCHMARK(BM_Idiff)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, bench::threadCount());
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

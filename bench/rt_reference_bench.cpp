@@ -1,7 +1,8 @@
 // The full shaded reference frame (street, night, overview camera, 1280x720: opaque, outline
-// shells, glass, sky, the conditioning mask and the LOD range) next to the primary visibility
-// pass alone, in one run. Target (issue 4): the frame at most 3x Embree's `viewer` frame time on
-// the same geometry (scripts/bench-rt-vs-viewer.sh measures the viewer). Threads: TRUELIGHT_THREADS
+// shells, glass, sky, the conditioning mask and the colour range), fresh and into a used image,
+// and the build of its Embree scenes. Target (issue 4): the frame at most 3x Embree's `viewer`
+// frame time on the same geometry (scripts/bench-rt-vs-viewer.sh runs the viewer, the visibility
+// pass of bench/rt_visibility_bench and this in one command). Threads: TRUELIGHT_THREADS
 // (default 2).
 #include <malloc.h>
 
@@ -11,7 +12,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
-#include "truelight/rt_reference/primary_visibility.hpp"
+#include "bench_support.hpp"
 #include "truelight/rt_reference/reference_renderer.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
@@ -20,30 +21,8 @@ namespace {
 using namespace truelight;
 
 const scenes::Scene& streetScene() {
-  static const scenes::Scene scene =
-      scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
-  return scene;
+  return bench::streetScene("night");
 }
-
-// Argument: the BVH build quality (0 LOW, 1 MEDIUM, 2 HIGH), to choose it by measurement.
-void BM_PrimaryVisibility(benchmark::State& state) {
-  const scenes::Scene& scene = streetScene();
-  const rt::EmbreeDevice device;
-  const rt::RayScene rayScene(device, scene, static_cast<RTCBuildQuality>(state.range(0)));
-  const rt::CameraModel camera(scene.cameras[scene.findCamera("overview")], 1280, 720);
-  for (auto _ : state) {
-    auto hits = rt::tracePrimaryVisibility(rayScene, camera);
-    benchmark::DoNotOptimize(hits.data());
-  }
-  state.counters["Mrays/s"] =
-      benchmark::Counter(1280.0 * 720.0 * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
-}
-BENCHMARK(BM_PrimaryVisibility)
-    ->Arg(RTC_BUILD_QUALITY_LOW)
-    ->Arg(RTC_BUILD_QUALITY_MEDIUM)
-    ->Arg(RTC_BUILD_QUALITY_HIGH)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
 
 // The whole frame as `truelight render --renderer rt` computes it, the BVHs built beforehand
 // (as the viewer's frame time excludes its build).
@@ -88,9 +67,7 @@ BENCHMARK(BM_ReferenceBuild)->UseRealTime()->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
   // Keep freed memory in the process: returning it to the OS every frame costs time here.
   mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
-  const char* threads = std::getenv("TRUELIGHT_THREADS");
-  const int count = threads ? std::atoi(threads) : 2;
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, count);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, bench::threadCount());
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

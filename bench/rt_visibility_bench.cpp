@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include "bench_support.hpp"
 #include "truelight/rt_reference/primary_visibility.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
@@ -17,17 +18,17 @@ namespace {
 using namespace truelight;
 
 const scenes::Scene& streetScene() {
-  static const scenes::Scene scene =
-      scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
-  return scene;
+  return bench::streetScene("night");
 }
 
+// Arguments: the image size and the BVH build quality (0 LOW, 1 MEDIUM, 2 HIGH: the reference
+// uses MEDIUM; the three, to choose it by measurement).
 void BM_PrimaryVisibility(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0));
   const int height = static_cast<int>(state.range(1));
   const scenes::Scene& scene = streetScene();
   const rt::EmbreeDevice device;
-  const rt::RayScene rayScene(device, scene);
+  const rt::RayScene rayScene(device, scene, static_cast<RTCBuildQuality>(state.range(2)));
   const rt::CameraModel camera(scene.cameras[scene.findCamera("overview")], width, height);
   for (auto _ : state) {
     auto hits = rt::tracePrimaryVisibility(rayScene, camera);
@@ -38,16 +39,19 @@ void BM_PrimaryVisibility(benchmark::State& state) {
       benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["triangles"] = static_cast<double>(rayScene.triangleCount());
 }
-BENCHMARK(BM_PrimaryVisibility)->Args({1280, 720})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrimaryVisibility)
+    ->Args({1280, 720, RTC_BUILD_QUALITY_LOW})
+    ->Args({1280, 720, RTC_BUILD_QUALITY_MEDIUM})
+    ->Args({1280, 720, RTC_BUILD_QUALITY_HIGH})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
 int main(int argc, char** argv) {
   // Keep freed memory in the process: returning it to the OS every frame costs time here.
   mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
-  const char* threads = std::getenv("TRUELIGHT_THREADS");
-  const int count = threads ? std::atoi(threads) : 2;
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, count);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, bench::threadCount());
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -71,6 +71,10 @@ void useAllCoresForExr() {
   std::call_once(once, [] {
     const int threads = 2 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (Imf::globalThreadCount() < threads) Imf::setGlobalThreadCount(threads);
+    // OpenImageIO's EXR reader (the fallback for deep, multi-part and subsampled files) sets
+    // OpenEXR's pool to its own count when it opens a file: the same count, so that it does not
+    // resize the pool under a reading that is going on.
+    OIIO::attribute("exr_threads", threads);
   });
 }
 
@@ -266,8 +270,13 @@ LayeredImage readImage(const std::filesystem::path& file) {
 std::pair<LayeredImage, LayeredImage> readImages(const std::filesystem::path& first,
                                                  const std::filesystem::path& second) {
   useAllCoresForExr();
-  std::future<LayeredImage> other =
-      std::async(std::launch::async, [&] { return readImage(second); });
+  std::future<LayeredImage> other;
+  try {
+    other = std::async(std::launch::async, [&] { return readImage(second); });
+  } catch (const std::system_error&) {  // no thread to be had: one file after the other
+    LayeredImage a = readImage(first);
+    return {std::move(a), readImage(second)};
+  }
   std::optional<LayeredImage> a;
   try {
     a = readImage(first);

@@ -39,7 +39,7 @@ namespace mask = reports::layers::mask;
 // One 16-wide packet: TILE_W x TILE_H pixels.
 constexpr int kTileW = 4, kTileH = 4;
 static_assert(kTileW * kTileH == kPacketSize);
-// Measured (bench/rt_reference_bench, BM_PrimaryVisibility/0..2, street night, 1 thread):
+// Measured (bench/rt_visibility_bench, BM_PrimaryVisibility/1280/720/0..2, street night, 1 thread):
 // LOW, MEDIUM and HIGH trace the street alike (19.8, 20.2, 20.1 Mrays/s, within noise) and the
 // three scenes build in about 1 ms; the frame's time is shading, not traversal.
 constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
@@ -548,23 +548,26 @@ struct TermsRange {
 // A light at the terminator (N.L within kTerminatorTolerance of 0) lights the point with its
 // specular term on one side and without it on the other: rounding in any implementation may put
 // the point on either. Its terms with N tilted a little towards and away from L (twice the
-// tolerance, so that N.L takes each sign) bound what it may add; `range` grows by the difference
-// of each to the nominal terms.
+// tolerance, so that N.L takes each sign; N's length kept, as the normal hypotheses shade with
+// it) bound what it may add: `range` grows, channel by channel, by the least and the greatest
+// difference of the two to the nominal terms (0 included).
 void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTerms& nominal,
                        const std::function<sh::LightTerms(const glm::vec3&)>& terms,
                        TermsRange& range) {
   constexpr float kTilt = static_cast<float>(2.0 * kTerminatorTolerance);
-  for (const float sign : {1.0f, -1.0f}) {
-    const glm::vec3 tilted = sh::safeNormalize(N + sign * kTilt * L, N);
-    const sh::LightTerms t = terms(tilted);
-    const auto widen = [](glm::vec3 nominalTerm, glm::vec3 other, glm::vec3& low, glm::vec3& high) {
-      low += glm::min(other - nominalTerm, glm::vec3(0.0f));
-      high += glm::max(other - nominalTerm, glm::vec3(0.0f));
-    };
-    widen(nominal.ambient, t.ambient, range.low.ambient, range.high.ambient);
-    widen(nominal.diffuse, t.diffuse, range.low.diffuse, range.high.diffuse);
-    widen(nominal.specular, t.specular, range.low.specular, range.high.specular);
-  }
+  const float length = glm::length(N);
+  const auto tilted = [&](float sign) {
+    return terms(sh::safeNormalize(N + sign * kTilt * L, N) * length);
+  };
+  const sh::LightTerms towards = tilted(1.0f), away = tilted(-1.0f);
+  const auto widen = [](glm::vec3 nominalTerm, glm::vec3 a, glm::vec3 b, glm::vec3& low,
+                        glm::vec3& high) {
+    low += glm::min(glm::min(a - nominalTerm, b - nominalTerm), glm::vec3(0.0f));
+    high += glm::max(glm::max(a - nominalTerm, b - nominalTerm), glm::vec3(0.0f));
+  };
+  widen(nominal.ambient, towards.ambient, away.ambient, range.low.ambient, range.high.ambient);
+  widen(nominal.diffuse, towards.diffuse, away.diffuse, range.low.diffuse, range.high.diffuse);
+  widen(nominal.specular, towards.specular, away.specular, range.low.specular, range.high.specular);
   range.active = true;
 }
 
@@ -697,7 +700,9 @@ void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::
   for (int i = 0; i < 3; ++i) out.color[i] = compose(look.material, terms, tex.color[i]);
   if (range.active) {
     // Either side of a terminator, anywhere in the LOD range: composeColor is linear in the
-    // terms and in the texture, so the extremes are among the four corners.
+    // terms and in the texture, so the extremes are among the four corners (exactly so for a
+    // texture range >= 0; its least value can be below 0 by the filtering slack, 3/512 of a
+    // footprint's spread, where a corner mixing the terms' ends would reach that much further).
     for (const sh::LightTerms* lighting : {&range.low, &range.high}) {
       for (const glm::dvec4* texel : {&tex.color[1], &tex.color[2]}) {
         const glm::dvec4 c = compose(look.material, *lighting, *texel);

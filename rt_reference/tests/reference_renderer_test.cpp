@@ -81,8 +81,9 @@ TEST(ReferenceRenderer, VeryShinyHighlightIsMaskedAsIllConditioned) {
 
 // At the terminator (N.L within 1e-4 of 0) rounding decides whether a light's specular term is
 // on: the colour range layers hold both sides. The square lit by a sun travelling along it (N.L =
-// 0 everywhere): its range must contain the colours of the sun tilted just above and just below
-// the surface (N.L = +-5e-5, nominally on and off), and the highlight must widen it visibly.
+// 0 everywhere): its range, and the ranges of the sun tilted just above and just below the
+// surface (N.L = +-5e-5, nominally on and off), must contain the colours of both tilted suns,
+// and the highlight must widen the first visibly.
 TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
   const auto render = [](float tilt) {
     scenes::Scene scene = headOnSquare(glm::vec3(0.2f), glm::vec3(0.6f));
@@ -103,16 +104,19 @@ TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
       const unsigned bits = static_cast<unsigned>(value(grazing, "mask.bits", x, y));
       ASSERT_NE(bits & layers::mask::kTerminator, 0u) << x << "," << y;
       ++flagged;
-      const glm::dvec4 low = pixel(grazing, layers::kColorLodMin, x, y);
-      const glm::dvec4 high = pixel(grazing, layers::kColorLodMax, x, y);
-      for (const reports::LayeredImage* side : {&lit, &dark}) {
-        const glm::dvec4 c = pixel(*side, layers::kColor, x, y);
-        for (int k = 0; k < 3; ++k) {
-          EXPECT_LE(low[k], c[k] + 1e-6) << x << "," << y;
-          EXPECT_GE(high[k], c[k] - 1e-6) << x << "," << y;
+      // Each render's range holds both sides' colours (N.L = +-5e-5 is flagged too).
+      for (const reports::LayeredImage* range : {&grazing, &lit, &dark}) {
+        const glm::dvec4 low = pixel(*range, layers::kColorLodMin, x, y);
+        const glm::dvec4 high = pixel(*range, layers::kColorLodMax, x, y);
+        for (const reports::LayeredImage* side : {&lit, &dark}) {
+          const glm::dvec4 c = pixel(*side, layers::kColor, x, y);
+          for (int k = 0; k < 3; ++k) {
+            EXPECT_LE(low[k], c[k] + 1e-6) << x << "," << y;
+            EXPECT_GE(high[k], c[k] - 1e-6) << x << "," << y;
+          }
         }
+        if (range == &grazing) widest = std::max(widest, high.r - low.r);
       }
-      widest = std::max(widest, high.r - low.r);
     }
   }
   EXPECT_EQ(flagged, 13 * 13);
