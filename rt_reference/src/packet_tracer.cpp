@@ -22,8 +22,12 @@ void excludeFilter(const RTCFilterFunctionNArguments* args) {
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
     const unsigned id = RTCRayN_id(args->ray, args->N, i);
-    const int exclude = (*context->rays)[id].excludeSurface;
-    if (static_cast<int>(RTCHitN_geomID(args->hit, args->N, i)) == exclude) args->valid[i] = 0;
+    const RaySegment& ray = (*context->rays)[id];
+    if (static_cast<int>(RTCHitN_geomID(args->hit, args->N, i)) != ray.excludeSurface) continue;
+    if (ray.excludeTriangle < 0 ||
+        static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ray.excludeTriangle) {
+      args->valid[i] = 0;
+    }
   }
 }
 

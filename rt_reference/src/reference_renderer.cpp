@@ -94,6 +94,8 @@ struct Frame {
   bool sunSpecular = false;
   std::vector<SurfaceLook> opaqueLooks;
   std::vector<SurfaceLook> glassLooks;
+  // Per texture of the scene, per level: the greatest minus the least texel, channel by channel.
+  const std::vector<std::vector<glm::dvec4>>* texelRange = nullptr;
   glm::dvec3 eye{0.0};
   glm::dmat3 worldFromViewLinear{1.0};
   glm::dmat4 view{1.0};
@@ -243,6 +245,10 @@ struct TriangleData {
   ScreenPlane plane;
   glm::dvec3 normalViewVertex[3];
   glm::dvec2 uv[3];
+  // For the precision of GL's interpolated texture coordinates: the largest 1 / w (view depth)
+  // of the vertices, and per component the largest |uv| / w.
+  double maxInverseDepth = 0.0;
+  glm::dvec2 maxUvOverDepth{0.0};
   // The bounds of the scale factor over a 2x2 quad's fine and coarse derivatives (the same for
   // its four pixels): the last quads seen, by the parity of the quad's column and row (a packet's
   // rows visit two quads side by side, two rows at a time).
@@ -279,6 +285,14 @@ class TriangleCache {
         if (length > 0.0) d.normalViewVertex[k] /= length;
       }
       d.uv[k] = glm::dvec2(v.uv);
+    }
+    d.maxInverseDepth = 0.0;
+    d.maxUvOverDepth = glm::dvec2(0.0);
+    for (int k = 0; k < 3; ++k) {
+      const double w = std::abs((f.view * glm::dvec4(d.tri.position(k), 1.0)).z);
+      if (!(w > 0.0)) continue;
+      d.maxInverseDepth = std::max(d.maxInverseDepth, 1.0 / w);
+      d.maxUvOverDepth = glm::max(d.maxUvOverDepth, glm::abs(d.uv[k]) / w);
     }
     return d;
   }
@@ -353,9 +367,24 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
   lambda[2] = levelOfDetail(texture, high) + kLodSlack;
 }
 
+// GL interpolates uv / w and 1 / w in float across the triangle and divides: each carries an
+// error of a few ulps of its largest value over the vertices, which the division magnifies by w
+// at the fragment; the texel coordinate adds a few ulps of its own. Measured on llvmpipe (the
+// focused texture_lod strip, 200 m long, v up to 800): v off by 4.4e-4 at v = 159, w = 38.7 and
+// by 3.8e-4 at v = 202, w = 96.5, where this bound with 4 ulps gives 1.3e-3 and 1.6e-3.
+constexpr double kUvUlps = 4.0 * 0x1p-24;
+// Below this, a lookup's move is bounded by the level's whole texel range alone.
+constexpr double kNegligibleMove = 1e-6;
+
+// The bound on GL's error in (s, t) at a fragment at view depth `depth`.
+glm::dvec2 uvPrecision(const TriangleData& t, glm::dvec2 st, double depth) {
+  return kUvUlps * (depth * (glm::abs(st) * t.maxInverseDepth + t.maxUvOverDepth) + glm::abs(st));
+}
+
 // Where NEAREST filtering is near a texel boundary at any level it may read (in texels of that
 // level: 0.01 px worth of texels plus the float precision of the interpolated coordinate).
-bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, const double (&lambda)[3]) {
+bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, glm::dvec2 error,
+                         const double (&lambda)[3]) {
   if (texture.sampler.filter != scenes::Filter::Nearest) return false;
   const int first = nearestLevel(texture, lambda[1]);
   const int last = std::min(static_cast<int>(texture.levels.size()) - 1,
@@ -363,17 +392,20 @@ bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, const do
   for (int level = first; level <= last; ++level) {
     const scenes::Image& image = texture.levels[level];
     const double texelsPerPixel = std::exp2(std::max(lambda[2], 0.0) - level);
-    const double magnitude = std::max(std::abs(st.x) * image.width, std::abs(st.y) * image.height);
-    const double tolerance = kEdgeDistancePixels * texelsPerPixel + 4.0 * 0x1p-24 * magnitude;
+    const double precision = std::max(error.x * image.width, error.y * image.height);
+    const double tolerance = kEdgeDistancePixels * texelsPerPixel + precision;
     if (nearestTexelBoundaryDistance(image, texture.sampler.wrap, st) < tolerance) return true;
   }
   return false;
 }
 
 // The texture at a fragment: the nominal lookup, and the least and greatest values over the
-// LOD range and the filtering slack; the NEAREST texel-boundary bit where `full`.
+// LOD range, the filtering slack and the precision of GL's interpolated coordinates; the NEAREST
+// texel-boundary bit where `full`.
 TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Texture& texture,
-                            glm::dvec2 st, double sx, double sy, bool full, unsigned& bits) {
+                            glm::dvec2 st, double depth, double sx, double sy, bool full,
+                            unsigned& bits) {
+  const glm::dvec2 error = uvPrecision(t, st, depth);
   TextureLookup tex;
   // Without mipmaps one filter reads level 0 at every lambda (c = 0): lambda matters only for
   // the NEAREST boundary test's tolerance.
@@ -406,14 +438,31 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
         mipmapped ? std::clamp(static_cast<int>(std::floor(tex.lambda[1])), 0, last) : 0;
     const int final =
         mipmapped ? std::clamp(static_cast<int>(std::ceil(tex.lambda[2])), 0, last) : 0;
-    glm::dvec4 spread(0.0);
-    for (int level = first; level <= final; ++level)
+    // A LINEAR lookup moved by d < 1 texels changes by at most d times the range of the 4x4
+    // texels around its footprint (it may reach into the next one, so not just this one's
+    // spread); bounded first by the level's whole range, which is enough where that is already
+    // negligible (the 4x4 block costs 16 more reads).
+    const std::vector<glm::dvec4>& ranges =
+        (*f.texelRange)[static_cast<std::size_t>(&texture - f.scene.textures.data())];
+    glm::dvec4 spread(0.0), moved(0.0);
+    for (int level = first; level <= final; ++level) {
       spread = glm::max(spread, at.level(level).spread);
-    const glm::dvec4 slack = spread * (3.0 / 512.0);
+      if (!full) continue;
+      const scenes::Image& image = texture.levels[level];
+      const double texels = error.x * image.width + error.y * image.height;
+      glm::dvec4 bound = texels * ranges[level];
+      if (texels < 1.0 && std::max({bound.r, bound.g, bound.b, bound.a}) > kNegligibleMove) {
+        bound = texels * linearNeighbourhoodSpread(image, texture.sampler.wrap, st);
+      }
+      moved = glm::max(moved, bound);
+    }
+    const glm::dvec4 slack = spread * (3.0 / 512.0) + moved;
     tex.color[1] -= slack;
     tex.color[2] += slack;
   }
-  if (full && nearest && nearNearestBoundary(texture, st, tex.lambda)) bits |= mask::kNearestTexel;
+  if (full && nearest && nearNearestBoundary(texture, st, error, tex.lambda)) {
+    bits |= mask::kNearestTexel;
+  }
   return tex;
 }
 
@@ -677,7 +726,9 @@ void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::
 
   TextureLookup tex;
   const scenes::Texture* texture = h == Hypothesis::NoTexture ? nullptr : look.texture;
-  if (texture) tex = lookUpTexture(f, t, *texture, out.uv, sx, sy, full, out.mask);
+  if (texture) {
+    tex = lookUpTexture(f, t, *texture, out.uv, -positionView.z, sx, sy, full, out.mask);
+  }
 
   sh::LightTerms terms, unbanded;
   TermsRange range;
@@ -897,7 +948,11 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     fightRays[i].active = full;
     fightRays[i].tnear = std::max(rays[i].tnear, exact[i].t - window);
     fightRays[i].tfar = exact[i].t + window;
+    // The hit triangle itself is left out, not its surface: a thin object's far side within
+    // the window fights with its near side (no face culling), as in the street's lamp posts
+    // seen with a near plane of 1e-3 m.
     fightRays[i].excludeSurface = opaqueHits[i].surface;
+    fightRays[i].excludeTriangle = opaqueHits[i].triangle;
   }
   if (f.shells.surfaces().empty()) {
     for (SurfaceHit& hit : shellHits) hit = SurfaceHit{};
@@ -1346,15 +1401,36 @@ class BandValues {
 
 }  // namespace
 
+// Per texture, per level: the greatest minus the least texel, channel by channel.
+std::vector<std::vector<glm::dvec4>> texelRanges(const scenes::Scene& scene) {
+  std::vector<std::vector<glm::dvec4>> out;
+  for (const scenes::Texture& texture : scene.textures) {
+    std::vector<glm::dvec4>& levels = out.emplace_back();
+    for (const scenes::Image& image : texture.levels) {
+      glm::vec4 low(std::numeric_limits<float>::infinity()), high(-low);
+      for (std::size_t i = 0; i + 3 < image.texels.size(); i += 4) {
+        const glm::vec4 t(image.texels[i], image.texels[i + 1], image.texels[i + 2],
+                          image.texels[i + 3]);
+        low = glm::min(low, t);
+        high = glm::max(high, t);
+      }
+      levels.push_back(image.texels.empty() ? glm::dvec4(0.0) : glm::dvec4(high - low));
+    }
+  }
+  return out;
+}
+
 struct ReferenceRenderer::Geometry {
   Geometry(const scenes::Scene& scene, RTCBuildQuality quality)
       : opaque(device, scene, quality, SurfaceSet::Opaque),
         shells(device, scene, quality, SurfaceSet::OutlineShells),
-        glass(device, scene, quality, SurfaceSet::Glass) {}
+        glass(device, scene, quality, SurfaceSet::Glass),
+        texelRange(texelRanges(scene)) {}
   EmbreeDevice device;
   RayScene opaque;
   RayScene shells;
   RayScene glass;
+  std::vector<std::vector<glm::dvec4>> texelRange;
 };
 
 ReferenceRenderer::ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings)
@@ -1389,6 +1465,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   const RayScene& glass = geometry_->glass;
 
   Frame f(scene, camera, settings, opaque, shells, glass);
+  f.texelRange = &geometry_->texelRange;
   f.view = camera.viewFromWorld();
   f.eye = glm::dvec3(camera.worldFromView()[3]);
   f.worldFromViewLinear = glm::dmat3(camera.worldFromView());

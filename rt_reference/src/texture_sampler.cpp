@@ -90,6 +90,22 @@ glm::dvec4 linearFootprintSpread(const scenes::Image& image, scenes::Wrap wrap, 
   return spreadOf(linearFootprint(image, wrap, st));
 }
 
+glm::dvec4 linearNeighbourhoodSpread(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
+  const double u = prepare(st.x, wrap) * image.width - 0.5;
+  const double v = prepare(st.y, wrap) * image.height - 0.5;
+  const int i0 = floorIndex(u), j0 = floorIndex(v);
+  glm::dvec4 low(std::numeric_limits<double>::infinity()), high(-low);
+  for (int j = j0 - 1; j <= j0 + 2; ++j) {
+    const int y = wrapIndex(j, image.height, wrap);
+    for (int i = i0 - 1; i <= i0 + 2; ++i) {
+      const glm::dvec4 t = texel(image, wrapIndex(i, image.width, wrap), y);
+      low = glm::min(low, t);
+      high = glm::max(high, t);
+    }
+  }
+  return high - low;
+}
+
 TextureAt::TextureAt(const scenes::Texture& texture, glm::dvec2 st)
     : texture_(&texture),
       st_(st),

@@ -47,6 +47,42 @@ TEST(TextureSampler, LinearWeighsTheFourTexelsAroundTheCoordinate) {
              {0, 0, 0, 1});
 }
 
+// A lookup moved by less than a texel can read texels outside its own footprint: the 4x4 block
+// around it bounds the change, where the footprint's own spread (0 on a flat patch next to a
+// bright texel) does not.
+glm::vec4 oneBrightTexel(int x, int y) {
+  return glm::vec4(x == 5 && y == 5 ? 1.0f : 0.0f);
+}
+
+glm::vec4 pseudoRandom(int x, int y) {
+  const float v = static_cast<float>((x * 7919 + y * 104729) % 97) / 96.0f;
+  return {v, 1.0f - v, 0.5f * v, 1.0f};
+}
+
+TEST(TextureSampler, NeighbourhoodSpreadBoundsALookupMovedByUnderATexel) {
+  const scenes::Image bright = image(8, 8, oneBrightTexel);
+  const glm::dvec2 flat(3.5 / 8, 3.5 / 8);  // a texel centre: footprint columns and rows 3, 4
+  expectNear(linearFootprintSpread(bright, scenes::Wrap::Repeat, flat), glm::dvec4(0.0));
+  expectNear(linearNeighbourhoodSpread(bright, scenes::Wrap::Repeat, flat), glm::dvec4(1.0));
+  expectNear(linearNeighbourhoodSpread(bright, scenes::Wrap::Repeat, {1.5 / 8, 1.5 / 8}),
+             glm::dvec4(0.0));
+  // Moved by d texels (d < 1 along each axis), a LINEAR lookup changes by at most
+  // (|du| + |dv|) x the neighbourhood's spread, with either wrap mode.
+  const scenes::Image noisy = image(8, 8, pseudoRandom);
+  for (const scenes::Wrap wrap : {scenes::Wrap::Repeat, scenes::Wrap::ClampToEdge}) {
+    for (int k = 0; k < 200; ++k) {
+      const glm::dvec2 st((k % 17) / 16.0 + 0.013, (k % 13) / 12.0 + 0.007);
+      const glm::dvec2 d(((k * 37) % 199) / 100.0 - 0.99, ((k * 53) % 199) / 100.0 - 0.99);
+      const glm::dvec4 bound =
+          (std::abs(d.x) + std::abs(d.y)) * linearNeighbourhoodSpread(noisy, wrap, st);
+      const glm::dvec4 a = sampleLevel(noisy, wrap, scenes::Filter::Linear, st);
+      const glm::dvec4 b =
+          sampleLevel(noisy, wrap, scenes::Filter::Linear, st + d / glm::dvec2(8.0, 8.0));
+      for (int c = 0; c < 4; ++c) EXPECT_LE(std::abs(a[c] - b[c]), bound[c] + 1e-12) << k;
+    }
+  }
+}
+
 TEST(TextureSampler, TrilinearBetweenLevelsAndClampedAtTheLast) {
   scenes::Texture texture;
   texture.sampler = {scenes::Wrap::Repeat, scenes::Filter::Linear, true, 0.0f};

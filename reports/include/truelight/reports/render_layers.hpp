@@ -22,7 +22,8 @@ inline constexpr const char* kMask = "mask";                // bits: conditionin
 inline constexpr const char* kGlassSorted = "glassSorted";  // R G B A: glass sorted per pixel
 // R G B A: per channel, the least / greatest colour over the levels of detail that GL lets an
 // implementation use at that fragment (approximate scale factor, 2x2-quad derivatives, lambda
-// to 1/256, filtering weights to 8 bits), the same lighting applied, and where a light with a
+// to 1/256, filtering weights to 8 bits, the precision of its float interpolation of the texture
+// coordinates), the same lighting applied, and where a light with a
 // specular colour is at the terminator (mask bit kTerminator) of per-fragment lighting, over its
 // terms on both sides of it (not under the per-vertex hypothesis);
 // a rasterizer's colour anywhere between the two is right. Under glass, each glass fragment's

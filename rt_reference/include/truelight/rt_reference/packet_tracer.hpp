@@ -23,7 +23,9 @@ struct RaySegment {
   double tnear = 0.0;
   double tfar = 0.0;
   bool active = false;
-  int excludeSurface = -1;  // nearest mode: hits on this surface are ignored
+  // Nearest mode: hits on this surface are ignored; on this triangle of it only, where >= 0.
+  int excludeSurface = -1;
+  int excludeTriangle = -1;
 };
 
 struct SurfaceHit {

@@ -24,6 +24,10 @@ glm::dvec4 sampleLevel(const scenes::Image& image, scenes::Wrap wrap, scenes::Fi
 // Per channel, max - min of the four texels a LINEAR lookup at (s, t) reads.
 glm::dvec4 linearFootprintSpread(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
 
+// Per channel, max - min of the 4x4 texels around that footprint: every texel a LINEAR lookup
+// at a point less than one texel from (s, t) (in each direction) can read.
+glm::dvec4 linearNeighbourhoodSpread(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
+
 // The distance, in texels of `image`, from (s, t) to the nearest texel boundary that NEAREST
 // filtering switches at (after wrapping); large where the boundary cannot matter.
 double nearestTexelBoundaryDistance(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
