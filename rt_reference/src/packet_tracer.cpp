@@ -1,6 +1,7 @@
 #include "truelight/rt_reference/packet_tracer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <embree3/rtcore.h>
@@ -24,8 +25,10 @@ void excludeFilter(const RTCFilterFunctionNArguments* args) {
     const unsigned id = RTCRayN_id(args->ray, args->N, i);
     const RaySegment& ray = (*context->rays)[id];
     if (static_cast<int>(RTCHitN_geomID(args->hit, args->N, i)) != ray.excludeSurface) continue;
+    const double t = RTCRayN_tfar(args->ray, args->N, i);
     if (ray.excludeTriangle < 0 ||
-        static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ray.excludeTriangle) {
+        static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ray.excludeTriangle ||
+        std::abs(t - ray.excludeAt) <= 1e-6 * ray.excludeAt) {
       args->valid[i] = 0;
     }
   }

@@ -953,6 +953,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     // seen with a near plane of 1e-3 m.
     fightRays[i].excludeSurface = opaqueHits[i].surface;
     fightRays[i].excludeTriangle = opaqueHits[i].triangle;
+    fightRays[i].excludeAt = opaqueHits[i].t;
   }
   if (f.shells.surfaces().empty()) {
     for (SurfaceHit& hit : shellHits) hit = SurfaceHit{};

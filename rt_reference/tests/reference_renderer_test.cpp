@@ -123,6 +123,32 @@ TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
   EXPECT_GT(widest, 0.05);  // the highlight on the square's left half (R.O up to 0.37, s = 2)
 }
 
+// A thin slab far away (60 x 60 m at 50 m): its front and back faces are 0.02 apart, a fraction of
+// a depth-buffer step at 50 m with a near plane of 1e-4 (0.9 m), so the back face may win the depth
+// test (no face culling) and its pixels are ill-conditioned, although both faces are of one object.
+// With a near plane of 0.1 the step is under a millimetre: nothing is flagged.
+TEST(ReferenceRenderer, ThinObjectFightsWithItselfAtATinyNearPlane) {
+  const auto depthBits = [](double near) {
+    scenes::Scene scene = headOnSquare(glm::vec3(0.3f), glm::vec3(0.6f));
+    scene.objects.clear();
+    const int box = addMesh(scene, scenes::makeBox({60.0f, 60.0f, 0.02f}));
+    addObject(scene, "slab", box, 0, {translate({0.0, 0.0, -50.0})});
+    scene.cameras[0].near = near;
+    const reports::LayeredImage image = renderReference(scene, 0, 17, 17, {});
+    int flagged = 0;
+    for (int y = 6; y <= 10; ++y) {
+      for (int x = 6; x <= 10; ++x) {
+        EXPECT_GE(value(image, "object.id", x, y), 0.0f);
+        flagged +=
+            (static_cast<unsigned>(value(image, "mask.bits", x, y)) & layers::mask::kDepth) != 0;
+      }
+    }
+    return flagged;
+  };
+  EXPECT_EQ(depthBits(1e-4), 25);
+  EXPECT_EQ(depthBits(0.1), 0);
+}
+
 TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {
   scenes::Scene scene = headOnSquare(glm::vec3(0.4f), glm::vec3(1.0f));
   scene.lights.sun.reset();

@@ -38,8 +38,8 @@ inline constexpr const char* kColorSupersampled = "colorSupersampled";
 namespace mask {
 inline constexpr unsigned kEdge = 1u << 0;           // centre within 0.01 px of an edge that
                                                      // changes the visible surface
-inline constexpr unsigned kDepth = 1u << 1;          // two surfaces within 2 steps of a 24-bit
-                                                     // depth buffer of each other
+inline constexpr unsigned kDepth = 1u << 1;          // two surfaces (or two sides of one)
+                                                     // within 2 steps of a 24-bit depth buffer
 inline constexpr unsigned kSpotCone = 1u << 2;       // |cos gamma - cos delta| < 1e-4 (OpenGL spot)
 inline constexpr unsigned kCelBand = 1u << 3;        // a sun factor within tolerance of a cel band
 inline constexpr unsigned kNearestTexel = 1u << 4;   // a NEAREST lookup near a texel boundary

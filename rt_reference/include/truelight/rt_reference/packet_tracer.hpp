@@ -23,9 +23,12 @@ struct RaySegment {
   double tnear = 0.0;
   double tfar = 0.0;
   bool active = false;
-  // Nearest mode: hits on this surface are ignored; on this triangle of it only, where >= 0.
+  // Nearest mode: hits on this surface are ignored; where excludeTriangle >= 0, only those on
+  // that triangle and those at distance excludeAt (within 1e-6 of it, relative: the triangles
+  // that share an edge or a vertex with it, met where the ray crosses it).
   int excludeSurface = -1;
   int excludeTriangle = -1;
+  double excludeAt = 0.0;
 };
 
 struct SurfaceHit {
