@@ -79,6 +79,23 @@ void compareAndWrite(const reports::LayeredImage& raster, const reports::Layered
   benchmark::DoNotOptimize(view.comparison.stable.max);
 }
 
+// Every benchmark here reports wall milliseconds and the whole process's CPU time, with fixed
+// iteration counts (each run one of the repetitions Google Benchmark aggregates).
+void timedRuns(benchmark::internal::Benchmark* b, int iterations) {
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(iterations);
+}
+// The ratios of docs/PERFORMANCE.md: medians of 3 repetitions of 10 runs.
+void medianOfTens(benchmark::internal::Benchmark* b) {
+  timedRuns(b, 10);
+  b->Repetitions(3)->ReportAggregatesOnly(true);
+}
+void fiveRuns(benchmark::internal::Benchmark* b) {
+  timedRuns(b, 5);
+}
+void threeRuns(benchmark::internal::Benchmark* b) {
+  timedRuns(b, 3);
+}
+
 void BM_TruelightCompare(benchmark::State& state) {
   const Pair& p = pair();
   for (auto _ : state) {
@@ -86,13 +103,7 @@ void BM_TruelightCompare(benchmark::State& state) {
     compareAndWrite(raster, reference, p.dir / "ours");
   }
 }
-BENCHMARK(BM_TruelightCompare)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(10)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_TruelightCompare)->Apply(medianOfTens);
 
 // What `truelight check` and `gate` do after rendering: the two images are in memory (no EXR to
 // read), compared, and the error EXR, the previews and the report written.
@@ -102,13 +113,7 @@ void BM_CompareAndWriteInMemory(benchmark::State& state) {
   const reports::LayeredImage reference = reports::readImage(p.reference);
   for (auto _ : state) compareAndWrite(raster, reference, p.dir / "in-memory");
 }
-BENCHMARK(BM_CompareAndWriteInMemory)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(10)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_CompareAndWriteInMemory)->Apply(medianOfTens);
 
 void BM_CompareOnly(benchmark::State& state) {
   const Pair& p = pair();
@@ -125,15 +130,7 @@ void BM_CompareOnly(benchmark::State& state) {
     benchmark::DoNotOptimize(c.stable.max);
   }
 }
-BENCHMARK(BM_CompareOnly)
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(10)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_CompareOnly)->Arg(0)->Arg(1)->Apply(medianOfTens);
 
 void BM_WriteFilesOnly(benchmark::State& state) {
   const Pair& p = pair();
@@ -146,11 +143,7 @@ void BM_WriteFilesOnly(benchmark::State& state) {
     reports::writeReport(p.dir, {view}, reports::Thresholds{}, "bench");
   }
 }
-BENCHMARK(BM_WriteFilesOnly)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(5);
+BENCHMARK(BM_WriteFilesOnly)->Apply(fiveRuns);
 
 void BM_ReadPairOnly(benchmark::State& state) {
   const Pair& p = pair();
@@ -159,11 +152,7 @@ void BM_ReadPairOnly(benchmark::State& state) {
     benchmark::DoNotOptimize(raster.width() + reference.width());
   }
 }
-BENCHMARK(BM_ReadPairOnly)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(5);
+BENCHMARK(BM_ReadPairOnly)->Apply(fiveRuns);
 
 // The lossless codecs on the two kinds of EXR the tool writes: a view's error layers (24
 // channels) and a reference render (29 channels), written, then read back.
@@ -190,12 +179,7 @@ void BM_WriteExr(benchmark::State& state) {
                  (state.range(1) == 0 ? " error layers " : " reference render ") +
                  std::to_string(fs::file_size(file) / 1000000) + " MB");
 }
-BENCHMARK(BM_WriteExr)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(3);
+BENCHMARK(BM_WriteExr)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Apply(threeRuns);
 
 void BM_ReadExr(benchmark::State& state) {
   const fs::path file = pair().dir / (std::string("codec-") + kCodecNames[state.range(0)] + ".exr");
@@ -204,23 +188,14 @@ void BM_ReadExr(benchmark::State& state) {
   state.SetLabel(std::string(kCodecNames[state.range(0)]) +
                  (state.range(1) == 0 ? " error layers" : " reference render"));
 }
-BENCHMARK(BM_ReadExr)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(3);
+BENCHMARK(BM_ReadExr)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Apply(threeRuns);
 
 void BM_WritePng(benchmark::State& state) {
   const reports::LayeredImage& image = codecImage(0);
   for (auto _ : state) reports::writePngPreview(pair().dir / "preview.png", image, "raster");
   state.SetLabel(std::to_string(fs::file_size(pair().dir / "preview.png") / 1000) + " kB");
 }
-BENCHMARK(BM_WritePng)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(5);
+BENCHMARK(BM_WritePng)->Apply(fiveRuns);
 
 // The previous I/O path, for a ratio in the same run: OpenImageIO reading every channel
 // interleaved, then copied into planes; planes copied into one interleaved buffer, then written
@@ -249,11 +224,7 @@ void BM_ReadPairThroughOiio(benchmark::State& state) {
                              readThroughOiio(p.reference).width());
   }
 }
-BENCHMARK(BM_ReadPairThroughOiio)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(5);
+BENCHMARK(BM_ReadPairThroughOiio)->Apply(fiveRuns);
 
 void BM_WriteExrThroughOiio(benchmark::State& state) {
   const reports::LayeredImage& image = codecImage(0);
@@ -275,11 +246,7 @@ void BM_WriteExrThroughOiio(benchmark::State& state) {
     out->close();
   }
 }
-BENCHMARK(BM_WriteExrThroughOiio)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(3);
+BENCHMARK(BM_WriteExrThroughOiio)->Apply(threeRuns);
 
 void BM_Idiff(benchmark::State& state) {
   const Pair& p = pair();
@@ -300,13 +267,7 @@ void BM_Idiff(benchmark::State& state) {
   state.counters["idiff_cpu_ms"] =
       1e3 * (childSeconds() - before) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_Idiff)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Iterations(10)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_Idiff)->Apply(medianOfTens);
 
 }  // namespace
 

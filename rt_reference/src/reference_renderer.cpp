@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -405,7 +404,7 @@ bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, glm::dve
 TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Texture& texture,
                             glm::dvec2 st, double depth, double sx, double sy, bool full,
                             unsigned& bits) {
-  const glm::dvec2 error = uvPrecision(t, st, depth);
+  const glm::dvec2 error = full ? uvPrecision(t, st, depth) : glm::dvec2(0.0);  // full only
   TextureLookup tex;
   // Without mipmaps one filter reads level 0 at every lambda (c = 0): lambda matters only for
   // the NEAREST boundary test's tolerance.
@@ -600,9 +599,9 @@ struct TermsRange {
 // tolerance, so that N.L takes each sign; N's length kept, as the normal hypotheses shade with
 // it) bound what it may add: `range` grows, channel by channel, by the least and the greatest
 // difference of the two to the nominal terms (0 included).
+template <class Terms>  // sh::LightTerms (const glm::vec3& N)
 void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTerms& nominal,
-                       const std::function<sh::LightTerms(const glm::vec3&)>& terms,
-                       TermsRange& range) {
+                       const Terms& terms, TermsRange& range) {
   constexpr float kTilt = static_cast<float>(2.0 * kTerminatorTolerance);
   const float length = glm::length(N);
   const auto tilted = [&](float sign) {
@@ -640,7 +639,8 @@ void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& posit
   }
   ReachingSpots spots;
   spotsAt(f, mat, positionView, shaderN, shaderO, full, spots, bits);
-  if (full) bits |= sunMask(f, mat, shaderN, shaderO);
+  const unsigned sunBits = full ? sunMask(f, mat, shaderN, shaderO) : 0u;
+  bits |= sunBits;
 
   sh::LightTerms spotTerms[sh::kMaxSpotLights];
   for (int i = 0; i < spots.count; ++i) {
@@ -669,7 +669,7 @@ void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& posit
         },
         range);
   }
-  if (f.sunSpecular && std::abs(glm::dot(shaderN, f.sunToLight)) < kTerminatorTolerance) {
+  if (sunBits & mask::kTerminator) {
     const auto sun = [&](const glm::vec3& tilted) {
       return sh::directionalLightContribution(mat, tilted, O, f.rig.sun, f.config);
     };
@@ -1400,8 +1400,6 @@ class BandValues {
   float strip_[kPlaneCount][kTileH][kStripWidth];
 };
 
-}  // namespace
-
 // Per texture, per level: the greatest minus the least texel, channel by channel.
 std::vector<std::vector<glm::dvec4>> texelRanges(const scenes::Scene& scene) {
   std::vector<std::vector<glm::dvec4>> out;
@@ -1420,6 +1418,8 @@ std::vector<std::vector<glm::dvec4>> texelRanges(const scenes::Scene& scene) {
   }
   return out;
 }
+
+}  // namespace
 
 struct ReferenceRenderer::Geometry {
   Geometry(const scenes::Scene& scene, RTCBuildQuality quality)
