@@ -68,6 +68,17 @@ struct SurfaceLook {
   int drawRank = 0;  // glass: position in the back-to-front order
 };
 
+// What bounds a LINEAR lookup's move on one level: the greatest minus the least texel, channel
+// by channel, and the 4x4 neighbourhood spread tabulated where the level is not too large
+// (kMaxTabulatedTexels; larger ones compute it at each lookup, the same value).
+struct TexelBounds {
+  glm::dvec4 range{0.0};
+  std::optional<NeighbourhoodSpreadTable> neighbourhood;
+};
+
+// 2^18 texels: 8 MB of table, up to 11 MB for a 512x512 texture's levels.
+constexpr std::size_t kMaxTabulatedTexels = std::size_t{1} << 18;
+
 struct Frame {
   Frame(const scenes::Scene& s, const CameraModel& c, const ReferenceSettings& st,
         const RayScene& o, const RayScene& sh, const RayScene& g)
@@ -93,8 +104,8 @@ struct Frame {
   bool sunSpecular = false;
   std::vector<SurfaceLook> opaqueLooks;
   std::vector<SurfaceLook> glassLooks;
-  // Per texture of the scene, per level: the greatest minus the least texel, channel by channel.
-  const std::vector<std::vector<glm::dvec4>>* texelRange = nullptr;
+  // Per texture of the scene, per level: what bounds a LINEAR lookup's move (TexelBounds).
+  const std::vector<std::vector<TexelBounds>>* texelBounds = nullptr;
   glm::dvec3 eye{0.0};
   glm::dmat3 worldFromViewLinear{1.0};
   glm::dmat4 view{1.0};
@@ -441,17 +452,20 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
     // texels around its footprint (it may reach into the next one, so not just this one's
     // spread); bounded first by the level's whole range, which is enough where that is already
     // negligible (the 4x4 block costs 16 more reads).
-    const std::vector<glm::dvec4>& ranges =
-        (*f.texelRange)[static_cast<std::size_t>(&texture - f.scene.textures.data())];
+    const std::vector<TexelBounds>& bounds =
+        (*f.texelBounds)[static_cast<std::size_t>(&texture - f.scene.textures.data())];
     glm::dvec4 spread(0.0), moved(0.0);
     for (int level = first; level <= final; ++level) {
       spread = glm::max(spread, at.level(level).spread);
       if (!full) continue;
       const scenes::Image& image = texture.levels[level];
       const double texels = error.x * image.width + error.y * image.height;
-      glm::dvec4 bound = texels * ranges[level];
+      const TexelBounds& b = bounds[level];
+      glm::dvec4 bound = texels * b.range;
       if (texels < 1.0 && std::max({bound.r, bound.g, bound.b, bound.a}) > kNegligibleMove) {
-        bound = texels * linearNeighbourhoodSpread(image, texture.sampler.wrap, st);
+        bound =
+            texels * (b.neighbourhood ? b.neighbourhood->at(st)
+                                      : linearNeighbourhoodSpread(image, texture.sampler.wrap, st));
       }
       moved = glm::max(moved, bound);
     }
@@ -1400,12 +1414,14 @@ class BandValues {
   float strip_[kPlaneCount][kTileH][kStripWidth];
 };
 
-// Per texture, per level: the greatest minus the least texel, channel by channel.
-std::vector<std::vector<glm::dvec4>> texelRanges(const scenes::Scene& scene) {
-  std::vector<std::vector<glm::dvec4>> out;
+// Per texture, per level: the greatest minus the least texel, channel by channel, and under
+// LINEAR filtering the neighbourhood spread table of the levels small enough.
+std::vector<std::vector<TexelBounds>> texelBoundsOf(const scenes::Scene& scene) {
+  std::vector<std::vector<TexelBounds>> out;
   for (const scenes::Texture& texture : scene.textures) {
-    std::vector<glm::dvec4>& levels = out.emplace_back();
+    std::vector<TexelBounds>& levels = out.emplace_back();
     for (const scenes::Image& image : texture.levels) {
+      TexelBounds& bounds = levels.emplace_back();
       glm::vec4 low(std::numeric_limits<float>::infinity()), high(-low);
       for (std::size_t i = 0; i + 3 < image.texels.size(); i += 4) {
         const glm::vec4 t(image.texels[i], image.texels[i + 1], image.texels[i + 2],
@@ -1413,7 +1429,11 @@ std::vector<std::vector<glm::dvec4>> texelRanges(const scenes::Scene& scene) {
         low = glm::min(low, t);
         high = glm::max(high, t);
       }
-      levels.push_back(image.texels.empty() ? glm::dvec4(0.0) : glm::dvec4(high - low));
+      bounds.range = image.texels.empty() ? glm::dvec4(0.0) : glm::dvec4(high - low);
+      if (texture.sampler.filter == scenes::Filter::Linear && !image.texels.empty() &&
+          static_cast<std::size_t>(image.width) * image.height <= kMaxTabulatedTexels) {
+        bounds.neighbourhood.emplace(image, texture.sampler.wrap);
+      }
     }
   }
   return out;
@@ -1426,12 +1446,12 @@ struct ReferenceRenderer::Geometry {
       : opaque(device, scene, quality, SurfaceSet::Opaque),
         shells(device, scene, quality, SurfaceSet::OutlineShells),
         glass(device, scene, quality, SurfaceSet::Glass),
-        texelRange(texelRanges(scene)) {}
+        texelBounds(texelBoundsOf(scene)) {}
   EmbreeDevice device;
   RayScene opaque;
   RayScene shells;
   RayScene glass;
-  std::vector<std::vector<glm::dvec4>> texelRange;
+  std::vector<std::vector<TexelBounds>> texelBounds;
 };
 
 ReferenceRenderer::ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings)
@@ -1466,7 +1486,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   const RayScene& glass = geometry_->glass;
 
   Frame f(scene, camera, settings, opaque, shells, glass);
-  f.texelRange = &geometry_->texelRange;
+  f.texelBounds = &geometry_->texelBounds;
   f.view = camera.viewFromWorld();
   f.eye = glm::dvec3(camera.worldFromView()[3]);
   f.worldFromViewLinear = glm::dmat3(camera.worldFromView());

@@ -106,6 +106,72 @@ glm::dvec4 linearNeighbourhoodSpread(const scenes::Image& image, scenes::Wrap wr
   return high - low;
 }
 
+namespace {
+
+// The table's index of a footprint origin i (floorIndex of the coordinate), and back: REPEAT
+// reads texels i - 1 .. i + 2 modulo the size, so i modulo the size names the block;
+// CLAMP_TO_EDGE clamps the coordinate to [0, 1] first, so i lies in -1 .. size - 1 (the clamp
+// below only keeps an index in the table).
+int blockKey(int i, int size, scenes::Wrap wrap) {
+  if (wrap == scenes::Wrap::Repeat) return wrapIndex(i, size, wrap);
+  return std::clamp(i, -1, size - 1) + 1;
+}
+
+int blockOrigin(int key, scenes::Wrap wrap) {
+  return wrap == scenes::Wrap::Repeat ? key : key - 1;
+}
+
+}  // namespace
+
+NeighbourhoodSpreadTable::NeighbourhoodSpreadTable(const scenes::Image& image, scenes::Wrap wrap)
+    : width_(image.width), height_(image.height), wrap_(wrap) {
+  if (width_ < 1 || height_ < 1) throw std::invalid_argument("an image without texels");
+  const int extra = wrap == scenes::Wrap::Repeat ? 0 : 1;
+  columns_ = width_ + extra;
+  rows_ = height_ + extra;
+  // Separable: the least and greatest of four texels along each row, then of four such rows.
+  const std::size_t rowEntries = static_cast<std::size_t>(columns_) * height_;
+  std::vector<glm::vec4> rowLow(rowEntries), rowHigh(rowEntries);
+  for (int y = 0; y < height_; ++y) {
+    for (int key = 0; key < columns_; ++key) {
+      const int i0 = blockOrigin(key, wrap);
+      glm::vec4 low(std::numeric_limits<float>::infinity()), high(-low);
+      for (int i = i0 - 1; i <= i0 + 2; ++i) {
+        const glm::vec4 t = image.texel(wrapIndex(i, width_, wrap), y);
+        low = glm::min(low, t);
+        high = glm::max(high, t);
+      }
+      rowLow[static_cast<std::size_t>(y) * columns_ + key] = low;
+      rowHigh[static_cast<std::size_t>(y) * columns_ + key] = high;
+    }
+  }
+  low_.resize(static_cast<std::size_t>(columns_) * rows_);
+  high_.resize(low_.size());
+  for (int key = 0; key < rows_; ++key) {
+    const int j0 = blockOrigin(key, wrap);
+    for (int x = 0; x < columns_; ++x) {
+      glm::vec4 low(std::numeric_limits<float>::infinity()), high(-low);
+      for (int j = j0 - 1; j <= j0 + 2; ++j) {
+        const std::size_t from =
+            static_cast<std::size_t>(wrapIndex(j, height_, wrap)) * columns_ + x;
+        low = glm::min(low, rowLow[from]);
+        high = glm::max(high, rowHigh[from]);
+      }
+      low_[static_cast<std::size_t>(key) * columns_ + x] = low;
+      high_[static_cast<std::size_t>(key) * columns_ + x] = high;
+    }
+  }
+}
+
+glm::dvec4 NeighbourhoodSpreadTable::at(glm::dvec2 st) const {
+  const double u = prepare(st.x, wrap_) * width_ - 0.5;
+  const double v = prepare(st.y, wrap_) * height_ - 0.5;
+  const std::size_t i =
+      static_cast<std::size_t>(blockKey(floorIndex(v), height_, wrap_)) * columns_ +
+      blockKey(floorIndex(u), width_, wrap_);
+  return glm::dvec4(high_[i]) - glm::dvec4(low_[i]);
+}
+
 TextureAt::TextureAt(const scenes::Texture& texture, glm::dvec2 st)
     : texture_(&texture),
       st_(st),

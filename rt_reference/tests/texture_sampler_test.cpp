@@ -1,5 +1,7 @@
 #include "truelight/rt_reference/texture_sampler.hpp"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "test_scenes.hpp"
@@ -81,6 +83,47 @@ TEST(TextureSampler, NeighbourhoodSpreadBoundsALookupMovedByUnderATexel) {
       for (int c = 0; c < 4; ++c) EXPECT_LE(std::abs(a[c] - b[c]), bound[c] + 1e-12) << k;
     }
   }
+}
+
+// The table gives the function's value bit for bit, wherever the coordinate lies: inside,
+// outside on either side (clamped or wrapped many times over), exactly on texel boundaries, and
+// for sizes that are and are not powers of two, down to one texel.
+TEST(TextureSampler, NeighbourhoodTableIsTheSpreadBitForBit) {
+  const int sizes[][2] = {{1, 1}, {1, 5}, {3, 5}, {4, 2}, {8, 8}, {7, 16}};
+  for (const auto& size : sizes) {
+    const scenes::Image img = image(size[0], size[1], pseudoRandom);
+    for (const scenes::Wrap wrap : {scenes::Wrap::Repeat, scenes::Wrap::ClampToEdge}) {
+      const NeighbourhoodSpreadTable table(img, wrap);
+      int checked = 0;
+      for (int i = -70; i <= 70; ++i) {
+        for (int j = -70; j <= 70; j += 3) {
+          // Steps of a quarter texel of a 4-wide image, and a little off them.
+          for (const double jitter : {0.0, 1e-9, -1e-9, 0.37}) {
+            const glm::dvec2 st((i + jitter) / 16.0, (j - jitter) / 12.0);
+            const glm::dvec4 want = linearNeighbourhoodSpread(img, wrap, st);
+            const glm::dvec4 got = table.at(st);
+            for (int c = 0; c < 4; ++c) {
+              ASSERT_EQ(want[c], got[c])
+                  << size[0] << "x" << size[1] << " wrap " << static_cast<int>(wrap) << " st "
+                  << st.x << ", " << st.y << " channel " << c;
+            }
+            ++checked;
+          }
+        }
+      }
+      EXPECT_GT(checked, 10000);
+      // Coordinates a floor cannot take to an int read the origin's block, as the function does.
+      for (const double odd : {std::numeric_limits<double>::quiet_NaN(), 1e300, -1e300}) {
+        const glm::dvec4 want = linearNeighbourhoodSpread(img, wrap, {odd, 0.3});
+        const glm::dvec4 got = table.at({odd, 0.3});
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(want[c], got[c]);
+      }
+    }
+  }
+  // One bright texel shows in exactly the 4x4 blocks that hold it.
+  const NeighbourhoodSpreadTable bright(image(8, 8, oneBrightTexel), scenes::Wrap::Repeat);
+  EXPECT_EQ(bright.at({3.5 / 8, 3.5 / 8}), glm::dvec4(1.0));
+  EXPECT_EQ(bright.at({1.5 / 8, 1.5 / 8}), glm::dvec4(0.0));
 }
 
 TEST(TextureSampler, TrilinearBetweenLevelsAndClampedAtTheLast) {

@@ -9,7 +9,9 @@
 // LINEAR, floor(t * h) under NEAREST.
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -27,6 +29,24 @@ glm::dvec4 linearFootprintSpread(const scenes::Image& image, scenes::Wrap wrap, 
 // Per channel, max - min of the 4x4 texels around that footprint: every texel a LINEAR lookup
 // at a point less than one texel from (s, t) (in each direction) can read.
 glm::dvec4 linearNeighbourhoodSpread(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
+
+// linearNeighbourhoodSpread of one level, tabulated by footprint: one read at a lookup instead
+// of sixteen, the same value bit for bit. Each entry keeps the least and the greatest texel (as
+// floats, exactly) of the 4x4 block around one footprint origin; the block depends only on the
+// origin after wrapping (REPEAT; one entry per texel) or clamping (CLAMP_TO_EDGE: one column and
+// row more, the origin -1). 32 bytes per texel.
+class NeighbourhoodSpreadTable {
+ public:
+  NeighbourhoodSpreadTable(const scenes::Image& image, scenes::Wrap wrap);
+  glm::dvec4 at(glm::dvec2 st) const;
+  std::size_t bytes() const { return low_.size() * 2 * sizeof(glm::vec4); }
+
+ private:
+  int width_, height_;  // the level's
+  scenes::Wrap wrap_;
+  int columns_, rows_;  // the table's
+  std::vector<glm::vec4> low_, high_;
+};
 
 // The distance, in texels of `image`, from (s, t) to the nearest texel boundary that NEAREST
 // filtering switches at (after wrapping); large where the boundary cannot matter.
