@@ -101,6 +101,23 @@ void traceNearest(const RayScene& scene, const SegmentPacket& rays,
   }
 }
 
+void traceAny(const RayScene& scene, const SegmentPacket& rays,
+              std::array<bool, kPacketSize>& out) {
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[kPacketSize];
+  fillPacket(rays, packet, valid);
+  TraceContext context;
+  rtcInitIntersectContext(&context.base);
+  context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.rays = &rays;
+  context.base.filter = excludeFilter;
+  // Embree marks an occluded ray by setting its tfar to -inf.
+  rtcOccluded16(valid, scene.handle(), &context.base, &packet.ray);
+  for (int i = 0; i < kPacketSize; ++i) {
+    out[i] = rays[i].active && packet.ray.tfar[i] == -std::numeric_limits<float>::infinity();
+  }
+}
+
 void traceAll(const RayScene& scene, const SegmentPacket& rays,
               std::array<HitList, kPacketSize>& out) {
   alignas(64) RTCRayHit16 packet;

@@ -24,6 +24,7 @@
 #include "truelight/rt_reference/packet_tracer.hpp"
 #include "truelight/rt_reference/ray_scene.hpp"
 #include "truelight/rt_reference/texture_sampler.hpp"
+#include "truelight/rt_reference/tile_cover.hpp"
 #include "truelight/scenes/shading_material.hpp"
 #include "truelight/shading/lighting.hpp"
 
@@ -89,6 +90,8 @@ struct Frame {
   const RayScene& opaque;
   const RayScene& shells;
   const RayScene& glass;
+  // The packets' tiles where the shells and the glass may be met (the others skip those traces).
+  std::optional<TileCover> shellTiles, glassTiles;
   LightRig rig;
   sh::ShadingConfig config{};
   sh::ShadingConfig unbanded{};
@@ -938,7 +941,8 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     reset(out[i]);
   }
 
-  std::array<SurfaceHit, kPacketSize> opaqueHits, shellHits, fightHits;
+  std::array<SurfaceHit, kPacketSize> opaqueHits, shellHits;
+  std::array<bool, kPacketSize> fights{};
   traceNearest(f.opaque, rays, opaqueHits);
 
   // Exact distances and barycentrics in double; the stencil and the shells' segments.
@@ -969,12 +973,12 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     fightRays[i].excludeTriangle = opaqueHits[i].triangle;
     fightRays[i].excludeAt = opaqueHits[i].t;
   }
-  if (f.shells.surfaces().empty()) {
+  if (f.shells.surfaces().empty() || !f.shellTiles->covers(x0 / kTileW, y0 / kTileH)) {
     for (SurfaceHit& hit : shellHits) hit = SurfaceHit{};
   } else {
     traceNearest(f.shells, shellRays, shellHits);
   }
-  if (full) traceNearest(f.opaque, fightRays, fightHits);
+  if (full) traceAny(f.opaque, fightRays, fights);
 
   std::array<double, kPacketSize> depth{};
   SegmentPacket glassRays = rays;
@@ -1000,7 +1004,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       r.ids.opaqueTriangle = opaqueHits[i].triangle;
       depth[i] = exact[i].t;
       drawn = true;
-      if (full && fightHits[i].surface >= 0) r.mask |= mask::kDepth;
+      if (full && fights[i]) r.mask |= mask::kDepth;
     }
     if (shellRays[i].active && shellHits[i].surface >= 0) {
       const TriangleRef shell =
@@ -1032,7 +1036,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     glassRays[i].tfar = std::min(rays[i].tfar, depth[i]);
   }
 
-  if (f.glass.surfaces().empty()) return;
+  if (f.glass.surfaces().empty() || !f.glassTiles->covers(x0 / kTileW, y0 / kTileH)) return;
   std::array<HitList, kPacketSize>& glassHits = worker.glassHits;
   traceAll(f.glass, glassRays, glassHits);
   for (int i = 0; i < kPacketSize; ++i) {
@@ -1525,6 +1529,8 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   f.opaqueLooks = surfaceLooks(f, opaque, objects);
   f.glassLooks = surfaceLooks(f, glass, objects);
   rankGlass(f, f.glassLooks);
+  f.shellTiles.emplace(shells, camera, kTileW, kTileH);
+  f.glassTiles.emplace(glass, camera, kTileW, kTileH);
 
   const bool supersampled = settings.samplesPerAxis > 1;
   if (image.width() != width || image.height() != height ||

@@ -1,5 +1,6 @@
-// Coherent 16-wide packets (rtcIntersect16, COHERENT context flag) over a RayScene, in two
-// modes: the nearest hit in a segment (optionally ignoring one surface), and every hit in a
+// Coherent 16-wide packets (rtcIntersect16, COHERENT context flag) over a RayScene, in three
+// modes: the nearest hit in a segment (optionally ignoring one surface), whether there is any
+// (rtcOccluded16, with the same exclusions), and every hit in a
 // segment, collected by a context filter function that records each candidate and rejects it so
 // that traversal goes on. Embree may report one triangle more than once (spatial splits); the
 // collected hits are deduplicated and sorted by distance.
@@ -49,6 +50,9 @@ using SegmentPacket = std::array<RaySegment, kPacketSize>;
 
 void traceNearest(const RayScene& scene, const SegmentPacket& rays,
                   std::array<SurfaceHit, kPacketSize>& out);
+// Whether each ray meets anything in its segment (the exclusions of nearest mode applied): an
+// occlusion query, which stops at the first hit it accepts.
+void traceAny(const RayScene& scene, const SegmentPacket& rays, std::array<bool, kPacketSize>& out);
 void traceAll(const RayScene& scene, const SegmentPacket& rays,
               std::array<HitList, kPacketSize>& out);
 

@@ -1,0 +1,126 @@
+#include "truelight/rt_reference/tile_cover.hpp"
+
+#include <string>
+
+#include <embree3/rtcore.h>
+#include <gtest/gtest.h>
+
+#include "test_scenes.hpp"
+#include "truelight/rt_reference/embree_device.hpp"
+#include "truelight/scenes/scene_loader.hpp"
+
+namespace truelight::rt {
+namespace {
+
+// Whether a single ray through image point (x, y), set up as the frame sets up its packets' rays
+// (from the eye, between the near and far planes), meets the set anywhere.
+bool rayMeets(const RayScene& set, const CameraModel& camera, double x, double y) {
+  const glm::dvec3 view = camera.viewDirectionThrough(x, y);
+  const double length = glm::length(view);
+  const glm::dvec3 d = glm::dmat3(camera.worldFromView()) * (view / length);
+  const glm::dvec3 eye(camera.worldFromView()[3]);
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(eye.x);
+  rh.ray.org_y = static_cast<float>(eye.y);
+  rh.ray.org_z = static_cast<float>(eye.z);
+  rh.ray.dir_x = static_cast<float>(d.x);
+  rh.ray.dir_y = static_cast<float>(d.y);
+  rh.ray.dir_z = static_cast<float>(d.z);
+  rh.ray.tnear = static_cast<float>(camera.near() * length);
+  rh.ray.tfar = static_cast<float>(camera.far() * length);
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(set.handle(), &context, &rh);
+  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+// Every pixel, at its centre and at points near its corners (supersampled packets), whose ray
+// meets the outline shells or the glass of the street lies in a covered tile, from every camera
+// of the scene; and the cover leaves out part of the image (or it would save nothing).
+TEST(TileCover, CoversEveryPixelWhoseRayMeetsTheSet) {
+  const scenes::Scene scene =
+      scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
+  const EmbreeDevice device;
+  const RayScene shells(device, scene, RTC_BUILD_QUALITY_MEDIUM, SurfaceSet::OutlineShells);
+  const RayScene glass(device, scene, RTC_BUILD_QUALITY_MEDIUM, SurfaceSet::Glass);
+  const int w = 160, h = 90, tile = 4;
+  const double offsets[][2] = {{0.5, 0.5}, {0.01, 0.01}, {0.99, 0.01}, {0.01, 0.99}, {0.99, 0.99}};
+  for (int c = 0; c < static_cast<int>(scene.cameras.size()); ++c) {
+    const CameraModel camera(scene.cameras[c], w, h);
+    for (const RayScene* set : {&shells, &glass}) {
+      const TileCover cover(*set, camera, tile, tile);
+      int met = 0;
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          for (const auto& o : offsets) {
+            if (!rayMeets(*set, camera, x + o[0], y + o[1])) continue;
+            ++met;
+            ASSERT_TRUE(cover.covers(x / tile, y / tile))
+                << "camera " << scene.cameras[c].name << ", pixel " << x << "," << y;
+          }
+        }
+      }
+      EXPECT_LT(cover.coveredFraction(), 1.0) << scene.cameras[c].name;
+      if (set == &shells) EXPECT_GT(met, 0) << scene.cameras[c].name;  // trees, lamps, car
+    }
+  }
+}
+
+// A box around the eye is cut at the near plane: seen from inside, it covers the whole image;
+// one wholly behind the eye covers nothing.
+TEST(TileCover, ABoxAroundTheEyeCoversEverythingOneBehindItNothing) {
+  scenes::Scene scene = testing::emptyScene();
+  scenes::Mesh mesh;
+  // Its bounding box is [-1, 1]^3, around the camera at the origin.
+  for (const glm::vec3 p : {glm::vec3(-1.0f, -1.0f, -1.0f), glm::vec3(1.0f, 1.0f, 1.0f),
+                            glm::vec3(-1.0f, 1.0f, -1.0f)}) {
+    scenes::Vertex v;
+    v.position = p;
+    mesh.vertices.push_back(v);
+  }
+  mesh.indices = {0, 1, 2};
+  const int m = testing::addMesh(scene, mesh);
+  testing::addObject(scene, "wall", m, testing::addMaterial(scene, {}), {});
+  scene.objects.back().glass = true;
+  const EmbreeDevice device;
+  const RayScene glass(device, scene, RTC_BUILD_QUALITY_MEDIUM, SurfaceSet::Glass);
+  const CameraModel camera(testing::originCamera(), 64, 48);
+  EXPECT_EQ(TileCover(glass, camera, 4, 4).coveredFraction(), 1.0);
+  scenes::Scene behind = scene;
+  behind.objects.back().transform = {testing::translate({0.0, 0.0, 1.5})};  // z in 0.5 .. 2.5
+  const RayScene behindGlass(device, behind, RTC_BUILD_QUALITY_MEDIUM, SurfaceSet::Glass);
+  EXPECT_EQ(TileCover(behindGlass, camera, 4, 4).coveredFraction(), 0.0);
+}
+
+// A small square straight ahead covers only the tiles around its projection.
+TEST(TileCover, ASmallSquareCoversTheTilesAroundItsImage) {
+  scenes::Scene scene = testing::emptyScene();
+  scenes::Mesh mesh;
+  for (auto [x, y] : {std::pair{-0.1f, -0.1f}, {0.1f, -0.1f}, {0.1f, 0.1f}, {-0.1f, 0.1f}}) {
+    scenes::Vertex v;
+    v.position = {x, y, 0.0f};
+    mesh.vertices.push_back(v);
+  }
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  const int m = testing::addMesh(scene, mesh);
+  testing::addObject(scene, "pane", m, testing::addMaterial(scene, {}),
+                     {testing::translate({0.0, 0.0, -5.0})});
+  scene.objects.back().glass = true;
+  const EmbreeDevice device;
+  const RayScene glass(device, scene, RTC_BUILD_QUALITY_MEDIUM, SurfaceSet::Glass);
+  // fovY 90 on 64x64: the square (half-side 0.1 at depth 5) spans |ndc| < 0.02, pixels 31.36 to
+  // 32.64, widened by about a pixel: columns 30 to 33, tiles 7 and 8 of 16.
+  const CameraModel camera(testing::originCamera(), 64, 64);
+  const TileCover cover(glass, camera, 4, 4);
+  for (int ty = 0; ty < 16; ++ty) {
+    for (int tx = 0; tx < 16; ++tx) {
+      EXPECT_EQ(cover.covers(tx, ty), (tx == 7 || tx == 8) && (ty == 7 || ty == 8))
+          << tx << "," << ty;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace truelight::rt
