@@ -268,6 +268,7 @@ struct TriangleData {
   struct QuadBounds {
     int column = -1, windowRow = -1;
     double low = 0.0, high = 0.0;
+    double lambdaLow = 0.0, lambdaHigh = 0.0;  // levelOfDetail of low and high
   };
   QuadBounds quads[4];
 };
@@ -371,13 +372,17 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
         bounds.high = std::max(bounds.high, scaleFactorUpperBound(level0, d));
       }
     }
+    bounds.lambdaLow = levelOfDetail(texture, bounds.low);
+    bounds.lambdaHigh = levelOfDetail(texture, bounds.high);
     bounds.column = column & ~1;
     bounds.windowRow = windowY & ~1;
   }
-  const double low = std::min(scaleFactorLowerBound(level0, exact), bounds.low);
-  const double high = std::max(scaleFactorUpperBound(level0, exact), bounds.high);
-  lambda[1] = levelOfDetail(texture, low) - kLodSlack;
-  lambda[2] = levelOfDetail(texture, high) + kLodSlack;
+  // The bounds of the exact derivatives widen the quad's where they lie outside them (rarely:
+  // the quad's differences straddle them), and only then is their level computed.
+  const double low = scaleFactorLowerBound(level0, exact);
+  const double high = scaleFactorUpperBound(level0, exact);
+  lambda[1] = (low < bounds.low ? levelOfDetail(texture, low) : bounds.lambdaLow) - kLodSlack;
+  lambda[2] = (high > bounds.high ? levelOfDetail(texture, high) : bounds.lambdaHigh) + kLodSlack;
 }
 
 // GL interpolates uv / w and 1 / w in float across the triangle and divides: each carries an
