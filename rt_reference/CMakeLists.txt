@@ -11,6 +11,11 @@ add_library(rt_reference STATIC
   src/texture_sampler.cpp
   src/tile_cover.cpp)
 target_include_directories(rt_reference PUBLIC include)
+# -O3 here only (the project is -O2, see the top CMakeLists.txt): measured on the shaded frame,
+# 1 thread, interleaved, 371 -> 314 ms, output identical bit for bit on the 25 check views (no
+# -ffast-math: vectorizing does not reorder floating-point sums), and GCC 12 warns on none of
+# this module's code at -O3.
+target_compile_options(rt_reference PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 target_link_libraries(rt_reference PUBLIC scenes reports shared_shading embree TBB::tbb glm::glm
                                    PRIVATE truelight_warnings)
 

@@ -63,7 +63,9 @@ TEST(TileCover, CoversEveryPixelWhoseRayMeetsTheSet) {
         }
       }
       EXPECT_LT(cover.coveredFraction(), 1.0) << scene.cameras[c].name;
-      if (set == &shells) EXPECT_GT(met, 0) << scene.cameras[c].name;  // trees, lamps, car
+      if (set == &shells) {
+        EXPECT_GT(met, 0) << scene.cameras[c].name;  // trees, lamps, car
+      }
     }
   }
 }
