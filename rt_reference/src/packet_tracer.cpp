@@ -77,63 +77,61 @@ void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPa
   }
 }
 
+// A packet ready for Embree: its rays in Embree's layout, their valid mask, and a coherent
+// context whose filter (none where null) reads the segments.
+struct PreparedPacket {
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[kPacketSize];
+  TraceContext context;
+};
+
+void prepare(const SegmentPacket& rays, RTCFilterFunctionN filter, PreparedPacket& p) {
+  fillPacket(rays, p.packet, p.valid);
+  rtcInitIntersectContext(&p.context.base);
+  p.context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  p.context.base.filter = filter;
+  p.context.rays = &rays;
+}
+
 }  // namespace
 
 void traceNearest(const RayScene& scene, const SegmentPacket& rays,
                   std::array<SurfaceHit, kPacketSize>& out) {
-  alignas(64) RTCRayHit16 packet;
-  alignas(64) int valid[kPacketSize];
-  fillPacket(rays, packet, valid);
-  TraceContext context;
-  rtcInitIntersectContext(&context.base);
-  context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  context.rays = &rays;
   const bool excluding = std::any_of(rays.begin(), rays.end(), [](const RaySegment& r) {
     return r.active && r.excludeSurface >= 0;
   });
-  if (excluding) context.base.filter = excludeFilter;
-  rtcIntersect16(valid, scene.handle(), &context.base, &packet);
+  PreparedPacket p;
+  prepare(rays, excluding ? excludeFilter : nullptr, p);
+  rtcIntersect16(p.valid, scene.handle(), &p.context.base, &p.packet);
   for (int i = 0; i < kPacketSize; ++i) {
     out[i] = SurfaceHit{};
-    if (!rays[i].active || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
-    out[i] = {static_cast<int>(packet.hit.geomID[i]), static_cast<int>(packet.hit.primID[i]),
-              packet.ray.tfar[i], packet.hit.u[i], packet.hit.v[i]};
+    if (!rays[i].active || p.packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+    out[i] = {static_cast<int>(p.packet.hit.geomID[i]), static_cast<int>(p.packet.hit.primID[i]),
+              p.packet.ray.tfar[i], p.packet.hit.u[i], p.packet.hit.v[i]};
   }
 }
 
 void traceAny(const RayScene& scene, const SegmentPacket& rays,
               std::array<bool, kPacketSize>& out) {
-  alignas(64) RTCRayHit16 packet;
-  alignas(64) int valid[kPacketSize];
-  fillPacket(rays, packet, valid);
-  TraceContext context;
-  rtcInitIntersectContext(&context.base);
-  context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  context.rays = &rays;
-  context.base.filter = excludeFilter;
+  PreparedPacket p;
+  prepare(rays, excludeFilter, p);
   // Embree marks an occluded ray by setting its tfar to -inf.
-  rtcOccluded16(valid, scene.handle(), &context.base, &packet.ray);
+  rtcOccluded16(p.valid, scene.handle(), &p.context.base, &p.packet.ray);
   for (int i = 0; i < kPacketSize; ++i) {
-    out[i] = rays[i].active && packet.ray.tfar[i] == -std::numeric_limits<float>::infinity();
+    out[i] = rays[i].active && p.packet.ray.tfar[i] == -std::numeric_limits<float>::infinity();
   }
 }
 
 void traceAll(const RayScene& scene, const SegmentPacket& rays,
               std::array<HitList, kPacketSize>& out) {
-  alignas(64) RTCRayHit16 packet;
-  alignas(64) int valid[kPacketSize];
-  fillPacket(rays, packet, valid);
   for (HitList& list : out) {
     list.count = 0;
     list.overflow = false;
   }
-  TraceContext context;
-  rtcInitIntersectContext(&context.base);
-  context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  context.base.filter = collectFilter;
-  context.rays = &rays;
-  context.lists = &out;
-  rtcIntersect16(valid, scene.handle(), &context.base, &packet);
+  PreparedPacket p;
+  prepare(rays, collectFilter, p);
+  p.context.lists = &out;
+  rtcIntersect16(p.valid, scene.handle(), &p.context.base, &p.packet);
   for (HitList& list : out) {
     std::sort(list.hits.begin(), list.hits.begin() + list.count,
               [](const SurfaceHit& a, const SurfaceHit& b) {

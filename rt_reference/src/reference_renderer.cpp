@@ -377,12 +377,13 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
     bounds.column = column & ~1;
     bounds.windowRow = windowY & ~1;
   }
-  // The bounds of the exact derivatives widen the quad's where they lie outside them (rarely:
-  // the quad's differences straddle them), and only then is their level computed.
+  // The levels of min(exact bound, quad's) and max(exact bound, quad's), std::min and std::max's
+  // choices spelt out: the quad's level where the quad's bound is chosen (mostly: the quad's
+  // differences straddle the exact derivatives), the exact bound's computed only otherwise.
   const double low = scaleFactorLowerBound(level0, exact);
   const double high = scaleFactorUpperBound(level0, exact);
-  lambda[1] = (low < bounds.low ? levelOfDetail(texture, low) : bounds.lambdaLow) - kLodSlack;
-  lambda[2] = (high > bounds.high ? levelOfDetail(texture, high) : bounds.lambdaHigh) + kLodSlack;
+  lambda[1] = (bounds.low < low ? bounds.lambdaLow : levelOfDetail(texture, low)) - kLodSlack;
+  lambda[2] = (high < bounds.high ? bounds.lambdaHigh : levelOfDetail(texture, high)) + kLodSlack;
 }
 
 // GL interpolates uv / w and 1 / w in float across the triangle and divides: each carries an
