@@ -1272,6 +1272,120 @@ bool neighbourhoodDiffers(const std::vector<EdgeIds>& pixels, int w, int h, int 
   return differs;
 }
 
+// A triangle that passes within kEdgeDistancePixels of a pixel centre without covering any centre
+// of that pixel's 3x3 neighbourhood (a sub-pixel triangle, a sliver between rows of centres) shows
+// in no id the passes above compare: a rasterizer's vertex snapping may still cover the centre.
+// Each triangle's edges are walked in screen space; each centre within that distance outside the
+// triangle, where no neighbour shows it, is flagged (`bit`) if the triangle is what a ray meets
+// just inside it, next to that centre, as the frame draws it (the shells and the glass up to the
+// opaque surface along that ray, the shells only where the stencil lets them). Returns (pixel,
+// bit) pairs.
+void nearMissesOf(const Frame& f, const IdPlane& plane, unsigned bit,
+                  std::vector<std::pair<std::size_t, unsigned>>& out) {
+  const int w = f.camera.width(), h = f.camera.height();
+  const double d = kEdgeDistancePixels;
+  const double ax = f.camera.viewDirectionThrough(w, 0.0).x;
+  const double ay = f.camera.viewDirectionThrough(0.0, 0.0).y;
+  const auto& surfaces = plane.set->surfaces();
+  std::vector<glm::dvec2> screen;
+  std::vector<char> inFront;
+  for (int s = 0; s < static_cast<int>(surfaces.size()); ++s) {
+    const Surface& surface = surfaces[s];
+    screen.resize(surface.positions.size());
+    inFront.resize(surface.positions.size());
+    for (std::size_t k = 0; k < surface.positions.size(); ++k) {
+      const glm::dvec3 v(f.view * glm::dvec4(surface.positions[k], 1.0));
+      const double depth = -v.z;
+      inFront[k] = depth >= f.camera.near();
+      if (inFront[k]) {
+        screen[k] = {(v.x / (depth * ax) + 1.0) * 0.5 * w, (1.0 - v.y / (depth * ay)) * 0.5 * h};
+      }
+    }
+    const scenes::Mesh& mesh = f.scene.meshes[surface.mesh];
+    for (int t = 0; 3 * t + 2 < static_cast<int>(mesh.indices.size()); ++t) {
+      const std::uint32_t* index = &mesh.indices[3 * static_cast<std::size_t>(t)];
+      if (!inFront[index[0]] || !inFront[index[1]] || !inFront[index[2]]) continue;  // clipped
+      const glm::dvec2 v[3] = {screen[index[0]], screen[index[1]], screen[index[2]]};
+      const glm::dvec2 centroid = (v[0] + v[1] + v[2]) / 3.0;
+      const double area =
+          (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+      const auto inside = [&](glm::dvec2 q) {
+        double e[3];
+        for (int k = 0; k < 3; ++k) {
+          const glm::dvec2 a = v[k], b = v[(k + 1) % 3];
+          e[k] =
+              ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) * (area >= 0.0 ? 1.0 : -1.0);
+        }
+        return e[0] >= 0.0 && e[1] >= 0.0 && e[2] >= 0.0;
+      };
+      const auto shownAround = [&](int x, int y) {
+        for (int qy = std::max(y - 1, 0); qy <= std::min(y + 1, h - 1); ++qy) {
+          for (int qx = std::max(x - 1, 0); qx <= std::min(x + 1, w - 1); ++qx) {
+            const EdgeIds& q = (*plane.pixels)[static_cast<std::size_t>(qy) * w + qx];
+            if (q.*plane.surface == s && q.*plane.triangle == t) return true;
+          }
+        }
+        return false;
+      };
+      for (int k = 0; k < 3; ++k) {
+        const glm::dvec2 a = v[k], b = v[(k + 1) % 3];
+        const glm::dvec2 e = b - a;
+        const double length2 = glm::dot(e, e);
+        // Every centre within d of the segment lies in its bounding box widened by d.
+        const bool alongX = std::abs(e.x) >= std::abs(e.y);
+        const double lo = (alongX ? std::min(a.x, b.x) : std::min(a.y, b.y)) - d;
+        const double hi = (alongX ? std::max(a.x, b.x) : std::max(a.y, b.y)) + d;
+        const int first = static_cast<int>(std::clamp(std::ceil(lo - 0.5), -1.0, 1e9));
+        const int last = static_cast<int>(std::clamp(std::floor(hi - 0.5), -1.0, 1e9));
+        const int extent = alongX ? w : h, across = alongX ? h : w;
+        for (int i = std::max(first, 0); i <= std::min(last, extent - 1); ++i) {
+          // The segment's other coordinate where this row (column) of centres crosses it; with
+          // |slope| <= 1 the centres within d of the segment are within 2d of that, across.
+          const double c = i + 0.5;
+          const double along = alongX ? e.x : e.y;
+          const double u =
+              along != 0.0 ? std::clamp((c - (alongX ? a.x : a.y)) / along, 0.0, 1.0) : 0.0;
+          const double other = alongX ? a.y + u * e.y : a.x + u * e.x;
+          for (int j = std::max(static_cast<int>(std::floor(other - 0.5 - 2.0 * d)), 0);
+               j <= std::min(static_cast<int>(std::floor(other - 0.5 + 2.0 * d)) + 1, across - 1);
+               ++j) {
+            const glm::dvec2 q = alongX ? glm::dvec2(c, j + 0.5) : glm::dvec2(j + 0.5, c);
+            const double s01 =
+                length2 > 0.0 ? std::clamp(glm::dot(q - a, e) / length2, 0.0, 1.0) : 0.0;
+            const glm::dvec2 nearest = a + s01 * e;
+            if (glm::length(q - nearest) >= d || inside(q)) continue;
+            const int x = static_cast<int>(q.x), y = static_cast<int>(q.y);
+            if (shownAround(x, y)) continue;  // the neighbour passes see it
+            const EdgeIds& own = (*plane.pixels)[static_cast<std::size_t>(y) * w + x];
+            if (sameOrContinuous(f, *plane.set, own.*plane.surface, own.*plane.triangle, s, t)) {
+              continue;  // a triangle across a shared edge: the same values on both sides
+            }
+            // What a ray meets just inside the triangle, next to the centre.
+            const glm::dvec2 toCentroid = centroid - nearest;
+            const double step = glm::length(toCentroid);
+            const glm::dvec2 probe =
+                step > 0.0 ? nearest + toCentroid * std::min(1.0, 1e-3 / step) : nearest;
+            double tfar = std::numeric_limits<double>::max();
+            if (plane.set != &f.opaque) {
+              const SurfaceHit opaque = nearestAt(f, f.opaque, probe.x, probe.y, tfar);
+              // Stencil 1 (an outlined object drawn there): no shell is drawn over it.
+              if (plane.set == &f.shells && opaque.surface >= 0 &&
+                  f.opaque.surfaces()[opaque.surface].outlined) {
+                continue;
+              }
+              if (opaque.surface >= 0) tfar = opaque.t;
+            }
+            const SurfaceHit hit = nearestAt(f, *plane.set, probe.x, probe.y, tfar);
+            if (sameOrContinuous(f, *plane.set, hit.surface, hit.triangle, s, t)) {
+              out.emplace_back(static_cast<std::size_t>(y) * w + x, bit);
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPlane) {
   const int w = f.camera.width(), h = f.camera.height();
   const IdPlane opaque{&pixels, &EdgeIds::opaqueSurface, &EdgeIds::opaqueTriangle, &f.opaque};
@@ -1292,6 +1406,20 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
       }
     }
   });
+  // The near misses of each layer's triangles, each layer on its own thread; the bits are ORed
+  // in afterwards, so their order does not matter.
+  std::vector<std::pair<std::size_t, unsigned>> misses[3];
+  const std::pair<const IdPlane*, unsigned> layers[3] = {
+      {&opaque, mask::kEdge}, {&glass, mask::kEdge}, {&shells, mask::kOutline}};
+  tbb::parallel_for(0, 3, [&](int k) {
+    _mm_setcsr(_mm_getcsr() | 0x8040);
+    nearMissesOf(f, *layers[k].first, layers[k].second, misses[k]);
+  });
+  for (const auto& list : misses) {
+    for (const auto& [i, bit] : list) {
+      maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | bit);
+    }
+  }
 }
 
 // ---- Output ---------------------------------------------------------------------------------

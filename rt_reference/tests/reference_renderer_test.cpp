@@ -149,6 +149,54 @@ TEST(ReferenceRenderer, ThinObjectFightsWithItselfAtATinyNearPlane) {
   EXPECT_EQ(depthBits(0.1), 0);
 }
 
+// A triangle that covers no pixel centre, one edge 0.005 px beside the centre of pixel (32, 32):
+// no ray through a centre meets it, but a rasterizer's vertex snapping may cover that centre, so
+// the pixel is flagged; 0.05 px away, nothing is. The background is a wall whose diagonal passes
+// far from there (its two triangles differ in id, which the neighbour passes would see).
+TEST(ReferenceRenderer, SubPixelTriangleNearACentreIsFlagged) {
+  const auto edgeBits = [](double gap) {
+    scenes::Scene scene = emptyScene();  // fovY 90 at the origin, 64x64: x = 32 (X / 5 + 1)
+    const int m = addMaterial(scene, material(glm::vec3(0.5f), glm::vec3(0.0f), glm::vec3(0.0f)));
+    // Screen point (x, y) at depth 5: X = 5 (2x / 64 - 1), Y = 5 (1 - 2y / 64).
+    const auto at = [](double x, double y) {
+      scenes::Vertex v;
+      v.position = {static_cast<float>(5.0 * (2.0 * x / 64.0 - 1.0)),
+                    static_cast<float>(5.0 * (1.0 - 2.0 * y / 64.0)), -5.0f};
+      return v;
+    };
+    scenes::Mesh sliver;
+    sliver.vertices = {at(32.5 + gap, 32.2), at(32.5 + gap, 32.8), at(32.9, 32.5)};
+    sliver.indices = {0, 1, 2};
+    addObject(scene, "sliver", addMesh(scene, sliver), m, {});
+    scenes::Mesh wall;
+    for (auto [x, y] :
+         {std::pair{-100.0f, -100.0f}, {300.0f, -100.0f}, {300.0f, 100.0f}, {-100.0f, 100.0f}}) {
+      scenes::Vertex v;
+      v.position = {x, y, -10.0f};
+      v.normal = {0.0f, 0.0f, 1.0f};
+      wall.vertices.push_back(v);
+    }
+    wall.indices = {0, 1, 2, 0, 2, 3};
+    addObject(scene, "wall", addMesh(scene, wall), m, {});
+    const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+    int sliverPixels = 0, flagged = 0;
+    for (int y = 0; y < 64; ++y) {
+      for (int x = 0; x < 64; ++x) {
+        sliverPixels += value(image, "object.id", x, y) == 0.0f;
+        const unsigned bits = static_cast<unsigned>(value(image, "mask.bits", x, y));
+        if (bits & layers::mask::kEdge) {
+          ++flagged;
+          EXPECT_TRUE(x == 32 && y == 32) << x << "," << y;
+        }
+      }
+    }
+    EXPECT_EQ(sliverPixels, 0);  // no centre sees it
+    return flagged;
+  };
+  EXPECT_EQ(edgeBits(0.005), 1);
+  EXPECT_EQ(edgeBits(0.05), 0);
+}
+
 TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {
   scenes::Scene scene = headOnSquare(glm::vec3(0.4f), glm::vec3(1.0f));
   scene.lights.sun.reset();
