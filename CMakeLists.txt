@@ -6,8 +6,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Release is -O2: GCC 12's -O3 reports -Wstringop-overflow and -Wrestrict inside libstdc++'s
-# inlined algorithms on correct code (false positives fixed in GCC 13), and every figure in
-# docs/PERFORMANCE.md was measured at -O2.
+# inlined algorithms on correct code (false positives fixed in GCC 13). rt_reference alone is
+# built at -O3 (its CMakeLists.txt: measured, and warning-free); docs/PERFORMANCE.md says which
+# figures were measured how.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

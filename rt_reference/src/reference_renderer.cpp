@@ -77,8 +77,10 @@ struct TexelBounds {
   std::optional<NeighbourhoodSpreadTable> neighbourhood;
 };
 
-// 2^18 texels: 8 MB of table, up to 11 MB for a 512x512 texture's levels.
+// 2^18 texels: 8 MB of table, up to 11 MB for a 512x512 texture's levels; and 64 MB in all, the
+// scene's textures in order (the rest computes the spread at each lookup).
 constexpr std::size_t kMaxTabulatedTexels = std::size_t{1} << 18;
+constexpr std::size_t kTableBudgetBytes = std::size_t{64} << 20;
 
 struct Frame {
   Frame(const scenes::Scene& s, const CameraModel& c, const ReferenceSettings& st,
@@ -1275,110 +1277,156 @@ bool neighbourhoodDiffers(const std::vector<EdgeIds>& pixels, int w, int h, int 
 // A triangle that passes within kEdgeDistancePixels of a pixel centre without covering any centre
 // of that pixel's 3x3 neighbourhood (a sub-pixel triangle, a sliver between rows of centres) shows
 // in no id the passes above compare: a rasterizer's vertex snapping may still cover the centre.
-// Each triangle's edges are walked in screen space; each centre within that distance outside the
-// triangle, where no neighbour shows it, is flagged (`bit`) if the triangle is what a ray meets
-// just inside it, next to that centre, as the frame draws it (the shells and the glass up to the
-// opaque surface along that ray, the shells only where the stencil lets them). Returns (pixel,
-// bit) pairs.
-void nearMissesOf(const Frame& f, const IdPlane& plane, unsigned bit,
-                  std::vector<std::pair<std::size_t, unsigned>>& out) {
+// Each triangle, clipped at the near plane as GL clips it, has its edges walked in screen space;
+// each centre within that distance outside it, where no neighbour shows it, is flagged (`bit`)
+// if the triangle is what a ray meets just inside it, next to that centre, as the frame draws it
+// (the shells only where the stencil lets them, the shells and the glass in front of the opaque
+// surface, the glass in front of the shells too).
+struct NearMissLayer {
+  const IdPlane* plane;
+  unsigned bit;
+};
+
+// Where a ray through (sx, sy) stops for `set` (its tfar), or nullopt where the set is not drawn
+// there at all (the stencil over an outlined object, for the shells).
+std::optional<double> drawnBefore(const Frame& f, const RayScene& set, double sx, double sy) {
+  double tfar = std::numeric_limits<double>::max();
+  if (&set == &f.opaque) return tfar;
+  const SurfaceHit opaque = nearestAt(f, f.opaque, sx, sy, tfar);
+  const bool stencil = opaque.surface >= 0 && f.opaque.surfaces()[opaque.surface].outlined;
+  if (opaque.surface >= 0) tfar = opaque.t;
+  if (&set == &f.shells) return stencil ? std::nullopt : std::optional<double>(tfar);
+  if (!stencil && !f.shells.surfaces().empty()) {
+    const SurfaceHit shell = nearestAt(f, f.shells, sx, sy, tfar);
+    if (shell.surface >= 0) tfar = std::min(tfar, shell.t);
+  }
+  return tfar;
+}
+
+void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTriangle,
+                  int lastTriangle, std::vector<std::pair<std::size_t, unsigned>>& out) {
+  const IdPlane& plane = *layer.plane;
   const int w = f.camera.width(), h = f.camera.height();
   const double d = kEdgeDistancePixels;
   const double ax = f.camera.viewDirectionThrough(w, 0.0).x;
   const double ay = f.camera.viewDirectionThrough(0.0, 0.0).y;
-  const auto& surfaces = plane.set->surfaces();
-  std::vector<glm::dvec2> screen;
-  std::vector<char> inFront;
-  for (int s = 0; s < static_cast<int>(surfaces.size()); ++s) {
-    const Surface& surface = surfaces[s];
-    screen.resize(surface.positions.size());
-    inFront.resize(surface.positions.size());
-    for (std::size_t k = 0; k < surface.positions.size(); ++k) {
-      const glm::dvec3 v(f.view * glm::dvec4(surface.positions[k], 1.0));
-      const double depth = -v.z;
-      inFront[k] = depth >= f.camera.near();
-      if (inFront[k]) {
-        screen[k] = {(v.x / (depth * ax) + 1.0) * 0.5 * w, (1.0 - v.y / (depth * ay)) * 0.5 * h};
-      }
+  const double near = f.camera.near();
+  const Surface& surface = plane.set->surfaces()[s];
+  const scenes::Mesh& mesh = f.scene.meshes[surface.mesh];
+  for (int t = firstTriangle; t < lastTriangle; ++t) {
+    const std::uint32_t* index = &mesh.indices[3 * static_cast<std::size_t>(t)];
+    glm::dvec3 view[3];
+    for (int k = 0; k < 3; ++k) {
+      view[k] = glm::dvec3(f.view * glm::dvec4(surface.positions[index[k]], 1.0));
     }
-    const scenes::Mesh& mesh = f.scene.meshes[surface.mesh];
-    for (int t = 0; 3 * t + 2 < static_cast<int>(mesh.indices.size()); ++t) {
-      const std::uint32_t* index = &mesh.indices[3 * static_cast<std::size_t>(t)];
-      if (!inFront[index[0]] || !inFront[index[1]] || !inFront[index[2]]) continue;  // clipped
-      const glm::dvec2 v[3] = {screen[index[0]], screen[index[1]], screen[index[2]]};
-      const glm::dvec2 centroid = (v[0] + v[1] + v[2]) / 3.0;
-      const double area =
-          (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
-      const auto inside = [&](glm::dvec2 q) {
-        double e[3];
-        for (int k = 0; k < 3; ++k) {
-          const glm::dvec2 a = v[k], b = v[(k + 1) % 3];
-          e[k] =
-              ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) * (area >= 0.0 ? 1.0 : -1.0);
-        }
-        return e[0] >= 0.0 && e[1] >= 0.0 && e[2] >= 0.0;
+    // Clipped at depth = near (Sutherland-Hodgman: at most 4 vertices), then projected.
+    glm::dvec2 v[4];
+    int n = 0;
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 &a = view[k], &b = view[(k + 1) % 3];
+      const double da = -a.z - near, db = -b.z - near;
+      const auto project = [&](const glm::dvec3& p) {
+        const double depth = std::max(-p.z, near);
+        const glm::dvec2 q((p.x / (depth * ax) + 1.0) * 0.5 * w,
+                           (1.0 - p.y / (depth * ay)) * 0.5 * h);
+        finite = finite && std::isfinite(q.x) && std::isfinite(q.y);
+        return q;
       };
-      const auto shownAround = [&](int x, int y) {
-        for (int qy = std::max(y - 1, 0); qy <= std::min(y + 1, h - 1); ++qy) {
-          for (int qx = std::max(x - 1, 0); qx <= std::min(x + 1, w - 1); ++qx) {
-            const EdgeIds& q = (*plane.pixels)[static_cast<std::size_t>(qy) * w + qx];
-            if (q.*plane.surface == s && q.*plane.triangle == t) return true;
+      if (da >= 0.0) v[n++] = project(a);
+      if ((da >= 0.0) != (db >= 0.0)) v[n++] = project(a + (b - a) * (da / (da - db)));
+    }
+    if (n < 2 || !finite) continue;  // behind the near plane, or not bounded
+    glm::dvec2 low(std::numeric_limits<double>::infinity()), high(-low), centroid(0.0);
+    for (int k = 0; k < n; ++k) {
+      low = glm::min(low, v[k]);
+      high = glm::max(high, v[k]);
+      centroid += v[k] / static_cast<double>(n);
+    }
+    if (high.x < -d || high.y < -d || low.x > w + d || low.y > h + d) continue;  // off the image
+    double area = 0.0;
+    for (int k = 0; k < n; ++k) {
+      area += v[k].x * v[(k + 1) % n].y - v[(k + 1) % n].x * v[k].y;
+    }
+    // Strictly inside (a centre on an edge is a near miss too: a ray there may miss it).
+    const auto inside = [&](glm::dvec2 q) {
+      if (area == 0.0) return false;
+      for (int k = 0; k < n; ++k) {
+        const glm::dvec2 a = v[k], b = v[(k + 1) % n];
+        const double e = (b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y);
+        if (!(e * area > 0.0)) return false;
+      }
+      return true;
+    };
+    const auto shownAround = [&](int x, int y) {
+      for (int qy = std::max(y - 1, 0); qy <= std::min(y + 1, h - 1); ++qy) {
+        for (int qx = std::max(x - 1, 0); qx <= std::min(x + 1, w - 1); ++qx) {
+          const EdgeIds& q = (*plane.pixels)[static_cast<std::size_t>(qy) * w + qx];
+          if (q.*plane.surface == s && q.*plane.triangle == t) return true;
+        }
+      }
+      return false;
+    };
+    for (int k = 0; k < n; ++k) {
+      const glm::dvec2 a = v[k], b = v[(k + 1) % n];
+      const glm::dvec2 e = b - a;
+      const double length2 = glm::dot(e, e);
+      // Every centre within d of the segment lies in its bounding box widened by d; with
+      // |slope| <= 1 along the walk, within 2d across of where the segment crosses its column.
+      const bool alongX = std::abs(e.x) >= std::abs(e.y);
+      const int extent = alongX ? w : h, across = alongX ? h : w;
+      const double lo = (alongX ? std::min(a.x, b.x) : std::min(a.y, b.y)) - d;
+      const double hi = (alongX ? std::max(a.x, b.x) : std::max(a.y, b.y)) + d;
+      const int first = static_cast<int>(std::clamp(std::ceil(lo - 0.5), 0.0, extent - 1.0));
+      const int last = static_cast<int>(std::clamp(std::floor(hi - 0.5), -1.0, extent - 1.0));
+      for (int i = first; i <= last; ++i) {
+        const double c = i + 0.5;
+        const double along = alongX ? e.x : e.y;
+        const double u =
+            along != 0.0 ? std::clamp((c - (alongX ? a.x : a.y)) / along, 0.0, 1.0) : 0.0;
+        const double other = std::clamp(alongX ? a.y + u * e.y : a.x + u * e.x, -2.0, across + 2.0);
+        const int j0 = std::max(static_cast<int>(std::floor(other - 0.5 - 2.0 * d)), 0);
+        const int j1 =
+            std::min(static_cast<int>(std::floor(other - 0.5 + 2.0 * d)) + 1, across - 1);
+        for (int j = j0; j <= j1; ++j) {
+          const glm::dvec2 q = alongX ? glm::dvec2(c, j + 0.5) : glm::dvec2(j + 0.5, c);
+          const double r = length2 > 0.0 ? std::clamp(glm::dot(q - a, e) / length2, 0.0, 1.0) : 0.0;
+          const glm::dvec2 nearest = a + r * e;
+          if (glm::length(q - nearest) >= d || inside(q)) continue;
+          const int x = static_cast<int>(q.x), y = static_cast<int>(q.y);
+          if (shownAround(x, y)) continue;  // the neighbour passes see it
+          const EdgeIds& own = (*plane.pixels)[static_cast<std::size_t>(y) * w + x];
+          if (sameOrContinuous(f, *plane.set, own.*plane.surface, own.*plane.triangle, s, t)) {
+            continue;  // a triangle across a shared edge: the same values on both sides
           }
-        }
-        return false;
-      };
-      for (int k = 0; k < 3; ++k) {
-        const glm::dvec2 a = v[k], b = v[(k + 1) % 3];
-        const glm::dvec2 e = b - a;
-        const double length2 = glm::dot(e, e);
-        // Every centre within d of the segment lies in its bounding box widened by d.
-        const bool alongX = std::abs(e.x) >= std::abs(e.y);
-        const double lo = (alongX ? std::min(a.x, b.x) : std::min(a.y, b.y)) - d;
-        const double hi = (alongX ? std::max(a.x, b.x) : std::max(a.y, b.y)) + d;
-        const int first = static_cast<int>(std::clamp(std::ceil(lo - 0.5), -1.0, 1e9));
-        const int last = static_cast<int>(std::clamp(std::floor(hi - 0.5), -1.0, 1e9));
-        const int extent = alongX ? w : h, across = alongX ? h : w;
-        for (int i = std::max(first, 0); i <= std::min(last, extent - 1); ++i) {
-          // The segment's other coordinate where this row (column) of centres crosses it; with
-          // |slope| <= 1 the centres within d of the segment are within 2d of that, across.
-          const double c = i + 0.5;
-          const double along = alongX ? e.x : e.y;
-          const double u =
-              along != 0.0 ? std::clamp((c - (alongX ? a.x : a.y)) / along, 0.0, 1.0) : 0.0;
-          const double other = alongX ? a.y + u * e.y : a.x + u * e.x;
-          for (int j = std::max(static_cast<int>(std::floor(other - 0.5 - 2.0 * d)), 0);
-               j <= std::min(static_cast<int>(std::floor(other - 0.5 + 2.0 * d)) + 1, across - 1);
-               ++j) {
-            const glm::dvec2 q = alongX ? glm::dvec2(c, j + 0.5) : glm::dvec2(j + 0.5, c);
-            const double s01 =
-                length2 > 0.0 ? std::clamp(glm::dot(q - a, e) / length2, 0.0, 1.0) : 0.0;
-            const glm::dvec2 nearest = a + s01 * e;
-            if (glm::length(q - nearest) >= d || inside(q)) continue;
-            const int x = static_cast<int>(q.x), y = static_cast<int>(q.y);
-            if (shownAround(x, y)) continue;  // the neighbour passes see it
-            const EdgeIds& own = (*plane.pixels)[static_cast<std::size_t>(y) * w + x];
-            if (sameOrContinuous(f, *plane.set, own.*plane.surface, own.*plane.triangle, s, t)) {
-              continue;  // a triangle across a shared edge: the same values on both sides
+          // What a ray meets just inside the triangle, next to the centre: from the edge's
+          // nearest point along its inward normal, 1e-3 px or half way across a thinner sliver.
+          glm::dvec2 inward = glm::dvec2(-e.y, e.x) * (area > 0.0 ? 1.0 : -1.0);
+          const double inwardLength = glm::length(inward);
+          glm::dvec2 probe = nearest;
+          if (inwardLength > 0.0) {
+            inward /= inwardLength;
+            double inset = 1e-3;
+            for (int o = 0; o < n; ++o) {
+              if (o == k) continue;
+              const glm::dvec2 p0 = v[o], p1 = v[(o + 1) % n];
+              const glm::dvec2 normal(-(p1 - p0).y, (p1 - p0).x);
+              const double facing = glm::dot(inward, normal);
+              if (facing == 0.0) continue;
+              const double reach = glm::dot(p0 - nearest, normal) / facing;
+              if (reach > 0.0) inset = std::min(inset, 0.5 * reach);
             }
-            // What a ray meets just inside the triangle, next to the centre.
+            probe = nearest + inward * inset;
+          } else {
             const glm::dvec2 toCentroid = centroid - nearest;
             const double step = glm::length(toCentroid);
-            const glm::dvec2 probe =
-                step > 0.0 ? nearest + toCentroid * std::min(1.0, 1e-3 / step) : nearest;
-            double tfar = std::numeric_limits<double>::max();
-            if (plane.set != &f.opaque) {
-              const SurfaceHit opaque = nearestAt(f, f.opaque, probe.x, probe.y, tfar);
-              // Stencil 1 (an outlined object drawn there): no shell is drawn over it.
-              if (plane.set == &f.shells && opaque.surface >= 0 &&
-                  f.opaque.surfaces()[opaque.surface].outlined) {
-                continue;
-              }
-              if (opaque.surface >= 0) tfar = opaque.t;
-            }
-            const SurfaceHit hit = nearestAt(f, *plane.set, probe.x, probe.y, tfar);
-            if (sameOrContinuous(f, *plane.set, hit.surface, hit.triangle, s, t)) {
-              out.emplace_back(static_cast<std::size_t>(y) * w + x, bit);
-            }
+            if (step > 0.0) probe = nearest + toCentroid * std::min(1.0, 1e-3 / step);
+          }
+          const std::optional<double> tfar = drawnBefore(f, *plane.set, probe.x, probe.y);
+          if (!tfar) continue;
+          const SurfaceHit hit = nearestAt(f, *plane.set, probe.x, probe.y, *tfar);
+          if (sameOrContinuous(f, *plane.set, hit.surface, hit.triangle, s, t)) {
+            out.emplace_back(static_cast<std::size_t>(y) * w + x, layer.bit);
           }
         }
       }
@@ -1406,15 +1454,33 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
       }
     }
   });
-  // The near misses of each layer's triangles, each layer on its own thread; the bits are ORed
-  // in afterwards, so their order does not matter.
-  std::vector<std::pair<std::size_t, unsigned>> misses[3];
-  const std::pair<const IdPlane*, unsigned> layers[3] = {
+  // The near misses of every layer's triangles, in chunks of a surface's triangles on TBB; the
+  // bits are ORed in afterwards, so neither the split nor the order matters.
+  const NearMissLayer missLayers[3] = {
       {&opaque, mask::kEdge}, {&glass, mask::kEdge}, {&shells, mask::kOutline}};
-  tbb::parallel_for(0, 3, [&](int k) {
-    _mm_setcsr(_mm_getcsr() | 0x8040);
-    nearMissesOf(f, *layers[k].first, layers[k].second, misses[k]);
-  });
+  struct Chunk {
+    int layer, surface, first, last;
+  };
+  constexpr int kChunkTriangles = 256;
+  std::vector<Chunk> chunks;
+  for (int l = 0; l < 3; ++l) {
+    const auto& surfaces = missLayers[l].plane->set->surfaces();
+    for (int s = 0; s < static_cast<int>(surfaces.size()); ++s) {
+      const int count = static_cast<int>(f.scene.meshes[surfaces[s].mesh].indices.size() / 3);
+      for (int t = 0; t < count; t += kChunkTriangles) {
+        chunks.push_back({l, s, t, std::min(count, t + kChunkTriangles)});
+      }
+    }
+  }
+  std::vector<std::vector<std::pair<std::size_t, unsigned>>> misses(chunks.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks.size()),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      _mm_setcsr(_mm_getcsr() | 0x8040);
+                      for (std::size_t c = r.begin(); c != r.end(); ++c) {
+                        const Chunk& k = chunks[c];
+                        nearMissesOf(f, missLayers[k.layer], k.surface, k.first, k.last, misses[c]);
+                      }
+                    });
   for (const auto& list : misses) {
     for (const auto& [i, bit] : list) {
       maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | bit);
@@ -1556,6 +1622,7 @@ class BandValues {
 // LINEAR filtering the neighbourhood spread table of the levels small enough.
 std::vector<std::vector<TexelBounds>> texelBoundsOf(const scenes::Scene& scene) {
   std::vector<std::vector<TexelBounds>> out;
+  std::size_t tableBytes = 0;
   for (const scenes::Texture& texture : scene.textures) {
     std::vector<TexelBounds>& levels = out.emplace_back();
     for (const scenes::Image& image : texture.levels) {
@@ -1569,8 +1636,10 @@ std::vector<std::vector<TexelBounds>> texelBoundsOf(const scenes::Scene& scene) 
       }
       bounds.range = image.texels.empty() ? glm::dvec4(0.0) : glm::dvec4(high - low);
       if (texture.sampler.filter == scenes::Filter::Linear && !image.texels.empty() &&
-          static_cast<std::size_t>(image.width) * image.height <= kMaxTabulatedTexels) {
-        bounds.neighbourhood.emplace(image, texture.sampler.wrap);
+          static_cast<std::size_t>(image.width) * image.height <= kMaxTabulatedTexels &&
+          tableBytes + 32 * (std::size_t{1} + image.width) * (std::size_t{1} + image.height) <=
+              kTableBudgetBytes) {
+        tableBytes += bounds.neighbourhood.emplace(image, texture.sampler.wrap).bytes();
       }
     }
   }

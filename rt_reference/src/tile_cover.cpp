@@ -36,11 +36,13 @@ TileCover::TileCover(const RayScene& set, const CameraModel& camera, int tileWid
   for (const Surface& surface : set.surfaces()) {
     if (surface.positions.empty()) continue;
     glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
+    bool finite = true;
     for (const glm::dvec3& p : surface.positions) {
+      finite = finite && std::isfinite(p.x + p.y + p.z);
       low = glm::min(low, p);
       high = glm::max(high, p);
     }
-    if (!std::isfinite(low.x + low.y + low.z + high.x + high.y + high.z)) {
+    if (!finite) {
       cover(0, 0, width_ - 1, height_ - 1);  // cannot be bounded: may show anywhere
       continue;
     }
@@ -68,17 +70,19 @@ TileCover::TileCover(const RayScene& set, const CameraModel& camera, int tileWid
     }
     if (count == 0) continue;  // wholly behind: no ray meets it
     double xMin = std::numeric_limits<double>::infinity(), xMax = -xMin;
-    double yMin = xMin, yMax = -xMin, nearest = xMin;
+    double yMin = xMin, yMax = -xMin, nearest = xMin, stretch = 1.0;
     for (int k = 0; k < count; ++k) {
       const glm::dvec3& v = reachable[k];
       const double depth = std::max(-v.z, cut);  // = cut on the cut edges, up to rounding
+      // Off the axis, a turn of the ray moves its image point by up to 1 + tan^2 times more.
+      stretch = std::max(stretch, 1.0 + (v.x * v.x + v.y * v.y) / (depth * depth));
       xMin = std::min(xMin, (v.x / (depth * ax) + 1.0) * 0.5 * width_);
       xMax = std::max(xMax, (v.x / (depth * ax) + 1.0) * 0.5 * width_);
       yMin = std::min(yMin, (1.0 - v.y / (depth * ay)) * 0.5 * height_);
       yMax = std::max(yMax, (1.0 - v.y / (depth * ay)) * 0.5 * height_);
       nearest = std::min(nearest, depth);
     }
-    const double m = roundingMargin(focalPixels, eyeNorm, pointNorm, nearest);
+    const double m = roundingMargin(focalPixels * stretch, eyeNorm, pointNorm, nearest);
     if (!std::isfinite(xMin - m + xMax + m + yMin - m + yMax + m)) {
       cover(0, 0, width_ - 1, height_ - 1);
       continue;

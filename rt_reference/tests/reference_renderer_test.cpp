@@ -151,50 +151,94 @@ TEST(ReferenceRenderer, ThinObjectFightsWithItselfAtATinyNearPlane) {
 
 // A triangle that covers no pixel centre, one edge 0.005 px beside the centre of pixel (32, 32):
 // no ray through a centre meets it, but a rasterizer's vertex snapping may cover that centre, so
-// the pixel is flagged; 0.05 px away, nothing is. The background is a wall whose diagonal passes
-// far from there (its two triangles differ in id, which the neighbour passes would see).
-TEST(ReferenceRenderer, SubPixelTriangleNearACentreIsFlagged) {
-  const auto edgeBits = [](double gap) {
-    scenes::Scene scene = emptyScene();  // fovY 90 at the origin, 64x64: x = 32 (X / 5 + 1)
-    const int m = addMaterial(scene, material(glm::vec3(0.5f), glm::vec3(0.0f), glm::vec3(0.0f)));
-    // Screen point (x, y) at depth 5: X = 5 (2x / 64 - 1), Y = 5 (1 - 2y / 64).
-    const auto at = [](double x, double y) {
-      scenes::Vertex v;
-      v.position = {static_cast<float>(5.0 * (2.0 * x / 64.0 - 1.0)),
-                    static_cast<float>(5.0 * (1.0 - 2.0 * y / 64.0)), -5.0f};
-      return v;
-    };
-    scenes::Mesh sliver;
-    sliver.vertices = {at(32.5 + gap, 32.2), at(32.5 + gap, 32.8), at(32.9, 32.5)};
-    sliver.indices = {0, 1, 2};
-    addObject(scene, "sliver", addMesh(scene, sliver), m, {});
-    scenes::Mesh wall;
-    for (auto [x, y] :
-         {std::pair{-100.0f, -100.0f}, {300.0f, -100.0f}, {300.0f, 100.0f}, {-100.0f, 100.0f}}) {
-      scenes::Vertex v;
-      v.position = {x, y, -10.0f};
-      v.normal = {0.0f, 0.0f, 1.0f};
-      wall.vertices.push_back(v);
-    }
-    wall.indices = {0, 1, 2, 0, 2, 3};
-    addObject(scene, "wall", addMesh(scene, wall), m, {});
-    const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
-    int sliverPixels = 0, flagged = 0;
-    for (int y = 0; y < 64; ++y) {
-      for (int x = 0; x < 64; ++x) {
-        sliverPixels += value(image, "object.id", x, y) == 0.0f;
-        const unsigned bits = static_cast<unsigned>(value(image, "mask.bits", x, y));
-        if (bits & layers::mask::kEdge) {
-          ++flagged;
-          EXPECT_TRUE(x == 32 && y == 32) << x << "," << y;
-        }
+// the pixel is flagged; 0.05 px away, or hidden behind a wall, nothing is. The background is a
+// wall whose diagonal passes far from there (its two triangles differ in id, which the neighbour
+// passes would see).
+int sliverEdgePixels(double gap, bool hidden) {
+  scenes::Scene scene = emptyScene();  // fovY 90 at the origin, 64x64
+  const int m = addMaterial(scene, material(glm::vec3(0.5f), glm::vec3(0.0f), glm::vec3(0.0f)));
+  // Screen point (x, y) at depth 5: X = 5 (2x / 64 - 1), Y = 5 (1 - 2y / 64).
+  const auto at = [](double x, double y) {
+    scenes::Vertex v;
+    v.position = {static_cast<float>(5.0 * (2.0 * x / 64.0 - 1.0)),
+                  static_cast<float>(5.0 * (1.0 - 2.0 * y / 64.0)), -5.0f};
+    return v;
+  };
+  scenes::Mesh sliver;
+  sliver.vertices = {at(32.5 + gap, 32.2), at(32.5 + gap, 32.8), at(32.9, 32.5)};
+  sliver.indices = {0, 1, 2};
+  addObject(scene, "sliver", addMesh(scene, sliver), m, {});
+  scenes::Mesh wall;
+  for (auto [x, y] :
+       {std::pair{-100.0f, -100.0f}, {300.0f, -100.0f}, {300.0f, 100.0f}, {-100.0f, 100.0f}}) {
+    scenes::Vertex v;
+    v.position = {x, y, hidden ? -2.0f : -10.0f};
+    v.normal = {0.0f, 0.0f, 1.0f};
+    wall.vertices.push_back(v);
+  }
+  wall.indices = {0, 1, 2, 0, 2, 3};
+  addObject(scene, "wall", addMesh(scene, wall), m, {});
+  const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+  int sliverPixels = 0, flagged = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      sliverPixels += value(image, "object.id", x, y) == 0.0f;
+      const unsigned bits = static_cast<unsigned>(value(image, "mask.bits", x, y));
+      if (bits & layers::mask::kEdge) {
+        ++flagged;
+        EXPECT_TRUE(x == 32 && y == 32) << x << "," << y;
       }
     }
-    EXPECT_EQ(sliverPixels, 0);  // no centre sees it
-    return flagged;
+  }
+  EXPECT_EQ(sliverPixels, 0);  // no centre sees it
+  return flagged;
+}
+
+TEST(ReferenceRenderer, SubPixelTriangleNearACentreIsFlagged) {
+  EXPECT_EQ(sliverEdgePixels(0.005, false), 1);
+  EXPECT_EQ(sliverEdgePixels(0.05, false), 0);
+  EXPECT_EQ(sliverEdgePixels(0.005, true), 0);  // hidden: the probe ray meets the wall
+}
+
+// A thin wedge along row 32 that covers no centre: its apex and its top edge 0.005 px below the
+// centres of row 32 from column 20 on, widening to 0.3 px far off the image's right side. Built
+// whole in front of the eye, or as the part of a triangle that reaches behind the eye which GL
+// keeps after clipping at the near plane: the same 44 centres are flagged either way.
+int wedgeFlags(bool throughNearPlane) {
+  scenes::Scene scene = emptyScene();  // fovY 90, near 0.1, 64x64
+  const int m = addMaterial(scene, material(glm::vec3(0.5f), glm::vec3(0.0f), glm::vec3(0.0f)));
+  const auto viewPoint = [](double x, double y, double depth) {
+    return glm::dvec3(depth * (2.0 * x / 64.0 - 1.0), depth * (1.0 - 2.0 * y / 64.0), -depth);
   };
-  EXPECT_EQ(edgeBits(0.005), 1);
-  EXPECT_EQ(edgeBits(0.05), 0);
+  const glm::dvec3 apex = viewPoint(20.0, 32.505, 5.0);
+  const glm::dvec3 top = viewPoint(3000.0, 32.505, 0.2), bottom = viewPoint(3000.0, 32.805, 0.2);
+  // Through the near plane: the same edges carried on to depth -4.8 (behind the eye).
+  const double k = throughNearPlane ? 2.0 : 1.0;
+  scenes::Mesh wedge;
+  for (const glm::dvec3& p : {apex, apex + k * (top - apex), apex + k * (bottom - apex)}) {
+    scenes::Vertex v;
+    v.position = glm::vec3(p);
+    wedge.vertices.push_back(v);
+  }
+  wedge.indices = {0, 1, 2};
+  addObject(scene, "wedge", addMesh(scene, wedge), m, {});
+  const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+  int flagged = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      EXPECT_LT(value(image, "object.id", x, y), 0.0f) << x << "," << y;  // no centre sees it
+      if (static_cast<unsigned>(value(image, "mask.bits", x, y)) & layers::mask::kEdge) {
+        ++flagged;
+        EXPECT_EQ(y, 32) << x;
+      }
+    }
+  }
+  return flagged;
+}
+
+TEST(ReferenceRenderer, ThinWedgeIsFlaggedAlsoWhereClippedAtTheNearPlane) {
+  EXPECT_EQ(wedgeFlags(false), 44);
+  EXPECT_EQ(wedgeFlags(true), 44);
 }
 
 TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {

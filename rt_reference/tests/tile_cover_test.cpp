@@ -1,5 +1,6 @@
 #include "truelight/rt_reference/tile_cover.hpp"
 
+#include <random>
 #include <string>
 
 #include <embree3/rtcore.h>
@@ -68,6 +69,61 @@ TEST(TileCover, CoversEveryPixelWhoseRayMeetsTheSet) {
       }
     }
   }
+}
+
+// Random cameras (fovY 60 and 170, near 0.5 and 1e-3, wide and square images), each with 20
+// glass triangles, tiny and small, right at the eye and a little farther (some straddling the
+// near plane): every ray through 9 points of each pixel that meets one lies in a covered tile.
+TEST(TileCover, CoversRandomTrianglesAroundRandomCameras) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const EmbreeDevice device;
+  long met = 0, missed = 0;
+  double covered = 0.0;
+  for (int trial = 0; trial < 60; ++trial) {
+    scenes::Scene scene = testing::emptyScene();
+    scenes::Camera& c = scene.cameras[0];
+    c.fovYDegrees = trial % 3 == 0 ? 170.0 : 60.0;
+    c.near = trial % 2 ? 1e-3 : 0.5;
+    c.position = {static_cast<float>(u(rng) * 100), static_cast<float>(u(rng) * 10),
+                  static_cast<float>(u(rng) * 100)};
+    c.yawDegrees = u(rng) * 180;
+    c.pitchDegrees = u(rng) * 80;
+    const int m = testing::addMaterial(scene, {});
+    for (int o = 0; o < 20; ++o) {
+      scenes::Mesh mesh;
+      const glm::dvec3 centre =
+          glm::dvec3(c.position) + glm::dvec3(u(rng), u(rng), u(rng)) * (o % 2 ? 2.0 : 0.05);
+      const double size = o % 3 == 0 ? 0.001 : 0.3;
+      for (int k = 0; k < 3; ++k) {
+        scenes::Vertex v;
+        v.position = glm::vec3(centre + glm::dvec3(u(rng), u(rng), u(rng)) * size);
+        mesh.vertices.push_back(v);
+      }
+      mesh.indices = {0, 1, 2};
+      testing::addObject(scene, "pane", testing::addMesh(scene, mesh), m, {});
+      scene.objects.back().glass = true;
+    }
+    const RayScene glass(device, scene, RTC_BUILD_QUALITY_MEDIUM, SurfaceSet::Glass);
+    const int w = trial % 4 == 0 ? 200 : 64, h = trial % 4 == 0 ? 20 : 64;
+    const CameraModel camera(c, w, h);
+    const TileCover cover(glass, camera, 4, 4);
+    covered += cover.coveredFraction() / 60.0;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        for (const double oy : {0.0, 0.5, 0.999}) {
+          for (const double ox : {0.0, 0.5, 0.999}) {
+            if (!rayMeets(glass, camera, x + ox, y + oy)) continue;
+            ++met;
+            missed += cover.covers(x / 4, y / 4) ? 0 : 1;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(missed, 0) << "of " << met << " rays that meet the glass";
+  EXPECT_GT(met, 10000);     // the triangles are seen
+  EXPECT_LT(covered, 0.75);  // and the cover leaves much of the images out
 }
 
 // A box around the eye is cut at the near plane: seen from inside, it covers the whole image;
