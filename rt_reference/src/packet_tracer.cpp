@@ -26,8 +26,7 @@ void excludeFilter(const RTCFilterFunctionNArguments* args) {
     const RaySegment& ray = (*context->rays)[id];
     if (static_cast<int>(RTCHitN_geomID(args->hit, args->N, i)) != ray.excludeSurface) continue;
     const double t = RTCRayN_tfar(args->ray, args->N, i);
-    if (ray.excludeTriangle < 0 ||
-        static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ray.excludeTriangle ||
+    if (static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ray.excludeTriangle ||
         std::abs(t - ray.excludeAt) <= 1e-6 * ray.excludeAt) {
       args->valid[i] = 0;
     }
@@ -97,11 +96,8 @@ void prepare(const SegmentPacket& rays, RTCFilterFunctionN filter, PreparedPacke
 
 void traceNearest(const RayScene& scene, const SegmentPacket& rays,
                   std::array<SurfaceHit, kPacketSize>& out) {
-  const bool excluding = std::any_of(rays.begin(), rays.end(), [](const RaySegment& r) {
-    return r.active && r.excludeSurface >= 0;
-  });
   PreparedPacket p;
-  prepare(rays, excluding ? excludeFilter : nullptr, p);
+  prepare(rays, nullptr, p);
   rtcIntersect16(p.valid, scene.handle(), &p.context.base, &p.packet);
   for (int i = 0; i < kPacketSize; ++i) {
     out[i] = SurfaceHit{};

@@ -1308,8 +1308,6 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
   const IdPlane& plane = *layer.plane;
   const int w = f.camera.width(), h = f.camera.height();
   const double d = kEdgeDistancePixels;
-  const double ax = f.camera.viewDirectionThrough(w, 0.0).x;
-  const double ay = f.camera.viewDirectionThrough(0.0, 0.0).y;
   const double near = f.camera.near();
   const Surface& surface = plane.set->surfaces()[s];
   const scenes::Mesh& mesh = f.scene.meshes[surface.mesh];
@@ -1327,9 +1325,7 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
       const glm::dvec3 &a = view[k], &b = view[(k + 1) % 3];
       const double da = -a.z - near, db = -b.z - near;
       const auto project = [&](const glm::dvec3& p) {
-        const double depth = std::max(-p.z, near);
-        const glm::dvec2 q((p.x / (depth * ax) + 1.0) * 0.5 * w,
-                           (1.0 - p.y / (depth * ay)) * 0.5 * h);
+        const glm::dvec2 q = f.camera.imagePoint(p, std::max(-p.z, near));
         finite = finite && std::isfinite(q.x) && std::isfinite(q.y);
         return q;
       };
@@ -1337,11 +1333,10 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
       if ((da >= 0.0) != (db >= 0.0)) v[n++] = project(a + (b - a) * (da / (da - db)));
     }
     if (n < 2 || !finite) continue;  // behind the near plane, or not bounded
-    glm::dvec2 low(std::numeric_limits<double>::infinity()), high(-low), centroid(0.0);
+    glm::dvec2 low(std::numeric_limits<double>::infinity()), high(-low);
     for (int k = 0; k < n; ++k) {
       low = glm::min(low, v[k]);
       high = glm::max(high, v[k]);
-      centroid += v[k] / static_cast<double>(n);
     }
     if (high.x < -d || high.y < -d || low.x > w + d || low.y > h + d) continue;  // off the image
     double area = 0.0;
@@ -1371,6 +1366,7 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
       const glm::dvec2 a = v[k], b = v[(k + 1) % n];
       const glm::dvec2 e = b - a;
       const double length2 = glm::dot(e, e);
+      if (!(length2 > 0.0)) continue;  // a point: the edges on either side end at it
       // Every centre within d of the segment lies in its bounding box widened by d; with
       // |slope| <= 1 along the walk, within 2d across of where the segment crosses its column.
       const bool alongX = std::abs(e.x) >= std::abs(e.y);
@@ -1390,7 +1386,7 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
             std::min(static_cast<int>(std::floor(other - 0.5 + 2.0 * d)) + 1, across - 1);
         for (int j = j0; j <= j1; ++j) {
           const glm::dvec2 q = alongX ? glm::dvec2(c, j + 0.5) : glm::dvec2(j + 0.5, c);
-          const double r = length2 > 0.0 ? std::clamp(glm::dot(q - a, e) / length2, 0.0, 1.0) : 0.0;
+          const double r = std::clamp(glm::dot(q - a, e) / length2, 0.0, 1.0);
           const glm::dvec2 nearest = a + r * e;
           if (glm::length(q - nearest) >= d || inside(q)) continue;
           const int x = static_cast<int>(q.x), y = static_cast<int>(q.y);
@@ -1401,27 +1397,19 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
           }
           // What a ray meets just inside the triangle, next to the centre: from the edge's
           // nearest point along its inward normal, 1e-3 px or half way across a thinner sliver.
-          glm::dvec2 inward = glm::dvec2(-e.y, e.x) * (area > 0.0 ? 1.0 : -1.0);
-          const double inwardLength = glm::length(inward);
-          glm::dvec2 probe = nearest;
-          if (inwardLength > 0.0) {
-            inward /= inwardLength;
-            double inset = 1e-3;
-            for (int o = 0; o < n; ++o) {
-              if (o == k) continue;
-              const glm::dvec2 p0 = v[o], p1 = v[(o + 1) % n];
-              const glm::dvec2 normal(-(p1 - p0).y, (p1 - p0).x);
-              const double facing = glm::dot(inward, normal);
-              if (facing == 0.0) continue;
-              const double reach = glm::dot(p0 - nearest, normal) / facing;
-              if (reach > 0.0) inset = std::min(inset, 0.5 * reach);
-            }
-            probe = nearest + inward * inset;
-          } else {
-            const glm::dvec2 toCentroid = centroid - nearest;
-            const double step = glm::length(toCentroid);
-            if (step > 0.0) probe = nearest + toCentroid * std::min(1.0, 1e-3 / step);
+          const glm::dvec2 inward =
+              glm::dvec2(-e.y, e.x) * ((area > 0.0 ? 1.0 : -1.0) / std::sqrt(length2));
+          double inset = 1e-3;
+          for (int o = 0; o < n; ++o) {
+            if (o == k) continue;
+            const glm::dvec2 p0 = v[o], p1 = v[(o + 1) % n];
+            const glm::dvec2 normal(-(p1 - p0).y, (p1 - p0).x);
+            const double facing = glm::dot(inward, normal);
+            if (facing == 0.0) continue;
+            const double reach = glm::dot(p0 - nearest, normal) / facing;
+            if (reach > 0.0) inset = std::min(inset, 0.5 * reach);
           }
+          const glm::dvec2 probe = nearest + inward * inset;
           const std::optional<double> tfar = drawnBefore(f, *plane.set, probe.x, probe.y);
           if (!tfar) continue;
           const SurfaceHit hit = nearestAt(f, *plane.set, probe.x, probe.y, *tfar);
@@ -1637,7 +1625,7 @@ std::vector<std::vector<TexelBounds>> texelBoundsOf(const scenes::Scene& scene) 
       bounds.range = image.texels.empty() ? glm::dvec4(0.0) : glm::dvec4(high - low);
       if (texture.sampler.filter == scenes::Filter::Linear && !image.texels.empty() &&
           static_cast<std::size_t>(image.width) * image.height <= kMaxTabulatedTexels &&
-          tableBytes + 32 * (std::size_t{1} + image.width) * (std::size_t{1} + image.height) <=
+          tableBytes + NeighbourhoodSpreadTable::bytesFor(image, texture.sampler.wrap) <=
               kTableBudgetBytes) {
         tableBytes += bounds.neighbourhood.emplace(image, texture.sampler.wrap).bytes();
       }

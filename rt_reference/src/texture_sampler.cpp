@@ -121,14 +121,22 @@ int blockOrigin(int key, scenes::Wrap wrap) {
   return wrap == scenes::Wrap::Repeat ? key : key - 1;
 }
 
+int extraEntries(scenes::Wrap wrap) {
+  return wrap == scenes::Wrap::Repeat ? 0 : 1;  // CLAMP_TO_EDGE: the origin -1
+}
+
 }  // namespace
+
+std::size_t NeighbourhoodSpreadTable::bytesFor(const scenes::Image& image, scenes::Wrap wrap) {
+  return static_cast<std::size_t>(image.width + extraEntries(wrap)) *
+         static_cast<std::size_t>(image.height + extraEntries(wrap)) * 2 * sizeof(glm::vec4);
+}
 
 NeighbourhoodSpreadTable::NeighbourhoodSpreadTable(const scenes::Image& image, scenes::Wrap wrap)
     : width_(image.width), height_(image.height), wrap_(wrap) {
   if (width_ < 1 || height_ < 1) throw std::invalid_argument("an image without texels");
-  const int extra = wrap == scenes::Wrap::Repeat ? 0 : 1;
-  columns_ = width_ + extra;
-  rows_ = height_ + extra;
+  columns_ = width_ + extraEntries(wrap);
+  rows_ = height_ + extraEntries(wrap);
   // Separable: the least and greatest of four texels along each row, then of four such rows.
   const std::size_t rowEntries = static_cast<std::size_t>(columns_) * height_;
   std::vector<glm::vec4> rowLow(rowEntries), rowHigh(rowEntries);

@@ -76,10 +76,11 @@ TileCover::TileCover(const RayScene& set, const CameraModel& camera, int tileWid
       const double depth = std::max(-v.z, cut);  // = cut on the cut edges, up to rounding
       // Off the axis, a turn of the ray moves its image point by up to 1 + tan^2 times more.
       stretch = std::max(stretch, 1.0 + (v.x * v.x + v.y * v.y) / (depth * depth));
-      xMin = std::min(xMin, (v.x / (depth * ax) + 1.0) * 0.5 * width_);
-      xMax = std::max(xMax, (v.x / (depth * ax) + 1.0) * 0.5 * width_);
-      yMin = std::min(yMin, (1.0 - v.y / (depth * ay)) * 0.5 * height_);
-      yMax = std::max(yMax, (1.0 - v.y / (depth * ay)) * 0.5 * height_);
+      const glm::dvec2 image = camera.imagePoint(v, depth);
+      xMin = std::min(xMin, image.x);
+      xMax = std::max(xMax, image.x);
+      yMin = std::min(yMin, image.y);
+      yMax = std::max(yMax, image.y);
       nearest = std::min(nearest, depth);
     }
     const double m = roundingMargin(focalPixels * stretch, eyeNorm, pointNorm, nearest);

@@ -34,6 +34,9 @@ class CameraModel {
   // from the top-left corner of the image: the pixel centre of column i, row j is
   // (i + 0.5, j + 0.5). Row 0 is the top of the image.
   glm::dvec3 viewDirectionThrough(double x, double y) const;
+  // Its inverse: the image point (x, y) of a view-space point at view depth `depth` (> 0; the
+  // caller passes -p.z, or a clamped value for points cut at a plane).
+  glm::dvec2 imagePoint(const glm::dvec3& p, double depth) const;
   // The world-space ray through the centre of pixel (column, row).
   Ray rayThroughPixelCentre(int column, int row) const;
 

@@ -1,9 +1,8 @@
 // Coherent 16-wide packets (rtcIntersect16, COHERENT context flag) over a RayScene, in three
-// modes: the nearest hit in a segment (optionally ignoring one surface), whether there is any
-// (rtcOccluded16, with the same exclusions), and every hit in a
-// segment, collected by a context filter function that records each candidate and rejects it so
-// that traversal goes on. Embree may report one triangle more than once (spatial splits); the
-// collected hits are deduplicated and sorted by distance.
+// modes: the nearest hit in a segment; whether there is any, some triangles left out
+// (rtcOccluded16); and every hit in a segment, collected by a context filter function that
+// records each candidate and rejects it so that traversal goes on. Embree may report one triangle
+// more than once (spatial splits); the collected hits are deduplicated and sorted by distance.
 #pragma once
 
 #include <array>
@@ -24,9 +23,9 @@ struct RaySegment {
   double tnear = 0.0;
   double tfar = 0.0;
   bool active = false;
-  // Nearest mode: hits on this surface are ignored; where excludeTriangle >= 0, only those on
-  // that triangle and those at distance excludeAt (within 1e-6 of it, relative: the triangles
-  // that share an edge or a vertex with it, met where the ray crosses it).
+  // traceAny: on surface excludeSurface, hits on triangle excludeTriangle and those at distance
+  // excludeAt (within 1e-6 of it, relative: the triangles that share an edge or a vertex with
+  // it, met where the ray crosses it) are ignored.
   int excludeSurface = -1;
   int excludeTriangle = -1;
   double excludeAt = 0.0;
@@ -50,8 +49,8 @@ using SegmentPacket = std::array<RaySegment, kPacketSize>;
 
 void traceNearest(const RayScene& scene, const SegmentPacket& rays,
                   std::array<SurfaceHit, kPacketSize>& out);
-// Whether each ray meets anything in its segment (the exclusions of nearest mode applied): an
-// occlusion query, which stops at the first hit it accepts.
+// Whether each ray meets anything in its segment but what it excludes: an occlusion query,
+// which stops at the first hit it accepts.
 void traceAny(const RayScene& scene, const SegmentPacket& rays, std::array<bool, kPacketSize>& out);
 void traceAll(const RayScene& scene, const SegmentPacket& rays,
               std::array<HitList, kPacketSize>& out);

@@ -39,6 +39,8 @@ class NeighbourhoodSpreadTable {
  public:
   NeighbourhoodSpreadTable(const scenes::Image& image, scenes::Wrap wrap);
   glm::dvec4 at(glm::dvec2 st) const;
+  // What a table of `image` with `wrap` takes, before building it.
+  static std::size_t bytesFor(const scenes::Image& image, scenes::Wrap wrap);
   std::size_t bytes() const { return low_.size() * 2 * sizeof(glm::vec4); }
 
  private:
