@@ -921,6 +921,21 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
   }
 }
 
+// The ray through the image point (sx, sy), in double: from the eye, a unit direction, the
+// segment between the near and the far plane (view depth 1 at distance |view direction|, its
+// z being -1). Active.
+RaySegment rayThrough(const Frame& f, double sx, double sy) {
+  const glm::dvec3 view = f.camera.viewDirectionThrough(sx, sy);
+  const double length = glm::length(view);
+  RaySegment ray;
+  ray.active = true;
+  ray.origin = f.eye;
+  ray.direction = f.worldFromViewLinear * (view / length);
+  ray.tnear = f.camera.near() * length;
+  ray.tfar = f.camera.far() * length;
+  return ray;
+}
+
 // A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
 // glass hits of a packet (12 KB: not to be initialized again for every packet).
 struct Worker {
@@ -936,16 +951,10 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
   std::array<double, kPacketSize> sampleX{}, sampleY{};
   for (int i = 0; i < kPacketSize; ++i) {
     const int x = x0 + i % kTileW, y = y0 + i / kTileW;
-    RaySegment& ray = rays[i];
-    ray.active = x < camera.width() && y < camera.height();
     sampleX[i] = x + offset.x;
     sampleY[i] = y + offset.y;
-    const glm::dvec3 view = camera.viewDirectionThrough(sampleX[i], sampleY[i]);
-    const double length = glm::length(view);  // view.z = -1: depth 1 at distance `length`
-    ray.origin = f.eye;
-    ray.direction = f.worldFromViewLinear * (view / length);
-    ray.tnear = camera.near() * length;
-    ray.tfar = camera.far() * length;
+    rays[i] = rayThrough(f, sampleX[i], sampleY[i]);
+    rays[i].active = x < camera.width() && y < camera.height();
     reset(out[i]);
   }
 
@@ -1197,20 +1206,19 @@ bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
   return false;
 }
 
-// The nearest hit of one ray through the image point (sx, sy), in double as the frame uses it.
+// The nearest hit of one ray through (sx, sy) (rayThrough, ending at tfar at the latest).
 SurfaceHit nearestAt(const Frame& f, const RayScene& set, double sx, double sy, double tfar) {
-  const glm::dvec3 view = f.camera.viewDirectionThrough(sx, sy);
-  const double length = glm::length(view);
-  const glm::dvec3 d = f.worldFromViewLinear * (view / length);
+  RaySegment ray = rayThrough(f, sx, sy);
+  ray.tfar = std::min(tfar, ray.tfar);
   RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(f.eye.x);
-  rh.ray.org_y = static_cast<float>(f.eye.y);
-  rh.ray.org_z = static_cast<float>(f.eye.z);
-  rh.ray.dir_x = static_cast<float>(d.x);
-  rh.ray.dir_y = static_cast<float>(d.y);
-  rh.ray.dir_z = static_cast<float>(d.z);
-  rh.ray.tnear = static_cast<float>(f.camera.near() * length);
-  rh.ray.tfar = static_cast<float>(std::min(tfar, f.camera.far() * length));
+  rh.ray.org_x = static_cast<float>(ray.origin.x);
+  rh.ray.org_y = static_cast<float>(ray.origin.y);
+  rh.ray.org_z = static_cast<float>(ray.origin.z);
+  rh.ray.dir_x = static_cast<float>(ray.direction.x);
+  rh.ray.dir_y = static_cast<float>(ray.direction.y);
+  rh.ray.dir_z = static_cast<float>(ray.direction.z);
+  rh.ray.tnear = static_cast<float>(ray.tnear);
+  rh.ray.tfar = static_cast<float>(ray.tfar);
   rh.ray.mask = 0xFFFFFFFFu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -1232,30 +1240,47 @@ bool sameOrContinuous(const Frame& f, const RayScene& set, int surfaceA, int tri
 
 // Triangles smaller than a pixel can lie within kEdgeDistancePixels of a centre without showing
 // in any neighbour: where the neighbourhood shows an edge, four rays at that distance around the
-// centre look for them (the nearest opaque surface, and the outline drawn over it).
-unsigned probeAround(const Frame& f, const EdgeIds& centre, int x, int y) {
+// centre look for them (the nearest opaque surface, and the outline drawn over it). Up to four
+// pixels of one row at a time, their sixteen rays one packet (the rays nearestAt traces).
+constexpr int kProbesPerPixel = 4;
+constexpr int kProbedPixels = kPacketSize / kProbesPerPixel;
+
+void probeAround(const Frame& f, const std::vector<EdgeIds>& pixels, int y, const int* xs,
+                 int count, unsigned* bits) {
   const double d = kEdgeDistancePixels;
-  const double offsets[4][2] = {{d, 0.0}, {-d, 0.0}, {0.0, d}, {0.0, -d}};
-  unsigned bits = 0;
-  for (const auto& o : offsets) {
-    const double sx = x + 0.5 + o[0], sy = y + 0.5 + o[1];
-    const SurfaceHit opaque = nearestAt(f, f.opaque, sx, sy, std::numeric_limits<double>::max());
-    if (!sameOrContinuous(f, f.opaque, opaque.surface, opaque.triangle, centre.opaqueSurface,
-                          centre.opaqueTriangle)) {
-      bits |= mask::kEdge;
+  const double offsets[kProbesPerPixel][2] = {{d, 0.0}, {-d, 0.0}, {0.0, d}, {0.0, -d}};
+  SegmentPacket rays;
+  for (int i = 0; i < kPacketSize; ++i) {
+    const int p = i / kProbesPerPixel;
+    if (p >= count) continue;  // inactive
+    const double* o = offsets[i % kProbesPerPixel];
+    rays[i] = rayThrough(f, xs[p] + 0.5 + o[0], y + 0.5 + o[1]);
+  }
+  std::array<SurfaceHit, kPacketSize> opaque, shell;
+  traceNearest(f.opaque, rays, opaque);
+  SegmentPacket shellRays = rays;
+  for (int i = 0; i < kPacketSize; ++i) {
+    const bool stencil = opaque[i].surface >= 0 && f.opaque.surfaces()[opaque[i].surface].outlined;
+    shellRays[i].active = rays[i].active && !stencil && !f.shells.surfaces().empty();
+    if (opaque[i].surface >= 0) shellRays[i].tfar = std::min(opaque[i].t, rays[i].tfar);
+  }
+  if (std::any_of(shellRays.begin(), shellRays.end(), [](const RaySegment& r) { return r.active; })) {
+    traceNearest(f.shells, shellRays, shell);
+  } else {
+    shell.fill(SurfaceHit{});
+  }
+  for (int i = 0; i < kPacketSize && i / kProbesPerPixel < count; ++i) {
+    const int p = i / kProbesPerPixel;
+    const EdgeIds& centre = pixels[static_cast<std::size_t>(y) * f.camera.width() + xs[p]];
+    if (!sameOrContinuous(f, f.opaque, opaque[i].surface, opaque[i].triangle,
+                          centre.opaqueSurface, centre.opaqueTriangle)) {
+      bits[p] |= mask::kEdge;
     }
-    SurfaceHit shell;
-    const bool stencil = opaque.surface >= 0 && f.opaque.surfaces()[opaque.surface].outlined;
-    if (!stencil && !f.shells.surfaces().empty()) {
-      shell = nearestAt(f, f.shells, sx, sy,
-                        opaque.surface >= 0 ? opaque.t : std::numeric_limits<double>::max());
-    }
-    if (!sameOrContinuous(f, f.shells, shell.surface, shell.triangle, centre.shellSurface,
+    if (!sameOrContinuous(f, f.shells, shell[i].surface, shell[i].triangle, centre.shellSurface,
                           centre.shellTriangle)) {
-      bits |= mask::kOutline;
+      bits[p] |= mask::kOutline;
     }
   }
-  return bits;
 }
 
 bool sameIds(const EdgeIds& a, const EdgeIds& b) {
@@ -1430,16 +1455,30 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
   // Each pixel's bits are added by the one task that owns its row; the ids it reads are final.
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
+    int xs[kProbedPixels];
+    unsigned bits[kProbedPixels];
+    int count = 0;
+    const auto flush = [&](int y) {
+      probeAround(f, pixels, y, xs, count, bits);
+      for (int p = 0; p < count; ++p) {
+        const std::size_t i = static_cast<std::size_t>(y) * w + xs[p];
+        if (bits[p] != 0) {
+          maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | bits[p]);
+        }
+      }
+      count = 0;
+    };
     for (int y = rows.begin(); y != rows.end(); ++y) {
       for (int x = 0; x < w; ++x) {
         if (!neighbourhoodDiffers(pixels, w, h, x, y)) continue;
-        const std::size_t i = static_cast<std::size_t>(y) * w + x;
         unsigned b = 0;
         if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
         if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
-        b |= probeAround(f, pixels[i], x, y);
-        if (b != 0) maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | b);
+        xs[count] = x;
+        bits[count++] = b;
+        if (count == kProbedPixels) flush(y);
       }
+      if (count > 0) flush(y);
     }
   });
   // The near misses of every layer's triangles, in chunks of a surface's triangles on TBB; the
