@@ -1288,16 +1288,65 @@ bool sameIds(const EdgeIds& a, const EdgeIds& b) {
   return std::memcmp(&a, &b, sizeof(EdgeIds)) == 0;  // three 8-byte compares, no branches
 }
 
-bool neighbourhoodDiffers(const std::vector<EdgeIds>& pixels, int w, int h, int x, int y) {
-  const EdgeIds& p = pixels[static_cast<std::size_t>(y) * w + x];
-  const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, w - 1);
-  bool differs = false;
-  for (int qy = std::max(y - 1, 0); qy <= std::min(y + 1, h - 1); ++qy) {
-    const EdgeIds* row = &pixels[static_cast<std::size_t>(qy) * w];
-    for (int qx = x0; qx <= x1; ++qx) differs |= !sameIds(row[qx], p);
+// Which pixels' 3x3 neighbourhoods (clipped at the image's border) show more than one set of
+// ids, row after row: a neighbourhood is uniform where each of its rows is (the pixel equal to
+// its left and its right neighbour) and its middle column is; equality being transitive, that is
+// all nine equal. Two comparisons a pixel, each row's results kept for the next rows.
+class UniformNeighbourhoods {
+ public:
+  UniformNeighbourhoods(const std::vector<EdgeIds>& pixels, int w, int h, int firstRow)
+      : pixels_(pixels), w_(w), h_(h), y_(firstRow), above_(w), here_(w), below_(w), up_(w),
+        down_(w) {
+    if (y_ > 0) {
+      rowUniform(y_ - 1, above_);
+      columnSame(y_ - 1, up_);
+    }
+    rowUniform(y_, here_);
+    if (y_ + 1 < h_) {
+      rowUniform(y_ + 1, below_);
+      columnSame(y_, down_);
+    }
   }
-  return differs;
-}
+
+  // Of the current row.
+  bool uniform(int x) const {
+    return here_[x] && (y_ == 0 || (above_[x] && up_[x])) &&
+           (y_ + 1 == h_ || (below_[x] && down_[x]));
+  }
+
+  void nextRow() {
+    ++y_;
+    std::swap(above_, here_);
+    std::swap(here_, below_);
+    std::swap(up_, down_);
+    if (y_ + 1 < h_) {
+      rowUniform(y_ + 1, below_);
+      columnSame(y_, down_);
+    }
+  }
+
+ private:
+  // Per pixel of row y: equal to its left and to its right neighbour (where it has them).
+  void rowUniform(int y, std::vector<unsigned char>& out) const {
+    const EdgeIds* row = &pixels_[static_cast<std::size_t>(y) * w_];
+    bool left = true;
+    for (int x = 0; x < w_; ++x) {
+      const bool right = x + 1 == w_ || sameIds(row[x], row[x + 1]);
+      out[x] = left && right;
+      left = right;
+    }
+  }
+  // Per pixel of row y: equal to the pixel below it.
+  void columnSame(int y, std::vector<unsigned char>& out) const {
+    const EdgeIds* row = &pixels_[static_cast<std::size_t>(y) * w_];
+    for (int x = 0; x < w_; ++x) out[x] = sameIds(row[x], row[x + w_]);
+  }
+
+  const std::vector<EdgeIds>& pixels_;
+  int w_, h_, y_;
+  std::vector<unsigned char> above_, here_, below_;  // rowUniform of rows y - 1, y, y + 1
+  std::vector<unsigned char> up_, down_;             // columnSame of rows y - 1 and y
+};
 
 // A triangle that passes within kEdgeDistancePixels of a pixel centre without covering any centre
 // of that pixel's 3x3 neighbourhood (a sub-pixel triangle, a sliver between rows of centres) shows
@@ -1468,9 +1517,11 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
       }
       count = 0;
     };
+    UniformNeighbourhoods neighbourhoods(pixels, w, h, rows.begin());
     for (int y = rows.begin(); y != rows.end(); ++y) {
+      if (y != rows.begin()) neighbourhoods.nextRow();
       for (int x = 0; x < w; ++x) {
-        if (!neighbourhoodDiffers(pixels, w, h, x, y)) continue;
+        if (neighbourhoods.uniform(x)) continue;
         unsigned b = 0;
         if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
         if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
