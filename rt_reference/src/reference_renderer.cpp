@@ -773,7 +773,14 @@ void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::
     lightPoint(f, look.material, positionView, positionWorld, normalView, full, terms, unbanded,
                out.mask, range);
   }
-  for (int i = 0; i < 3; ++i) out.color[i] = compose(look.material, terms, tex.color[i]);
+  // The same inputs give the same colour: composed once where the LOD range's ends are the
+  // nominal texel (bit for bit; untextured fragments, levels that agree).
+  out.color[0] = compose(look.material, terms, tex.color[0]);
+  for (int i = 1; i < 3; ++i) {
+    out.color[i] = std::memcmp(&tex.color[i], &tex.color[0], sizeof(glm::dvec4)) == 0
+                       ? out.color[0]
+                       : compose(look.material, terms, tex.color[i]);
+  }
   if (range.active) {
     // Either side of a terminator, anywhere in the LOD range: composeColor is linear in the
     // terms and in the texture, so the extremes are among the four corners (exactly so for a
@@ -787,7 +794,10 @@ void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::
       }
     }
   }
-  out.lighting = glm::dvec3(compose(look.material, unbanded, tex.color[0]));
+  // Without bands that matter the unbanded terms are the banded ones (lightPoint copies them,
+  // per fragment or per vertex), and so is their colour.
+  out.lighting = glm::dvec3(f.bandsMatter ? compose(look.material, unbanded, tex.color[0])
+                                          : out.color[0]);
 }
 
 glm::dvec4 blend(const glm::dvec4& src, const glm::dvec4& dst) {
