@@ -475,7 +475,7 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
       glm::dvec4 bound = texels * b.range;
       if (texels < 1.0 && std::max({bound.r, bound.g, bound.b, bound.a}) > kNegligibleMove) {
         bound =
-            texels * (b.neighbourhood ? b.neighbourhood->at(st)
+            texels * (b.neighbourhood ? b.neighbourhood->atFootprint(at.level(level).footprint)
                                       : linearNeighbourhoodSpread(image, texture.sampler.wrap, st));
       }
       moved = glm::max(moved, bound);

@@ -42,6 +42,7 @@ int floorIndex(double u) {
 struct LinearFootprint {
   glm::dvec4 t00, t10, t01, t11;
   double a = 0.0, b = 0.0;
+  glm::ivec2 origin{0};  // (i0, j0) before wrapping
 };
 
 LinearFootprint linearFootprint(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
@@ -49,6 +50,7 @@ LinearFootprint linearFootprint(const scenes::Image& image, scenes::Wrap wrap, g
   const double v = prepare(st.y, wrap) * image.height;
   const int i0 = floorIndex(u - 0.5), j0 = floorIndex(v - 0.5);
   LinearFootprint p;
+  p.origin = {i0, j0};
   p.a = (u - 0.5) - std::floor(u - 0.5);
   p.b = (v - 0.5) - std::floor(v - 0.5);
   const int x0 = wrapIndex(i0, image.width, wrap), x1 = wrapIndex(i0 + 1, image.width, wrap);
@@ -174,9 +176,13 @@ NeighbourhoodSpreadTable::NeighbourhoodSpreadTable(const scenes::Image& image, s
 glm::dvec4 NeighbourhoodSpreadTable::at(glm::dvec2 st) const {
   const double u = prepare(st.x, wrap_) * width_ - 0.5;
   const double v = prepare(st.y, wrap_) * height_ - 0.5;
+  return atFootprint({floorIndex(u), floorIndex(v)});
+}
+
+glm::dvec4 NeighbourhoodSpreadTable::atFootprint(glm::ivec2 origin) const {
   const std::size_t i =
-      static_cast<std::size_t>(blockKey(floorIndex(v), height_, wrap_)) * columns_ +
-      blockKey(floorIndex(u), width_, wrap_);
+      static_cast<std::size_t>(blockKey(origin.y, height_, wrap_)) * columns_ +
+      blockKey(origin.x, width_, wrap_);
   return glm::dvec4(high_[i]) - glm::dvec4(low_[i]);
 }
 
@@ -213,6 +219,7 @@ TextureAt::Level TextureAt::compute(int index) const {
     const LinearFootprint p = linearFootprint(image, sampler.wrap, st_);
     out.value = filtered(p);
     out.spread = spreadOf(p);
+    out.footprint = p.origin;
   }
   return out;
 }

@@ -94,6 +94,9 @@ TEST(TextureSampler, NeighbourhoodTableIsTheSpreadBitForBit) {
     const scenes::Image img = image(size[0], size[1], pseudoRandom);
     for (const scenes::Wrap wrap : {scenes::Wrap::Repeat, scenes::Wrap::ClampToEdge}) {
       const NeighbourhoodSpreadTable table(img, wrap);
+      scenes::Texture texture;  // for the footprint origin a LINEAR lookup reports
+      texture.sampler = {wrap, scenes::Filter::Linear, false, 0.0f};
+      texture.levels = {img};
       int checked = 0;
       for (int i = -70; i <= 70; ++i) {
         for (int j = -70; j <= 70; j += 3) {
@@ -102,10 +105,14 @@ TEST(TextureSampler, NeighbourhoodTableIsTheSpreadBitForBit) {
             const glm::dvec2 st((i + jitter) / 16.0, (j - jitter) / 12.0);
             const glm::dvec4 want = linearNeighbourhoodSpread(img, wrap, st);
             const glm::dvec4 got = table.at(st);
+            const glm::dvec4 byFootprint =
+                table.atFootprint(TextureAt(texture, st).level(0).footprint);
             for (int c = 0; c < 4; ++c) {
               ASSERT_EQ(want[c], got[c])
                   << size[0] << "x" << size[1] << " wrap " << static_cast<int>(wrap) << " st "
                   << st.x << ", " << st.y << " channel " << c;
+              ASSERT_EQ(want[c], byFootprint[c]) << "by the footprint's origin, st " << st.x
+                                                 << ", " << st.y << " channel " << c;
             }
             ++checked;
           }

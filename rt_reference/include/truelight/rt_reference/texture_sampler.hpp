@@ -39,6 +39,9 @@ class NeighbourhoodSpreadTable {
  public:
   NeighbourhoodSpreadTable(const scenes::Image& image, scenes::Wrap wrap);
   glm::dvec4 at(glm::dvec2 st) const;
+  // The same, for the footprint whose first texel (before wrapping) is `origin`: at(st) is
+  // atFootprint of the origin of st's footprint (TextureAt::Level::footprint).
+  glm::dvec4 atFootprint(glm::ivec2 origin) const;
   // What a table of `image` with `wrap` takes, before building it.
   static std::size_t bytesFor(const scenes::Image& image, scenes::Wrap wrap);
   std::size_t bytes() const { return low_.size() * 2 * sizeof(glm::vec4); }
@@ -81,6 +84,7 @@ class TextureAt {
   struct Level {
     glm::dvec4 value;   // the level filtered with the texture's filter
     glm::dvec4 spread;  // LINEAR: per channel, max - min of the four texels read; else 0
+    glm::ivec2 footprint;  // LINEAR: the first of those texels, before wrapping
   };
 
   TextureAt(const scenes::Texture& texture, glm::dvec2 st);
