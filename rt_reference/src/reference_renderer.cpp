@@ -947,10 +947,12 @@ RaySegment rayThrough(const Frame& f, double sx, double sy) {
 }
 
 // A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
-// glass hits of a packet (12 KB: not to be initialized again for every packet).
+// glass hits (12 KB) and the depth-fight segments (1.4 KB) of a packet, not to be initialized
+// again for every packet.
 struct Worker {
   TriangleCache cache;
   std::array<HitList, kPacketSize> glassHits;
+  SegmentPacket fightRays;
 };
 
 void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 offset, bool full,
@@ -972,12 +974,14 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
   std::array<bool, kPacketSize> fights{};
   traceNearest(f.opaque, rays, opaqueHits);
 
-  // Exact distances and barycentrics in double; the stencil and the shells' segments.
+  // Exact distances and barycentrics in double; the depth-fight windows. (The packets below are
+  // 1.4 KB each: copied only where traced.)
   std::array<PlaneHit, kPacketSize> exact;
   std::array<TriangleRef, kPacketSize> opaqueTri;
-  SegmentPacket shellRays = rays, fightRays = rays;
+  SegmentPacket& fightRays = worker.fightRays;
+  if (full) fightRays = rays;
   for (int i = 0; i < kPacketSize; ++i) {
-    fightRays[i].active = false;
+    if (full) fightRays[i].active = false;
     if (!rays[i].active || opaqueHits[i].surface < 0) continue;
     opaqueTri[i] = triangleOf(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle);
     exact[i] = intersectPlane(rays[i].origin, rays[i].direction, opaqueTri[i].position(0),
@@ -986,11 +990,10 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       const double u = opaqueHits[i].u, v = opaqueHits[i].v;
       exact[i] = {true, opaqueHits[i].t, {1.0 - u - v, u, v}};
     }
-    shellRays[i].active = !opaqueTri[i].surface->outlined;  // stencil 1: no shell drawn here
-    shellRays[i].tfar = opaqueHits[i].t;
+    if (!full) continue;
     const double depth = exact[i].t / (rays[i].tnear / camera.near());
     const double window = kDepthSteps * depthStep(camera, depth) * (rays[i].tnear / camera.near());
-    fightRays[i].active = full;
+    fightRays[i].active = true;
     fightRays[i].tnear = std::max(rays[i].tnear, exact[i].t - window);
     fightRays[i].tfar = exact[i].t + window;
     // The hit triangle itself is left out, not its surface: a thin object's far side within
@@ -1000,15 +1003,22 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     fightRays[i].excludeTriangle = opaqueHits[i].triangle;
     fightRays[i].excludeAt = opaqueHits[i].t;
   }
+  // The shells where the stencil is 1 (no outlined object's fragment there), in front of the
+  // opaque surface; none where no shell projects. An inactive ray has no hit.
   if (f.shells.surfaces().empty() || !f.shellTiles->covers(x0 / kTileW, y0 / kTileH)) {
     for (SurfaceHit& hit : shellHits) hit = SurfaceHit{};
   } else {
+    SegmentPacket shellRays = rays;
+    for (int i = 0; i < kPacketSize; ++i) {
+      if (!rays[i].active || opaqueHits[i].surface < 0) continue;
+      shellRays[i].active = !opaqueTri[i].surface->outlined;
+      shellRays[i].tfar = opaqueHits[i].t;
+    }
     traceNearest(f.shells, shellRays, shellHits);
   }
   if (full) traceAny(f.opaque, fightRays, fights);
 
   std::array<double, kPacketSize> depth{};
-  SegmentPacket glassRays = rays;
   for (int i = 0; i < kPacketSize; ++i) {
     if (!rays[i].active) continue;
     PixelResult& r = out[i];
@@ -1033,7 +1043,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       drawn = true;
       if (full && fights[i]) r.mask |= mask::kDepth;
     }
-    if (shellRays[i].active && shellHits[i].surface >= 0) {
+    if (shellHits[i].surface >= 0) {
       const TriangleRef shell =
           triangleOf(f, f.shells, shellHits[i].surface, shellHits[i].triangle);
       const PlaneHit hit = intersectPlane(rays[i].origin, rays[i].direction, shell.position(0),
@@ -1060,10 +1070,11 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       for (glm::dvec4& c : r.color) c = sky;
     }
     r.glassSorted = r.color[0];
-    glassRays[i].tfar = std::min(rays[i].tfar, depth[i]);
   }
 
   if (f.glass.surfaces().empty() || !f.glassTiles->covers(x0 / kTileW, y0 / kTileH)) return;
+  SegmentPacket glassRays = rays;
+  for (int i = 0; i < kPacketSize; ++i) glassRays[i].tfar = std::min(rays[i].tfar, depth[i]);
   std::array<HitList, kPacketSize>& glassHits = worker.glassHits;
   traceAll(f.glass, glassRays, glassHits);
   for (int i = 0; i < kPacketSize; ++i) {
