@@ -851,12 +851,12 @@ struct GlassFragment {
 glm::dvec4 skyColor(const Frame& f, const glm::dvec3& direction, unsigned& bits, bool full) {
   if (f.scene.skybox == scenes::kNoIndex) return kClearColor;
   const scenes::Cubemap& cube = f.scene.cubemaps[f.scene.skybox];
+  const CubeFaceCoordinates c = cubeFaceCoordinates(direction);
   if (full) {
-    const CubeFaceCoordinates c = cubeFaceCoordinates(direction);
     const double texel = 1.0 / cube.faces[c.face].width;
     if (std::min({c.st.x, c.st.y, 1.0 - c.st.x, 1.0 - c.st.y}) < texel) bits |= mask::kCubeSeam;
   }
-  return sampleCubemap(cube, direction);
+  return sampleCubemap(cube, c);
 }
 
 void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, const HitList& hits,

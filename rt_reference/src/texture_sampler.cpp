@@ -316,7 +316,10 @@ CubeFaceCoordinates cubeFaceCoordinates(glm::dvec3 r) {
 }
 
 glm::dvec4 sampleCubemap(const scenes::Cubemap& cubemap, glm::dvec3 direction) {
-  const CubeFaceCoordinates c = cubeFaceCoordinates(direction);
+  return sampleCubemap(cubemap, cubeFaceCoordinates(direction));
+}
+
+glm::dvec4 sampleCubemap(const scenes::Cubemap& cubemap, const CubeFaceCoordinates& c) {
   return sampleLevel(cubemap.faces[c.face], scenes::Wrap::ClampToEdge, scenes::Filter::Linear,
                      c.st);
 }

@@ -122,5 +122,7 @@ struct CubeFaceCoordinates {
 };
 CubeFaceCoordinates cubeFaceCoordinates(glm::dvec3 direction);
 glm::dvec4 sampleCubemap(const scenes::Cubemap& cubemap, glm::dvec3 direction);
+// The same lookup at the face coordinates of a direction (cubeFaceCoordinates).
+glm::dvec4 sampleCubemap(const scenes::Cubemap& cubemap, const CubeFaceCoordinates& c);
 
 }  // namespace truelight::rt
