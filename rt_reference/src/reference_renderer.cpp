@@ -270,7 +270,7 @@ struct TriangleData {
   struct QuadBounds {
     int column = -1, windowRow = -1;
     double low = 0.0, high = 0.0;
-    double lambdaLow = 0.0, lambdaHigh = 0.0;  // levelOfDetail of low and high
+    double lambdaLow = 0.0, lambdaHigh = 0.0;  // levelUnlessMagnified of low, levelOfDetail of high
   };
   QuadBounds quads[4];
 };
@@ -323,12 +323,23 @@ class TriangleCache {
 struct TextureLookup {
   // nominal, and the per-channel least and greatest over the LOD range
   glm::dvec4 color[3] = {glm::dvec4(1.0), glm::dvec4(1.0), glm::dvec4(1.0)};
-  double lambda[3] = {0.0, 0.0, 0.0};
+  double lambda[3] = {0.0, 0.0, 0.0};  // nominal, least, greatest (see levelsOfDetail)
 };
+
+// levelOfDetail where its value matters. A lambda <= 0 only ever selects level 0 (magnification;
+// the first level of the NEAREST boundary test), and rho <= 1 with a bias <= 0 gives one
+// (log2(rho) <= 0): 0 is returned there without the logarithm. 81% of the night overview's
+// textured fragments are magnified.
+double levelUnlessMagnified(const scenes::Texture& texture, double rho) {
+  if (rho <= 1.0 && texture.sampler.lodBias <= 0.0f) return 0.0;
+  return levelOfDetail(texture, rho);
+}
 
 // The range of lambda GL allows: derivatives per 2x2 quad (fine: this row and column; coarse:
 // the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
-// is equation 8.7 with the exact derivatives at the sample.
+// is equation 8.7 with the exact derivatives at the sample. With `quad` (mipmaps), the nominal
+// and the least are levelUnlessMagnified (the least then minus the slack): below 0 their values
+// matter nowhere. Without, all three feed the NEAREST test's tolerance and are exact.
 void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& texture, double sx,
                     double sy, bool quad, double (&lambda)[3]) {
   const scenes::Image& level0 = texture.levels[0];
@@ -344,12 +355,14 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
     exact.dx = uvAt(t, gx);  // linear in b: the same weights give the derivatives
     exact.dy = uvAt(t, gy);
   }
-  lambda[0] = levelOfDetail(texture, scaleFactor(level0, exact));
+  const double rho = scaleFactor(level0, exact);
   if (!quad) {
+    lambda[0] = levelOfDetail(texture, rho);
     lambda[1] = lambda[0] - kLodSlack;
     lambda[2] = lambda[0] + kLodSlack;
     return;
   }
+  lambda[0] = levelUnlessMagnified(texture, rho);
 
   // Quads are aligned on even window coordinates; window y grows upwards (row 0 is the top).
   const int column = static_cast<int>(std::floor(sx)), row = static_cast<int>(std::floor(sy));
@@ -374,7 +387,7 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
         bounds.high = std::max(bounds.high, scaleFactorUpperBound(level0, d));
       }
     }
-    bounds.lambdaLow = levelOfDetail(texture, bounds.low);
+    bounds.lambdaLow = levelUnlessMagnified(texture, bounds.low);
     bounds.lambdaHigh = levelOfDetail(texture, bounds.high);
     bounds.column = column & ~1;
     bounds.windowRow = windowY & ~1;
@@ -384,7 +397,8 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
   // differences straddle the exact derivatives), the exact bound's computed only otherwise.
   const double low = scaleFactorLowerBound(level0, exact);
   const double high = scaleFactorUpperBound(level0, exact);
-  lambda[1] = (bounds.low < low ? bounds.lambdaLow : levelOfDetail(texture, low)) - kLodSlack;
+  lambda[1] =
+      (bounds.low < low ? bounds.lambdaLow : levelUnlessMagnified(texture, low)) - kLodSlack;
   lambda[2] = (high < bounds.high ? bounds.lambdaHigh : levelOfDetail(texture, high)) + kLodSlack;
 }
 
