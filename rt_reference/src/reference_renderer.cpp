@@ -961,11 +961,12 @@ RaySegment rayThrough(const Frame& f, double sx, double sy) {
 }
 
 // A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
-// glass hits (12 KB) and the depth-fight segments (1.4 KB) of a packet, not to be initialized
-// again for every packet.
+// glass hits (12 KB), the primary and the depth-fight segments (1.4 KB each) of a packet, not to
+// be initialized again for every packet (each is filled before it is read).
 struct Worker {
   TriangleCache cache;
   std::array<HitList, kPacketSize> glassHits;
+  SegmentPacket rays;
   SegmentPacket fightRays;
 };
 
@@ -973,7 +974,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
                   std::array<PixelResult, kPacketSize>& out) {
   TriangleCache& cache = worker.cache;
   const CameraModel& camera = f.camera;
-  SegmentPacket rays;
+  SegmentPacket& rays = worker.rays;
   std::array<double, kPacketSize> sampleX{}, sampleY{};
   for (int i = 0; i < kPacketSize; ++i) {
     const int x = x0 + i % kTileW, y = y0 + i / kTileW;
