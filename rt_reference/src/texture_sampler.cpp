@@ -260,11 +260,11 @@ double nearestTexelBoundaryDistance(const scenes::Image& image, scenes::Wrap wra
 double scaleFactor(const scenes::Image& level0, const UvDerivatives& d) {
   const double w = level0.width, h = level0.height;
   // sqrt of the sum of squares rather than std::hypot (several times slower here): derivatives
-  // of texture coordinates are far from double's overflow and underflow.
+  // of texture coordinates are far from double's overflow and underflow. One square root: IEEE's
+  // is correctly rounded, hence monotonic, so max(sqrt x, sqrt y) = sqrt(max(x, y)) exactly
+  // (NaNs included: std::max keeps its first argument when either is NaN).
   const double ux = w * d.dx.x, vx = h * d.dx.y, uy = w * d.dy.x, vy = h * d.dy.y;
-  const double x = std::sqrt(ux * ux + vx * vx);
-  const double y = std::sqrt(uy * uy + vy * vy);
-  return std::max(x, y);
+  return std::sqrt(std::max(ux * ux + vx * vx, uy * uy + vy * vy));
 }
 
 double scaleFactorLowerBound(const scenes::Image& level0, const UvDerivatives& d) {

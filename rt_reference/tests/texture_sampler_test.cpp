@@ -1,5 +1,9 @@
 #include "truelight/rt_reference/texture_sampler.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -168,6 +172,27 @@ TEST(TextureSampler, LevelOfDetailFollowsEquation8Point7AndTheBias) {
   EXPECT_DOUBLE_EQ(scaleFactor(texture.levels[0], diagonal), std::sqrt(8.0));
   EXPECT_DOUBLE_EQ(scaleFactorLowerBound(texture.levels[0], diagonal), 2.0);
   EXPECT_DOUBLE_EQ(scaleFactorUpperBound(texture.levels[0], diagonal), 4.0);
+  // Bit for bit the larger of the two lengths, each with its own square root (equation 8.7 as
+  // written), over derivatives of every magnitude and NaN.
+  std::uint64_t state = 12345;
+  const auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < 200000; ++i) {
+    const auto component = [&] {
+      const double r = next();
+      if (r < 0.01) return nan;
+      return (next() - 0.5) * std::exp2(std::floor(next() * 60.0) - 40.0);
+    };
+    const UvDerivatives g{{component(), component()}, {component(), component()}};
+    const double ux = 64.0 * g.dx.x, vx = 32.0 * g.dx.y, uy = 64.0 * g.dy.x, vy = 32.0 * g.dy.y;
+    const double want = std::max(std::sqrt(ux * ux + vx * vx), std::sqrt(uy * uy + vy * vy));
+    const double got = scaleFactor(texture.levels[0], g);
+    ASSERT_TRUE(std::memcmp(&want, &got, sizeof want) == 0 || (std::isnan(want) && std::isnan(got)))
+        << i << ": " << want << " against " << got;
+  }
 }
 
 TEST(TextureSampler, CubemapFacesFollowTable8Point19) {
