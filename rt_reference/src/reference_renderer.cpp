@@ -98,7 +98,8 @@ struct Frame {
   sh::ShadingConfig config{};
   sh::ShadingConfig unbanded{};
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
-  double spotCullCosine[sh::kMaxSpotLights]{};  // cos of each spot's outer cone edge
+  double spotCullCosine[sh::kMaxSpotLights]{};   // cos of each spot's outer cone edge
+  sh::SpotCone spotCones[sh::kMaxSpotLights]{};  // sh::spotCone of each spot of the rig
   // For the mask: -normalize(spot.direction) of the float view-space lights, and whether each
   // spot has specular light; the sun's L, whether it has light at all, diffuse or specular.
   glm::dvec3 maskSpotDirection[sh::kMaxSpotLights]{};
@@ -511,6 +512,7 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
 // functions give all its terms exactly 0, so the sums are unchanged bit for bit.
 struct ReachingSpots {
   sh::SpotLight spots[sh::kMaxSpotLights];
+  int index[sh::kMaxSpotLights];        // in the rig (its cone: Frame::spotCones)
   bool terminator[sh::kMaxSpotLights];  // where `full`: N.L within the tolerance of 0
   int count = 0;
 };
@@ -582,6 +584,7 @@ void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& position
         bits |= mask::kSpecularPower;
       }
     }
+    out.index[out.count] = i;
     sh::SpotLight& spot = out.spots[out.count++];
     spot = f.rig.spots[i];
     // no-attenuation: a spot farther than the attenuation start moved along L to distance 1:
@@ -683,7 +686,8 @@ void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& posit
 
   sh::LightTerms spotTerms[sh::kMaxSpotLights];
   for (int i = 0; i < spots.count; ++i) {
-    spotTerms[i] = sh::spotLightContribution(mat, p, N, O, spots.spots[i], f.config);
+    spotTerms[i] = sh::spotLightContributionInCone(mat, p, N, O, spots.spots[i],
+                                                   f.spotCones[spots.index[i]], f.config);
   }
   const auto sum = [&](const sh::ShadingConfig& cfg) {
     sh::LightTerms s = sh::noLight();
@@ -700,11 +704,12 @@ void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& posit
   for (int i = 0; i < spots.count; ++i) {
     if (!spots.terminator[i]) continue;
     const sh::SpotLight& spot = spots.spots[i];
+    const sh::SpotCone& cone = f.spotCones[spots.index[i]];
     const glm::vec3 L = sh::safeNormalize(spot.position - p, glm::vec3(0.0f));
     widenAtTerminator(
         N, L, spotTerms[i],
         [&](const glm::vec3& tilted) {
-          return sh::spotLightContribution(mat, p, tilted, O, spot, f.config);
+          return sh::spotLightContributionInCone(mat, p, tilted, O, spot, cone, f.config);
         },
         range);
   }
@@ -810,8 +815,8 @@ void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::
   }
   // Without bands that matter the unbanded terms are the banded ones (lightPoint copies them,
   // per fragment or per vertex), and so is their colour.
-  out.lighting = glm::dvec3(f.bandsMatter ? compose(look.material, unbanded, tex.color[0])
-                                          : out.color[0]);
+  out.lighting =
+      glm::dvec3(f.bandsMatter ? compose(look.material, unbanded, tex.color[0]) : out.color[0]);
 }
 
 glm::dvec4 blend(const glm::dvec4& src, const glm::dvec4& dst) {
@@ -1300,7 +1305,8 @@ void probeAround(const Frame& f, const std::vector<EdgeIds>& pixels, int y, cons
     shellRays[i].active = rays[i].active && !stencil && !f.shells.surfaces().empty();
     if (opaque[i].surface >= 0) shellRays[i].tfar = std::min(opaque[i].t, rays[i].tfar);
   }
-  if (std::any_of(shellRays.begin(), shellRays.end(), [](const RaySegment& r) { return r.active; })) {
+  if (std::any_of(shellRays.begin(), shellRays.end(),
+                  [](const RaySegment& r) { return r.active; })) {
     traceNearest(f.shells, shellRays, shell);
   } else {
     shell.fill(SurfaceHit{});
@@ -1308,8 +1314,8 @@ void probeAround(const Frame& f, const std::vector<EdgeIds>& pixels, int y, cons
   for (int i = 0; i < kPacketSize && i / kProbesPerPixel < count; ++i) {
     const int p = i / kProbesPerPixel;
     const EdgeIds& centre = pixels[static_cast<std::size_t>(y) * f.camera.width() + xs[p]];
-    if (!sameOrContinuous(f, f.opaque, opaque[i].surface, opaque[i].triangle,
-                          centre.opaqueSurface, centre.opaqueTriangle)) {
+    if (!sameOrContinuous(f, f.opaque, opaque[i].surface, opaque[i].triangle, centre.opaqueSurface,
+                          centre.opaqueTriangle)) {
       bits[p] |= mask::kEdge;
     }
     if (!sameOrContinuous(f, f.shells, shell[i].surface, shell[i].triangle, centre.shellSurface,
@@ -1331,7 +1337,14 @@ bool sameIds(const EdgeIds& a, const EdgeIds& b) {
 class UniformNeighbourhoods {
  public:
   UniformNeighbourhoods(const std::vector<EdgeIds>& pixels, int w, int h, int firstRow)
-      : pixels_(pixels), w_(w), h_(h), y_(firstRow), above_(w), here_(w), below_(w), up_(w),
+      : pixels_(pixels),
+        w_(w),
+        h_(h),
+        y_(firstRow),
+        above_(w),
+        here_(w),
+        below_(w),
+        up_(w),
         down_(w) {
     if (y_ > 0) {
       rowUniform(y_ - 1, above_);
@@ -1834,6 +1847,8 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   f.sunOn = f.sunLit || glm::length(sun.ambient) > 0.0f;
   for (int i = 0; i < f.rig.spotCount; ++i) {
     const sh::SpotLight& spot = f.rig.spots[i];
+    // The cone at every point (the no-attenuation hypothesis moves a spot's position only).
+    f.spotCones[i] = sh::spotCone(spot);
     f.maskSpotDirection[i] = -glm::normalize(glm::dvec3(spot.direction));
     f.spotSpecular[i] = glm::length(spot.specular) > 0.0f;
     const double cosDelta =

@@ -180,9 +180,8 @@ glm::dvec4 NeighbourhoodSpreadTable::at(glm::dvec2 st) const {
 }
 
 glm::dvec4 NeighbourhoodSpreadTable::atFootprint(glm::ivec2 origin) const {
-  const std::size_t i =
-      static_cast<std::size_t>(blockKey(origin.y, height_, wrap_)) * columns_ +
-      blockKey(origin.x, width_, wrap_);
+  const std::size_t i = static_cast<std::size_t>(blockKey(origin.y, height_, wrap_)) * columns_ +
+                        blockKey(origin.x, width_, wrap_);
   return glm::dvec4(high_[i]) - glm::dvec4(low_[i]);
 }
 

@@ -115,8 +115,8 @@ TEST(TextureSampler, NeighbourhoodTableIsTheSpreadBitForBit) {
               ASSERT_EQ(want[c], got[c])
                   << size[0] << "x" << size[1] << " wrap " << static_cast<int>(wrap) << " st "
                   << st.x << ", " << st.y << " channel " << c;
-              ASSERT_EQ(want[c], byFootprint[c]) << "by the footprint's origin, st " << st.x
-                                                 << ", " << st.y << " channel " << c;
+              ASSERT_EQ(want[c], byFootprint[c])
+                  << "by the footprint's origin, st " << st.x << ", " << st.y << " channel " << c;
             }
             ++checked;
           }

@@ -82,8 +82,8 @@ class TextureAt {
   // No member initializers: the cache below is filled on first use, not cleared for every
   // lookup (clearing 16 levels per fragment was a measurable part of the reference's frame).
   struct Level {
-    glm::dvec4 value;   // the level filtered with the texture's filter
-    glm::dvec4 spread;  // LINEAR: per channel, max - min of the four texels read; else 0
+    glm::dvec4 value;      // the level filtered with the texture's filter
+    glm::dvec4 spread;     // LINEAR: per channel, max - min of the four texels read; else 0
     glm::ivec2 footprint;  // LINEAR: the first of those texels, before wrapping
   };
 

@@ -198,25 +198,45 @@ SHADING_FN LightTerms directionalLightContribution(IN(Material) mat, IN(vec3) N,
   return terms;
 }
 
+// A spot's cone, the same at every point it lights: its axis as the annex's spotDir
+// (= -direction, unit) and cos delta. A caller lighting many points with one spot may compute it
+// once (spotCone) and pass it to spotLightContributionInCone.
+struct SpotCone {
+  vec3 axis;
+  float cosDelta;
+};
+
+SHADING_FN SpotCone spotCone(IN(SpotLight) spot) {
+  SpotCone cone;
+  cone.axis = safeNormalize(-spot.direction, vec3(0.0f));
+  // cos(90 degrees) rounds to -4e-8 in float: clamp so a 90-degree cone stops at the plane.
+  cone.cosDelta = max(cos(radians(spot.openingAngle)), 0.0f);
+  return cone;
+}
+
 // spot.position, spot.direction: view space; spot.direction is where the spot points, so the
 // annex's spotDir = -direction. The spot factor scales all three terms (ambient included), the
 // distance attenuation the diffuse and specular ones. A point exactly at the spot gets nothing.
-SHADING_FN LightTerms spotLightContribution(IN(Material) mat, IN(vec3) positionView, IN(vec3) N,
-                                            IN(vec3) O, IN(SpotLight) spot, IN(ShadingConfig) cfg) {
+// `cone` is spotCone(spot).
+SHADING_FN LightTerms spotLightContributionInCone(IN(Material) mat, IN(vec3) positionView,
+                                                  IN(vec3) N, IN(vec3) O, IN(SpotLight) spot,
+                                                  IN(SpotCone) cone, IN(ShadingConfig) cfg) {
   vec3 toLight = spot.position - positionView;
   vec3 L = safeNormalize(toLight, vec3(0.0f));
-  vec3 spotDir = safeNormalize(-spot.direction, vec3(0.0f));
-  // cos(90 degrees) rounds to -4e-8 in float: clamp so a 90-degree cone stops at the plane.
-  float cosDelta = max(cos(radians(spot.openingAngle)), 0.0f);
-  float cone = spotFactor(cfg.spotModel, L, spotDir, cosDelta, spot.exponent);
+  float coneFactor = spotFactor(cfg.spotModel, L, cone.axis, cone.cosDelta, spot.exponent);
   float attenuation = distanceAttenuation(length(toLight));
   float diffuseFactor = lambertFactor(N, L);
   float specFactor = specularFactor(cfg.specularModel, N, L, O, mat.shininess);
   LightTerms terms;
-  terms.ambient = cone * spot.ambient * mat.ambient;
-  terms.diffuse = (cone * attenuation * diffuseFactor) * spot.diffuse * mat.diffuse;
-  terms.specular = (cone * attenuation * specFactor) * spot.specular * mat.specular;
+  terms.ambient = coneFactor * spot.ambient * mat.ambient;
+  terms.diffuse = (coneFactor * attenuation * diffuseFactor) * spot.diffuse * mat.diffuse;
+  terms.specular = (coneFactor * attenuation * specFactor) * spot.specular * mat.specular;
   return terms;
+}
+
+SHADING_FN LightTerms spotLightContribution(IN(Material) mat, IN(vec3) positionView, IN(vec3) N,
+                                            IN(vec3) O, IN(SpotLight) spot, IN(ShadingConfig) cfg) {
+  return spotLightContributionInCone(mat, positionView, N, O, spot, spotCone(spot), cfg);
 }
 
 SHADING_FN LightTerms addLightTerms(IN(LightTerms) a, IN(LightTerms) b) {
