@@ -88,12 +88,6 @@ CameraModel::CameraModel(const scenes::Camera& camera, int width, int height)
   clipFromView_[3][2] = -(2.0 * f * n) / (f - n);
 }
 
-glm::dvec3 CameraModel::viewDirectionThrough(double x, double y) const {
-  const double ndcX = 2.0 * x / width_ - 1.0;
-  const double ndcY = 1.0 - 2.0 * y / height_;
-  return {ndcX * aspect_ * tanHalfFovY_, ndcY * tanHalfFovY_, -1.0};
-}
-
 glm::dvec2 CameraModel::imagePoint(const glm::dvec3& p, double depth) const {
   // viewDirectionThrough's x factor at ndc 1 is aspect * tan, its y factor tan.
   const double ax = aspect_ * tanHalfFovY_, ay = tanHalfFovY_;

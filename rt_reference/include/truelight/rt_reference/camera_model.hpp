@@ -55,4 +55,11 @@ class CameraModel {
 
 inline constexpr int kMaxImageSize = 16384;
 
+// Inline: the reference sets up every ray of a frame with it.
+inline glm::dvec3 CameraModel::viewDirectionThrough(double x, double y) const {
+  const double ndcX = 2.0 * x / width_ - 1.0;
+  const double ndcY = 1.0 - 2.0 * y / height_;
+  return {ndcX * aspect_ * tanHalfFovY_, ndcY * tanHalfFovY_, -1.0};
+}
+
 }  // namespace truelight::rt
