@@ -69,7 +69,6 @@ void validate(const scenes::Camera& camera, int width, int height) {
 CameraModel::CameraModel(const scenes::Camera& camera, int width, int height)
     : width_(width), height_(height) {
   validate(camera, width, height);
-  position_ = camera.position;
   near_ = camera.near;
   far_ = camera.far;
   const double yaw = radians(camera.yawDegrees);
@@ -92,12 +91,6 @@ glm::dvec2 CameraModel::imagePoint(const glm::dvec3& p, double depth) const {
   // viewDirectionThrough's x factor at ndc 1 is aspect * tan, its y factor tan.
   const double ax = aspect_ * tanHalfFovY_, ay = tanHalfFovY_;
   return {(p.x / (depth * ax) + 1.0) * 0.5 * width_, (1.0 - p.y / (depth * ay)) * 0.5 * height_};
-}
-
-Ray CameraModel::rayThroughPixelCentre(int column, int row) const {
-  const glm::dvec3 view = viewDirectionThrough(column + 0.5, row + 0.5);
-  const glm::dvec3 world = glm::dmat3(worldFromView_) * view;
-  return {position_, glm::normalize(world)};
 }
 
 }  // namespace truelight::rt

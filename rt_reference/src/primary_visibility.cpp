@@ -14,22 +14,18 @@ void traceTile(const RayScene& scene, const CameraModel& camera, int x0, int y0,
                std::vector<PrimaryHit>& out) {
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[16];
-  const glm::dvec3 origin = glm::dvec3(camera.worldFromView()[3]);
-  const glm::dmat3 worldFromView(camera.worldFromView());
   for (int i = 0; i < 16; ++i) {
     const int x = x0 + i % kTile, y = y0 + i / kTile;
     valid[i] = (x < camera.width() && y < camera.height()) ? -1 : 0;
-    const glm::dvec3 view = camera.viewDirectionThrough(x + 0.5, y + 0.5);
-    const double length = glm::length(view);  // view.z = -1: depth 1 at distance `length`
-    const glm::dvec3 direction = worldFromView * (view / length);
-    packet.ray.org_x[i] = static_cast<float>(origin.x);
-    packet.ray.org_y[i] = static_cast<float>(origin.y);
-    packet.ray.org_z[i] = static_cast<float>(origin.z);
-    packet.ray.dir_x[i] = static_cast<float>(direction.x);
-    packet.ray.dir_y[i] = static_cast<float>(direction.y);
-    packet.ray.dir_z[i] = static_cast<float>(direction.z);
-    packet.ray.tnear[i] = static_cast<float>(camera.near() * length);
-    packet.ray.tfar[i] = static_cast<float>(camera.far() * length);
+    const Ray ray = camera.rayThrough(x + 0.5, y + 0.5);
+    packet.ray.org_x[i] = static_cast<float>(ray.origin.x);
+    packet.ray.org_y[i] = static_cast<float>(ray.origin.y);
+    packet.ray.org_z[i] = static_cast<float>(ray.origin.z);
+    packet.ray.dir_x[i] = static_cast<float>(ray.direction.x);
+    packet.ray.dir_y[i] = static_cast<float>(ray.direction.y);
+    packet.ray.dir_z[i] = static_cast<float>(ray.direction.z);
+    packet.ray.tnear[i] = static_cast<float>(ray.tnear);
+    packet.ray.tfar[i] = static_cast<float>(ray.tfar);
     packet.ray.time[i] = 0.0f;
     packet.ray.mask[i] = 0xFFFFFFFFu;
     packet.ray.id[i] = static_cast<unsigned>(i);

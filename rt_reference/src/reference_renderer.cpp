@@ -950,18 +950,15 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
   }
 }
 
-// The ray through the image point (sx, sy), in double: from the eye, a unit direction, the
-// segment between the near and the far plane (view depth 1 at distance |view direction|, its
-// z being -1). Active.
+// The ray through the image point (sx, sy) (CameraModel::rayThrough) as an active segment.
 RaySegment rayThrough(const Frame& f, double sx, double sy) {
-  const glm::dvec3 view = f.camera.viewDirectionThrough(sx, sy);
-  const double length = glm::length(view);
+  const Ray r = f.camera.rayThrough(sx, sy);
   RaySegment ray;
   ray.active = true;
-  ray.origin = f.eye;
-  ray.direction = f.worldFromViewLinear * (view / length);
-  ray.tnear = f.camera.near() * length;
-  ray.tfar = f.camera.far() * length;
+  ray.origin = r.origin;
+  ray.direction = r.direction;
+  ray.tnear = r.tnear;
+  ray.tfar = r.tfar;
   return ray;
 }
 
@@ -1207,20 +1204,47 @@ struct IdPlane {
   const RayScene* set;
 };
 
+// The triangles an edge pass task looked at last and their screen planes: neighbouring edge
+// pixels look at the same few (a triangle's plane was built for each of its up to 8 neighbours).
+class EdgePlaneCache {
+ public:
+  struct Entry {
+    const RayScene* set = nullptr;
+    int surface = -1, triangle = -1;
+    TriangleRef tri;
+    ScreenPlane plane;
+  };
+
+  const Entry& get(const Frame& f, const RayScene& set, int surface, int triangle) {
+    Entry& e = entries_[(static_cast<unsigned>(triangle) * 7u + surface) % kEntries];
+    if (e.set != &set || e.surface != surface || e.triangle != triangle) {
+      e.set = &set;
+      e.surface = surface;
+      e.triangle = triangle;
+      e.tri = triangleOf(f, set, surface, triangle);
+      e.plane = ScreenPlane(f, e.tri);
+    }
+    return e;
+  }
+
+ private:
+  static constexpr unsigned kEntries = 32;
+  Entry entries_[kEntries];
+};
+
 // Pixel p is near an edge that changes what this layer shows when its centre is within
 // kEdgeDistancePixels of the boundary of its own triangle on the side of a neighbour q showing
 // something discontinuous, or within that distance outside q's triangle.
-bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
+bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y, EdgePlaneCache& cache) {
   const int w = f.camera.width(), hgt = f.camera.height();
   const EdgeIds& p = (*plane.pixels)[static_cast<std::size_t>(y) * w + x];
   const double cx = x + 0.5, cy = y + 0.5;
-  std::optional<TriangleRef> own;
+  // A copy: the cache may replace its entry while the neighbours are looked at.
+  std::optional<EdgePlaneCache::Entry> own;
   std::optional<std::array<double, 3>> ownDistances;
-  std::optional<ScreenPlane> ownPlane;
   if (p.*plane.surface >= 0) {
-    own = triangleOf(f, *plane.set, p.*plane.surface, p.*plane.triangle);
-    ownPlane.emplace(f, *own);
-    ownDistances = edgeDistances(*ownPlane, cx, cy);
+    own = cache.get(f, *plane.set, p.*plane.surface, p.*plane.triangle);
+    ownDistances = edgeDistances(own->plane, cx, cy);
   }
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
@@ -1228,15 +1252,15 @@ bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y) {
       if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= hgt) continue;
       const EdgeIds& q = (*plane.pixels)[static_cast<std::size_t>(qy) * w + qx];
       if (q.*plane.surface == p.*plane.surface && q.*plane.triangle == p.*plane.triangle) continue;
-      std::optional<TriangleRef> other;
       if (q.*plane.surface >= 0) {
-        other = triangleOf(f, *plane.set, q.*plane.surface, q.*plane.triangle);
-        if (own && continuous(*own, *other)) continue;
-        const auto d = edgeDistances(ScreenPlane(f, *other), cx, cy);
+        const EdgePlaneCache::Entry& other =
+            cache.get(f, *plane.set, q.*plane.surface, q.*plane.triangle);
+        if (own && continuous(own->tri, other.tri)) continue;
+        const auto d = edgeDistances(other.plane, cx, cy);
         if (d && std::min({(*d)[0], (*d)[1], (*d)[2]}) > -kEdgeDistancePixels) return true;
       }
       if (own && ownDistances) {
-        const auto dq = edgeDistances(*ownPlane, qx + 0.5, qy + 0.5);
+        const auto dq = edgeDistances(own->plane, qx + 0.5, qy + 0.5);
         for (int k = 0; k < 3; ++k) {
           const bool towardsQ = !dq || (*dq)[k] < 0.0;
           if (towardsQ && (*ownDistances)[k] < kEdgeDistancePixels) return true;
@@ -1567,13 +1591,16 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
       count = 0;
     };
     UniformNeighbourhoods neighbourhoods(pixels, w, h, rows.begin());
+    EdgePlaneCache cache;
     for (int y = rows.begin(); y != rows.end(); ++y) {
       if (y != rows.begin()) neighbourhoods.nextRow();
       for (int x = 0; x < w; ++x) {
         if (neighbourhoods.uniform(x)) continue;
         unsigned b = 0;
-        if (nearLayerEdge(f, opaque, x, y) || nearLayerEdge(f, glass, x, y)) b |= mask::kEdge;
-        if (nearLayerEdge(f, shells, x, y)) b |= mask::kOutline;
+        if (nearLayerEdge(f, opaque, x, y, cache) || nearLayerEdge(f, glass, x, y, cache)) {
+          b |= mask::kEdge;
+        }
+        if (nearLayerEdge(f, shells, x, y, cache)) b |= mask::kOutline;
         xs[count] = x;
         bits[count++] = b;
         if (count == kProbedPixels) flush(y);

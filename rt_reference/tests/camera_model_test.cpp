@@ -25,7 +25,7 @@ scenes::Camera makeCamera(double yaw, double pitch, glm::dvec3 position = {0.0, 
 // The centre of an odd-sized image is the centre of its middle pixel.
 glm::dvec3 centreRay(const scenes::Camera& camera) {
   const CameraModel model(camera, 101, 51);
-  return model.rayThroughPixelCentre(50, 25).direction;
+  return model.rayThrough(50.5, 25.5).direction;
 }
 
 void expectNear(const glm::dvec3& a, const glm::dvec3& b, double tolerance) {
@@ -76,7 +76,7 @@ TEST(CameraModel, RaysProjectBackOntoTheirPixelCentres) {
   const glm::dmat4 clipFromWorld = model.clipFromView() * model.viewFromWorld();
   for (int row : {0, 17, 90, 179}) {
     for (int column : {0, 1, 160, 319}) {
-      const Ray ray = model.rayThroughPixelCentre(column, row);
+      const Ray ray = model.rayThrough(column + 0.5, row + 0.5);
       for (double t : {0.5, 7.0, 60.0}) {
         const glm::dvec4 clip = clipFromWorld * glm::dvec4(ray.origin + t * ray.direction, 1.0);
         const double x = (clip.x / clip.w + 1.0) * 0.5 * width;

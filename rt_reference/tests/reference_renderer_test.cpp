@@ -349,7 +349,7 @@ scenes::Scene outlineScene() {
 
 // The distance from `centre` to the ray through pixel (x, y).
 double rayDistance(const CameraModel& camera, int x, int y, glm::dvec3 centre) {
-  const glm::dvec3 d = glm::normalize(camera.rayThroughPixelCentre(x, y).direction);
+  const glm::dvec3 d = glm::normalize(camera.rayThrough(x + 0.5, y + 0.5).direction);
   return glm::length(centre - glm::dot(centre, d) * d);
 }
 

@@ -16,19 +16,16 @@ namespace {
 // Whether a single ray through image point (x, y), set up as the frame sets up its packets' rays
 // (from the eye, between the near and far planes), meets the set anywhere.
 bool rayMeets(const RayScene& set, const CameraModel& camera, double x, double y) {
-  const glm::dvec3 view = camera.viewDirectionThrough(x, y);
-  const double length = glm::length(view);
-  const glm::dvec3 d = glm::dmat3(camera.worldFromView()) * (view / length);
-  const glm::dvec3 eye(camera.worldFromView()[3]);
+  const Ray ray = camera.rayThrough(x, y);  // the renderer's rays
   RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(eye.x);
-  rh.ray.org_y = static_cast<float>(eye.y);
-  rh.ray.org_z = static_cast<float>(eye.z);
-  rh.ray.dir_x = static_cast<float>(d.x);
-  rh.ray.dir_y = static_cast<float>(d.y);
-  rh.ray.dir_z = static_cast<float>(d.z);
-  rh.ray.tnear = static_cast<float>(camera.near() * length);
-  rh.ray.tfar = static_cast<float>(camera.far() * length);
+  rh.ray.org_x = static_cast<float>(ray.origin.x);
+  rh.ray.org_y = static_cast<float>(ray.origin.y);
+  rh.ray.org_z = static_cast<float>(ray.origin.z);
+  rh.ray.dir_x = static_cast<float>(ray.direction.x);
+  rh.ray.dir_y = static_cast<float>(ray.direction.y);
+  rh.ray.dir_z = static_cast<float>(ray.direction.z);
+  rh.ray.tnear = static_cast<float>(ray.tnear);
+  rh.ray.tfar = static_cast<float>(ray.tfar);
   rh.ray.mask = 0xFFFFFFFFu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   RTCIntersectContext context;

@@ -1,6 +1,6 @@
 // The reference's own camera: the course's view matrix and OpenGL's perspective, computed here
 // in double precision from the scene's camera parameters (never from the rasterizer's
-// matrices), and the ray through each pixel centre.
+// matrices), and the ray through each image point.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -12,6 +12,7 @@ namespace truelight::rt {
 struct Ray {
   glm::dvec3 origin{0.0};
   glm::dvec3 direction{0.0, 0.0, -1.0};  // unit, world space
+  double tnear = 0.0, tfar = 0.0;        // where it crosses the near and the far plane
 };
 
 class CameraModel {
@@ -37,8 +38,11 @@ class CameraModel {
   // Its inverse: the image point (x, y) of a view-space point at view depth `depth` (> 0; the
   // caller passes -p.z, or a clamped value for points cut at a plane).
   glm::dvec2 imagePoint(const glm::dvec3& p, double depth) const;
-  // The world-space ray through the centre of pixel (column, row).
-  Ray rayThroughPixelCentre(int column, int row) const;
+  // The world-space ray through the image point (x, y) (pixel centres at + 0.5), as the
+  // reference traces every ray: from the eye (worldFromView's translation), along the view
+  // direction divided by its length, between the near and the far plane (view depth 1 lies at
+  // distance |view direction|, whose z is -1).
+  Ray rayThrough(double x, double y) const;
 
  private:
   int width_;
@@ -47,7 +51,6 @@ class CameraModel {
   double far_;
   double tanHalfFovY_;
   double aspect_;
-  glm::dvec3 position_;
   glm::dmat4 viewFromWorld_;
   glm::dmat4 worldFromView_;
   glm::dmat4 clipFromView_;
@@ -55,11 +58,22 @@ class CameraModel {
 
 inline constexpr int kMaxImageSize = 16384;
 
-// Inline: the reference sets up every ray of a frame with it.
+// Inline: the reference sets up every ray of a frame with them.
 inline glm::dvec3 CameraModel::viewDirectionThrough(double x, double y) const {
   const double ndcX = 2.0 * x / width_ - 1.0;
   const double ndcY = 1.0 - 2.0 * y / height_;
   return {ndcX * aspect_ * tanHalfFovY_, ndcY * tanHalfFovY_, -1.0};
+}
+
+inline Ray CameraModel::rayThrough(double x, double y) const {
+  const glm::dvec3 view = viewDirectionThrough(x, y);
+  const double length = glm::length(view);
+  Ray ray;
+  ray.origin = glm::dvec3(worldFromView_[3]);
+  ray.direction = glm::dmat3(worldFromView_) * (view / length);
+  ray.tnear = near_ * length;
+  ray.tfar = far_ * length;
+  return ray;
 }
 
 }  // namespace truelight::rt
