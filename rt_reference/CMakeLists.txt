@@ -22,5 +22,5 @@ target_link_libraries(rt_reference PUBLIC scenes reports shared_shading embree T
 truelight_add_test(rt_reference_test LABEL cpu
   SOURCES tests/camera_model_test.cpp tests/primary_visibility_test.cpp
           tests/hypothesis_test.cpp tests/reference_renderer_test.cpp tests/texture_sampler_test.cpp
-          tests/tile_cover_test.cpp
+          tests/tile_cover_test.cpp tests/uniform_neighbourhoods_test.cpp
   LIBS rt_reference)

@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -25,6 +26,7 @@
 #include "truelight/rt_reference/ray_scene.hpp"
 #include "truelight/rt_reference/texture_sampler.hpp"
 #include "truelight/rt_reference/tile_cover.hpp"
+#include "truelight/rt_reference/uniform_neighbourhoods.hpp"
 #include "truelight/scenes/shading_material.hpp"
 #include "truelight/shading/lighting.hpp"
 
@@ -340,7 +342,7 @@ double levelUnlessMagnified(const scenes::Texture& texture, double rho) {
 // the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
 // is equation 8.7 with the exact derivatives at the sample. With `quad` (mipmaps), the nominal
 // and the least are levelUnlessMagnified (the least then minus the slack): below 0 their values
-// matter nowhere. Without, all three feed the NEAREST test's tolerance and are exact.
+// matter nowhere. Without, all three are exact (the greatest sets the NEAREST test's tolerance).
 void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& texture, double sx,
                     double sy, bool quad, double (&lambda)[3]) {
   const scenes::Image& level0 = texture.levels[0];
@@ -1306,12 +1308,15 @@ bool sameOrContinuous(const Frame& f, const RayScene& set, int surfaceA, int tri
 // Triangles smaller than a pixel can lie within kEdgeDistancePixels of a centre without showing
 // in any neighbour: where the neighbourhood shows an edge, four rays at that distance around the
 // centre look for them (the nearest opaque surface, and the outline drawn over it). Up to four
-// pixels of one row at a time, their sixteen rays one packet (the rays nearestAt traces).
+// pixels of one row at a time, their sixteen rays one packet: the rays nearestAt would trace one
+// by one. (Embree's packet and single-ray kernels need not pick the same triangle where a ray
+// meets two exactly on their shared edge; such a probe finds an edge either way.)
 constexpr int kProbesPerPixel = 4;
 constexpr int kProbedPixels = kPacketSize / kProbesPerPixel;
 
-void probeAround(const Frame& f, const std::vector<EdgeIds>& pixels, int y, const int* xs,
-                 int count, unsigned* bits) {
+void probeAround(const Frame& f, const std::vector<EdgeIds>& pixels, int y, std::span<const int> xs,
+                 std::span<unsigned> bits) {
+  const int count = static_cast<int>(xs.size());
   const double d = kEdgeDistancePixels;
   const double offsets[kProbesPerPixel][2] = {{d, 0.0}, {-d, 0.0}, {0.0, d}, {0.0, -d}};
   SegmentPacket rays;
@@ -1354,71 +1359,8 @@ bool sameIds(const EdgeIds& a, const EdgeIds& b) {
   return std::memcmp(&a, &b, sizeof(EdgeIds)) == 0;  // three 8-byte compares, no branches
 }
 
-// Which pixels' 3x3 neighbourhoods (clipped at the image's border) show more than one set of
-// ids, row after row: a neighbourhood is uniform where each of its rows is (the pixel equal to
-// its left and its right neighbour) and its middle column is; equality being transitive, that is
-// all nine equal. Two comparisons a pixel, each row's results kept for the next rows.
-class UniformNeighbourhoods {
- public:
-  UniformNeighbourhoods(const std::vector<EdgeIds>& pixels, int w, int h, int firstRow)
-      : pixels_(pixels),
-        w_(w),
-        h_(h),
-        y_(firstRow),
-        above_(w),
-        here_(w),
-        below_(w),
-        up_(w),
-        down_(w) {
-    if (y_ > 0) {
-      rowUniform(y_ - 1, above_);
-      columnSame(y_ - 1, up_);
-    }
-    rowUniform(y_, here_);
-    if (y_ + 1 < h_) {
-      rowUniform(y_ + 1, below_);
-      columnSame(y_, down_);
-    }
-  }
-
-  // Of the current row.
-  bool uniform(int x) const {
-    return here_[x] && (y_ == 0 || (above_[x] && up_[x])) &&
-           (y_ + 1 == h_ || (below_[x] && down_[x]));
-  }
-
-  void nextRow() {
-    ++y_;
-    std::swap(above_, here_);
-    std::swap(here_, below_);
-    std::swap(up_, down_);
-    if (y_ + 1 < h_) {
-      rowUniform(y_ + 1, below_);
-      columnSame(y_, down_);
-    }
-  }
-
- private:
-  // Per pixel of row y: equal to its left and to its right neighbour (where it has them).
-  void rowUniform(int y, std::vector<unsigned char>& out) const {
-    const EdgeIds* row = &pixels_[static_cast<std::size_t>(y) * w_];
-    bool left = true;
-    for (int x = 0; x < w_; ++x) {
-      const bool right = x + 1 == w_ || sameIds(row[x], row[x + 1]);
-      out[x] = left && right;
-      left = right;
-    }
-  }
-  // Per pixel of row y: equal to the pixel below it.
-  void columnSame(int y, std::vector<unsigned char>& out) const {
-    const EdgeIds* row = &pixels_[static_cast<std::size_t>(y) * w_];
-    for (int x = 0; x < w_; ++x) out[x] = sameIds(row[x], row[x + w_]);
-  }
-
-  const std::vector<EdgeIds>& pixels_;
-  int w_, h_, y_;
-  std::vector<unsigned char> above_, here_, below_;  // rowUniform of rows y - 1, y, y + 1
-  std::vector<unsigned char> up_, down_;             // columnSame of rows y - 1 and y
+struct SameIds {
+  bool operator()(const EdgeIds& a, const EdgeIds& b) const { return sameIds(a, b); }
 };
 
 // A triangle that passes within kEdgeDistancePixels of a pixel centre without covering any centre
@@ -1581,7 +1523,7 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
     unsigned bits[kProbedPixels];
     int count = 0;
     const auto flush = [&](int y) {
-      probeAround(f, pixels, y, xs, count, bits);
+      probeAround(f, pixels, y, std::span<const int>(xs, count), std::span<unsigned>(bits, count));
       for (int p = 0; p < count; ++p) {
         const std::size_t i = static_cast<std::size_t>(y) * w + xs[p];
         if (bits[p] != 0) {
@@ -1590,7 +1532,7 @@ void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPl
       }
       count = 0;
     };
-    UniformNeighbourhoods neighbourhoods(pixels, w, h, rows.begin());
+    UniformNeighbourhoods<EdgeIds, SameIds> neighbourhoods(pixels.data(), w, h, rows.begin());
     EdgePlaneCache cache;
     for (int y = rows.begin(); y != rows.end(); ++y) {
       if (y != rows.begin()) neighbourhoods.nextRow();

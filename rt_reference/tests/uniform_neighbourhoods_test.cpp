@@ -1,0 +1,65 @@
+#include "truelight/rt_reference/uniform_neighbourhoods.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace truelight::rt {
+namespace {
+
+// The definition: every pixel of the 3x3 neighbourhood (clipped at the border) equals the centre.
+bool uniformByDefinition(const std::vector<int>& p, int w, int h, int x, int y) {
+  for (int qy = std::max(y - 1, 0); qy <= std::min(y + 1, h - 1); ++qy) {
+    for (int qx = std::max(x - 1, 0); qx <= std::min(x + 1, w - 1); ++qx) {
+      if (p[static_cast<std::size_t>(qy) * w + qx] != p[static_cast<std::size_t>(y) * w + x]) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Images of few values in blocks (uniform regions and edges of every direction, single odd
+// pixels), every size down to one pixel wide or high, and every row a scan may start from (the
+// edge pass starts one per TBB range): each pixel as the definition says.
+TEST(UniformNeighbourhoods, EveryPixelAsTheDefinitionFromEveryFirstRow) {
+  std::uint64_t state = 7;
+  const auto next = [&](int n) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<int>((state >> 33) % static_cast<std::uint64_t>(n));
+  };
+  const int sizes[][2] = {{1, 1}, {1, 7}, {7, 1}, {2, 3}, {3, 2}, {5, 5}, {13, 9}, {40, 31}};
+  int uniform = 0, mixed = 0;
+  for (const auto& size : sizes) {
+    const int w = size[0], h = size[1];
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<int> p(static_cast<std::size_t>(w) * h);
+      const int block = 1 + next(4);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x)
+          p[static_cast<std::size_t>(y) * w + x] = (x / block + y / block) % 2;
+      }
+      for (int k = next(4); k > 0; --k) p[static_cast<std::size_t>(next(h)) * w + next(w)] = 2;
+      for (int first = 0; first < h; ++first) {
+        UniformNeighbourhoods<int, std::equal_to<int>> scan(p.data(), w, h, first);
+        for (int y = first; y < h; ++y) {
+          if (y != first) scan.nextRow();
+          for (int x = 0; x < w; ++x) {
+            const bool want = uniformByDefinition(p, w, h, x, y);
+            ASSERT_EQ(scan.uniform(x), want) << w << "x" << h << " trial " << trial << " first row "
+                                             << first << " pixel " << x << "," << y;
+            (want ? uniform : mixed) += 1;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(uniform, 1000);
+  EXPECT_GT(mixed, 1000);
+}
+
+}  // namespace
+}  // namespace truelight::rt
