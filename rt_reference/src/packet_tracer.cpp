@@ -59,20 +59,7 @@ void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPa
   for (int i = 0; i < kPacketSize; ++i) {
     const RaySegment& r = rays[i];
     valid[i] = r.active ? -1 : 0;
-    packet.ray.org_x[i] = static_cast<float>(r.origin.x);
-    packet.ray.org_y[i] = static_cast<float>(r.origin.y);
-    packet.ray.org_z[i] = static_cast<float>(r.origin.z);
-    packet.ray.dir_x[i] = static_cast<float>(r.direction.x);
-    packet.ray.dir_y[i] = static_cast<float>(r.direction.y);
-    packet.ray.dir_z[i] = static_cast<float>(r.direction.z);
-    packet.ray.tnear[i] = static_cast<float>(r.tnear);
-    packet.ray.tfar[i] = static_cast<float>(r.tfar);
-    packet.ray.time[i] = 0.0f;
-    packet.ray.mask[i] = 0xFFFFFFFFu;
-    packet.ray.id[i] = static_cast<unsigned>(i);
-    packet.ray.flags[i] = 0;
-    packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    setLane(packet, i, r);
   }
 }
 
@@ -105,6 +92,27 @@ void traceNearest(const RayScene& scene, const SegmentPacket& rays,
     out[i] = {static_cast<int>(p.packet.hit.geomID[i]), static_cast<int>(p.packet.hit.primID[i]),
               p.packet.ray.tfar[i], p.packet.hit.u[i], p.packet.hit.v[i]};
   }
+}
+
+SurfaceHit traceNearest(const RayScene& scene, const RaySegment& ray) {
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(ray.origin.x);
+  rh.ray.org_y = static_cast<float>(ray.origin.y);
+  rh.ray.org_z = static_cast<float>(ray.origin.z);
+  rh.ray.dir_x = static_cast<float>(ray.direction.x);
+  rh.ray.dir_y = static_cast<float>(ray.direction.y);
+  rh.ray.dir_z = static_cast<float>(ray.direction.z);
+  rh.ray.tnear = static_cast<float>(ray.tnear);
+  rh.ray.tfar = static_cast<float>(ray.tfar);
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(scene.handle(), &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
+  return {static_cast<int>(rh.hit.geomID), static_cast<int>(rh.hit.primID), rh.ray.tfar, rh.hit.u,
+          rh.hit.v};
 }
 
 void traceAny(const RayScene& scene, const SegmentPacket& rays,

@@ -4,6 +4,8 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include "truelight/rt_reference/packet_tracer.hpp"
+
 namespace truelight::rt {
 
 namespace {
@@ -17,21 +19,7 @@ void traceTile(const RayScene& scene, const CameraModel& camera, int x0, int y0,
   for (int i = 0; i < 16; ++i) {
     const int x = x0 + i % kTile, y = y0 + i / kTile;
     valid[i] = (x < camera.width() && y < camera.height()) ? -1 : 0;
-    const Ray ray = camera.rayThrough(x + 0.5, y + 0.5);
-    packet.ray.org_x[i] = static_cast<float>(ray.origin.x);
-    packet.ray.org_y[i] = static_cast<float>(ray.origin.y);
-    packet.ray.org_z[i] = static_cast<float>(ray.origin.z);
-    packet.ray.dir_x[i] = static_cast<float>(ray.direction.x);
-    packet.ray.dir_y[i] = static_cast<float>(ray.direction.y);
-    packet.ray.dir_z[i] = static_cast<float>(ray.direction.z);
-    packet.ray.tnear[i] = static_cast<float>(ray.tnear);
-    packet.ray.tfar[i] = static_cast<float>(ray.tfar);
-    packet.ray.time[i] = 0.0f;
-    packet.ray.mask[i] = 0xFFFFFFFFu;
-    packet.ray.id[i] = static_cast<unsigned>(i);
-    packet.ray.flags[i] = 0;
-    packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    setLane(packet, i, segmentOf(camera.rayThrough(x + 0.5, y + 0.5)));
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

@@ -952,18 +952,6 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
   }
 }
 
-// The ray through the image point (sx, sy) (CameraModel::rayThrough) as an active segment.
-RaySegment rayThrough(const Frame& f, double sx, double sy) {
-  const Ray r = f.camera.rayThrough(sx, sy);
-  RaySegment ray;
-  ray.active = true;
-  ray.origin = r.origin;
-  ray.direction = r.direction;
-  ray.tnear = r.tnear;
-  ray.tfar = r.tfar;
-  return ray;
-}
-
 // A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
 // glass hits (12 KB), the primary and the depth-fight segments (1.4 KB each) of a packet, not to
 // be initialized again for every packet (each is filled before it is read).
@@ -984,7 +972,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     const int x = x0 + i % kTileW, y = y0 + i / kTileW;
     sampleX[i] = x + offset.x;
     sampleY[i] = y + offset.y;
-    rays[i] = rayThrough(f, sampleX[i], sampleY[i]);
+    rays[i] = segmentOf(f.camera.rayThrough(sampleX[i], sampleY[i]));
     rays[i].active = x < camera.width() && y < camera.height();
     reset(out[i]);
   }
@@ -1273,28 +1261,12 @@ bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y, EdgePlane
   return false;
 }
 
-// The nearest hit of one ray through (sx, sy) (rayThrough, ending at tfar at the latest).
+// The nearest hit of one ray through (sx, sy) (CameraModel::rayThrough, ending at tfar at the
+// latest).
 SurfaceHit nearestAt(const Frame& f, const RayScene& set, double sx, double sy, double tfar) {
-  RaySegment ray = rayThrough(f, sx, sy);
+  RaySegment ray = segmentOf(f.camera.rayThrough(sx, sy));
   ray.tfar = std::min(tfar, ray.tfar);
-  RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(ray.origin.x);
-  rh.ray.org_y = static_cast<float>(ray.origin.y);
-  rh.ray.org_z = static_cast<float>(ray.origin.z);
-  rh.ray.dir_x = static_cast<float>(ray.direction.x);
-  rh.ray.dir_y = static_cast<float>(ray.direction.y);
-  rh.ray.dir_z = static_cast<float>(ray.direction.z);
-  rh.ray.tnear = static_cast<float>(ray.tnear);
-  rh.ray.tfar = static_cast<float>(ray.tfar);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  rtcIntersect1(set.handle(), &context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
-  return {static_cast<int>(rh.hit.geomID), static_cast<int>(rh.hit.primID), rh.ray.tfar, rh.hit.u,
-          rh.hit.v};
+  return traceNearest(set, ray);
 }
 
 bool sameOrContinuous(const Frame& f, const RayScene& set, int surfaceA, int triangleA,
@@ -1324,7 +1296,7 @@ void probeAround(const Frame& f, const std::vector<EdgeIds>& pixels, int y, std:
     const int p = i / kProbesPerPixel;
     if (p >= count) continue;  // inactive
     const double* o = offsets[i % kProbesPerPixel];
-    rays[i] = rayThrough(f, xs[p] + 0.5 + o[0], y + 0.5 + o[1]);
+    rays[i] = segmentOf(f.camera.rayThrough(xs[p] + 0.5 + o[0], y + 0.5 + o[1]));
   }
   std::array<SurfaceHit, kPacketSize> opaque, shell;
   traceNearest(f.opaque, rays, opaque);

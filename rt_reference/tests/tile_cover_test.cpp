@@ -8,30 +8,16 @@
 
 #include "test_scenes.hpp"
 #include "truelight/rt_reference/embree_device.hpp"
+#include "truelight/rt_reference/packet_tracer.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 namespace truelight::rt {
 namespace {
 
-// Whether a single ray through image point (x, y), set up as the frame sets up its packets' rays
+// Whether a single ray through image point (x, y), the ray the frame traces there
 // (from the eye, between the near and far planes), meets the set anywhere.
 bool rayMeets(const RayScene& set, const CameraModel& camera, double x, double y) {
-  const Ray ray = camera.rayThrough(x, y);  // the renderer's rays
-  RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(ray.origin.x);
-  rh.ray.org_y = static_cast<float>(ray.origin.y);
-  rh.ray.org_z = static_cast<float>(ray.origin.z);
-  rh.ray.dir_x = static_cast<float>(ray.direction.x);
-  rh.ray.dir_y = static_cast<float>(ray.direction.y);
-  rh.ray.dir_z = static_cast<float>(ray.direction.z);
-  rh.ray.tnear = static_cast<float>(ray.tnear);
-  rh.ray.tfar = static_cast<float>(ray.tfar);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  rtcIntersect1(set.handle(), &context, &rh);
-  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+  return traceNearest(set, segmentOf(camera.rayThrough(x, y))).surface >= 0;
 }
 
 // Every pixel, at its centre and at points near its corners (supersampled packets), whose ray

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "truelight/rt_reference/camera_model.hpp"
 #include "truelight/rt_reference/ray_scene.hpp"
 
 namespace truelight::rt {
@@ -47,8 +48,40 @@ struct HitList {
 
 using SegmentPacket = std::array<RaySegment, kPacketSize>;
 
+// Lane i of an Embree packet: the segment in float, its hit fields invalid (not its valid mask).
+inline void setLane(RTCRayHit16& packet, int i, const RaySegment& ray) {
+  packet.ray.org_x[i] = static_cast<float>(ray.origin.x);
+  packet.ray.org_y[i] = static_cast<float>(ray.origin.y);
+  packet.ray.org_z[i] = static_cast<float>(ray.origin.z);
+  packet.ray.dir_x[i] = static_cast<float>(ray.direction.x);
+  packet.ray.dir_y[i] = static_cast<float>(ray.direction.y);
+  packet.ray.dir_z[i] = static_cast<float>(ray.direction.z);
+  packet.ray.tnear[i] = static_cast<float>(ray.tnear);
+  packet.ray.tfar[i] = static_cast<float>(ray.tfar);
+  packet.ray.time[i] = 0.0f;
+  packet.ray.mask[i] = 0xFFFFFFFFu;
+  packet.ray.id[i] = static_cast<unsigned>(i);
+  packet.ray.flags[i] = 0;
+  packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+  packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+}
+
+// A camera ray (CameraModel::rayThrough) as an active segment between its near and far ends.
+inline RaySegment segmentOf(const Ray& ray) {
+  RaySegment s;
+  s.active = true;
+  s.origin = ray.origin;
+  s.direction = ray.direction;
+  s.tnear = ray.tnear;
+  s.tfar = ray.tfar;
+  return s;
+}
+
 void traceNearest(const RayScene& scene, const SegmentPacket& rays,
                   std::array<SurfaceHit, kPacketSize>& out);
+// The same for one segment, on its own (rtcIntersect1, no context flag): where few rays are
+// traced, far apart.
+SurfaceHit traceNearest(const RayScene& scene, const RaySegment& ray);
 // Whether each ray meets anything in its segment but what it excludes: an occlusion query,
 // which stops at the first hit it accepts.
 void traceAny(const RayScene& scene, const SegmentPacket& rays, std::array<bool, kPacketSize>& out);
