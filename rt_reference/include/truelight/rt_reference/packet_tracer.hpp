@@ -3,6 +3,8 @@
 // (rtcOccluded16); and every hit in a segment, collected by a context filter function that
 // records each candidate and rejects it so that traversal goes on. Embree may report one triangle
 // more than once (spatial splits); the collected hits are deduplicated and sorted by distance.
+// Also the nearest hit of one segment on its own (rtcIntersect1), and the set-up of a packet's
+// lane from a segment and of a segment from a camera ray, which every trace shares.
 #pragma once
 
 #include <array>
