@@ -95,6 +95,7 @@ void traceNearest(const RayScene& scene, const SegmentPacket& rays,
 }
 
 SurfaceHit traceNearest(const RayScene& scene, const RaySegment& ray) {
+  if (!ray.active) return {};
   RTCRayHit rh{};
   rh.ray.org_x = static_cast<float>(ray.origin.x);
   rh.ray.org_y = static_cast<float>(ray.origin.y);

@@ -342,7 +342,8 @@ double levelUnlessMagnified(const scenes::Texture& texture, double rho) {
 // the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
 // is equation 8.7 with the exact derivatives at the sample. With `quad` (mipmaps), the nominal
 // and the least are levelUnlessMagnified (the least then minus the slack): below 0 their values
-// matter nowhere. Without, all three are exact (the greatest sets the NEAREST test's tolerance).
+// matter nowhere. Without, they are the nominal value and it -/+ kLodSlack (the greatest sets the
+// NEAREST test's tolerance).
 void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& texture, double sx,
                     double sy, bool quad, double (&lambda)[3]) {
   const scenes::Image& level0 = texture.levels[0];

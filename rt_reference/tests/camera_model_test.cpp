@@ -84,6 +84,13 @@ TEST(CameraModel, RaysProjectBackOntoTheirPixelCentres) {
         EXPECT_NEAR(x, column + 0.5, 1e-8) << "pixel " << column << "," << row << " t " << t;
         EXPECT_NEAR(y, row + 0.5, 1e-8) << "pixel " << column << "," << row << " t " << t;
       }
+      // The ray is unit and its segment's ends lie on the near and the far plane.
+      EXPECT_NEAR(glm::length(ray.direction), 1.0, 1e-14);
+      const auto depth = [&](double t) {
+        return -(model.viewFromWorld() * glm::dvec4(ray.origin + t * ray.direction, 1.0)).z;
+      };
+      EXPECT_NEAR(depth(ray.tnear), model.near(), 1e-12 * model.far());
+      EXPECT_NEAR(depth(ray.tfar), model.far(), 1e-12 * model.far());
     }
   }
 }

@@ -14,8 +14,8 @@
 namespace truelight::rt {
 namespace {
 
-// Whether a single ray through image point (x, y), the ray the frame traces there
-// (from the eye, between the near and far planes), meets the set anywhere.
+// Whether the ray the frame traces through image point (x, y), from the eye between the near and
+// far planes, meets the set anywhere (traced on its own).
 bool rayMeets(const RayScene& set, const CameraModel& camera, double x, double y) {
   return traceNearest(set, segmentOf(camera.rayThrough(x, y))).surface >= 0;
 }

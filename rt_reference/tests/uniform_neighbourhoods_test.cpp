@@ -1,8 +1,10 @@
 #include "truelight/rt_reference/uniform_neighbourhoods.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -22,9 +24,42 @@ bool uniformByDefinition(const std::vector<int>& p, int w, int h, int x, int y) 
   return true;
 }
 
-// Images of few values in blocks (uniform regions and edges of every direction, single odd
-// pixels), every size down to one pixel wide or high, and every row a scan may start from (the
-// edge pass starts one per TBB range): each pixel as the definition says.
+// Every pixel as the definition says, from every row a scan may start at (the edge pass starts
+// one per TBB range).
+void expectAsDefined(const std::vector<int>& p, int w, int h, int& uniform, int& mixed) {
+  for (int first = 0; first < h; ++first) {
+    UniformNeighbourhoods<int, std::equal_to<int>> scan(p.data(), w, h, first);
+    for (int y = first; y < h; ++y) {
+      if (y != first) scan.nextRow();
+      for (int x = 0; x < w; ++x) {
+        const bool want = uniformByDefinition(p, w, h, x, y);
+        ASSERT_EQ(scan.uniform(x), want)
+            << w << "x" << h << " first row " << first << " pixel " << x << "," << y;
+        (want ? uniform : mixed) += 1;
+      }
+    }
+  }
+}
+
+// One odd pixel: each of its eight neighbours differs from it alone, the four diagonal ones only
+// diagonally; at the corners and sides of the image too.
+TEST(UniformNeighbourhoods, OneOddPixelAnywhere) {
+  int uniform = 0, mixed = 0;
+  for (const int w : {1, 2, 5}) {
+    for (const int h : {1, 3, 5}) {
+      for (int i = 0; i < w * h; ++i) {
+        std::vector<int> p(static_cast<std::size_t>(w) * h, 0);
+        p[static_cast<std::size_t>(i)] = 1;
+        expectAsDefined(p, w, h, uniform, mixed);
+      }
+    }
+  }
+  EXPECT_GT(uniform, 50);
+  EXPECT_GT(mixed, 200);
+}
+
+// Images of few values in blocks (uniform regions and edges of every direction, a few odd
+// pixels) of 8 sizes down to one pixel wide or high.
 TEST(UniformNeighbourhoods, EveryPixelAsTheDefinitionFromEveryFirstRow) {
   std::uint64_t state = 7;
   const auto next = [&](int n) {
@@ -39,22 +74,13 @@ TEST(UniformNeighbourhoods, EveryPixelAsTheDefinitionFromEveryFirstRow) {
       std::vector<int> p(static_cast<std::size_t>(w) * h);
       const int block = 1 + next(4);
       for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x)
+        for (int x = 0; x < w; ++x) {
           p[static_cast<std::size_t>(y) * w + x] = (x / block + y / block) % 2;
-      }
-      for (int k = next(4); k > 0; --k) p[static_cast<std::size_t>(next(h)) * w + next(w)] = 2;
-      for (int first = 0; first < h; ++first) {
-        UniformNeighbourhoods<int, std::equal_to<int>> scan(p.data(), w, h, first);
-        for (int y = first; y < h; ++y) {
-          if (y != first) scan.nextRow();
-          for (int x = 0; x < w; ++x) {
-            const bool want = uniformByDefinition(p, w, h, x, y);
-            ASSERT_EQ(scan.uniform(x), want) << w << "x" << h << " trial " << trial << " first row "
-                                             << first << " pixel " << x << "," << y;
-            (want ? uniform : mixed) += 1;
-          }
         }
       }
+      for (int k = next(4); k > 0; --k) p[static_cast<std::size_t>(next(h)) * w + next(w)] = 2;
+      SCOPED_TRACE("trial " + std::to_string(trial));
+      expectAsDefined(p, w, h, uniform, mixed);
     }
   }
   EXPECT_GT(uniform, 1000);

@@ -3,8 +3,8 @@
 // (rtcOccluded16); and every hit in a segment, collected by a context filter function that
 // records each candidate and rejects it so that traversal goes on. Embree may report one triangle
 // more than once (spatial splits); the collected hits are deduplicated and sorted by distance.
-// Also the nearest hit of one segment on its own (rtcIntersect1), and the set-up of a packet's
-// lane from a segment and of a segment from a camera ray, which every trace shares.
+// Also the nearest hit of one segment on its own (rtcIntersect1), the set-up of a packet's lane
+// from a segment (the packet traces and the visibility pass) and of a segment from a camera ray.
 #pragma once
 
 #include <array>
@@ -82,7 +82,7 @@ inline RaySegment segmentOf(const Ray& ray) {
 void traceNearest(const RayScene& scene, const SegmentPacket& rays,
                   std::array<SurfaceHit, kPacketSize>& out);
 // The same for one segment, on its own (rtcIntersect1, no context flag): where few rays are
-// traced, far apart.
+// traced, far apart. An inactive segment has no hit. An inactive segment has no hit.
 SurfaceHit traceNearest(const RayScene& scene, const RaySegment& ray);
 // Whether each ray meets anything in its segment but what it excludes: an occlusion query,
 // which stops at the first hit it accepts.
