@@ -284,15 +284,39 @@ glm::dvec2 uvAt(const TriangleData& t, const glm::dvec3& b) {
   return uv;
 }
 
+// A direct-mapped cache of per-triangle entries (each with the members set, surface and
+// triangle naming the triangle it holds): neighbouring pixels mostly look at the same few.
+template <class Entry, unsigned kEntries>
+class TriangleSlots {
+ public:
+  // The entry of (set, surface, triangle); `fill(entry)` where its slot held another triangle.
+  template <class Fill>
+  Entry& get(const RayScene& set, int surface, int triangle, const Fill& fill) {
+    Entry& e = entries_[(static_cast<unsigned>(triangle) * 7u + surface) % kEntries];
+    if (e.set != &set || e.surface != surface || e.triangle != triangle) {
+      e.set = &set;
+      e.surface = surface;
+      e.triangle = triangle;
+      fill(e);
+    }
+    return e;
+  }
+
+ private:
+  Entry entries_[kEntries];
+};
+
 class TriangleCache {
  public:
   TriangleData& get(const Frame& f, const RayScene& set, int surface, int triangle,
                     const SurfaceLook& look) {
-    TriangleData& d = entries_[(static_cast<unsigned>(triangle) * 7u + surface) % kEntries];
-    if (d.set == &set && d.surface == surface && d.triangle == triangle) return d;
-    d.set = &set;
-    d.surface = surface;
-    d.triangle = triangle;
+    return slots_.get(set, surface, triangle,
+                      [&](TriangleData& d) { fill(f, set, surface, triangle, look, d); });
+  }
+
+ private:
+  static void fill(const Frame& f, const RayScene& set, int surface, int triangle,
+                   const SurfaceLook& look, TriangleData& d) {
     for (TriangleData::QuadBounds& q : d.quads) q = TriangleData::QuadBounds{};
     d.tri = triangleOf(f, set, surface, triangle);
     d.plane = ScreenPlane(f, d.tri);
@@ -313,12 +337,9 @@ class TriangleCache {
       d.maxInverseDepth = std::max(d.maxInverseDepth, 1.0 / w);
       d.maxUvOverDepth = glm::max(d.maxUvOverDepth, glm::abs(d.uv[k]) / w);
     }
-    return d;
   }
 
- private:
-  static constexpr unsigned kEntries = 8;
-  TriangleData entries_[kEntries];
+  TriangleSlots<TriangleData, 8> slots_;
 };
 
 // ---- Texturing ------------------------------------------------------------------------------
@@ -953,6 +974,12 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
   }
 }
 
+// Whether the shells may be drawn in front of the opaque hit `opaque` (surface -1: none): the
+// stencil is 1 where an outlined object's fragment was drawn, and the shells only draw elsewhere.
+bool stencilLetsShells(const Frame& f, const SurfaceHit& opaque) {
+  return opaque.surface < 0 || !f.opaque.surfaces()[opaque.surface].outlined;
+}
+
 // A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
 // glass hits (12 KB), the primary and the depth-fight segments (1.4 KB each) of a packet, not to
 // be initialized again for every packet (each is filled before it is read).
@@ -1011,15 +1038,15 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     fightRays[i].excludeTriangle = opaqueHits[i].triangle;
     fightRays[i].excludeAt = opaqueHits[i].t;
   }
-  // The shells where the stencil is 1 (no outlined object's fragment there), in front of the
-  // opaque surface; none where no shell projects. An inactive ray has no hit.
+  // The shells where the stencil lets them, in front of the opaque surface; none where no shell
+  // projects. An inactive ray has no hit.
   if (f.shells.surfaces().empty() || !f.shellTiles->covers(x0 / kTileW, y0 / kTileH)) {
     for (SurfaceHit& hit : shellHits) hit = SurfaceHit{};
   } else {
     SegmentPacket shellRays = rays;
     for (int i = 0; i < kPacketSize; ++i) {
       if (!rays[i].active || opaqueHits[i].surface < 0) continue;
-      shellRays[i].active = !opaqueTri[i].surface->outlined;
+      shellRays[i].active = stencilLetsShells(f, opaqueHits[i]);
       shellRays[i].tfar = opaqueHits[i].t;
     }
     traceNearest(f.shells, shellRays, shellHits);
@@ -1207,20 +1234,14 @@ class EdgePlaneCache {
   };
 
   const Entry& get(const Frame& f, const RayScene& set, int surface, int triangle) {
-    Entry& e = entries_[(static_cast<unsigned>(triangle) * 7u + surface) % kEntries];
-    if (e.set != &set || e.surface != surface || e.triangle != triangle) {
-      e.set = &set;
-      e.surface = surface;
-      e.triangle = triangle;
+    return slots_.get(set, surface, triangle, [&](Entry& e) {
       e.tri = triangleOf(f, set, surface, triangle);
       e.plane = ScreenPlane(f, e.tri);
-    }
-    return e;
+    });
   }
 
  private:
-  static constexpr unsigned kEntries = 32;
-  Entry entries_[kEntries];
+  TriangleSlots<Entry, 32> slots_;
 };
 
 // Pixel p is near an edge that changes what this layer shows when its centre is within
@@ -1303,8 +1324,8 @@ void probeAround(const Frame& f, const std::vector<EdgeIds>& pixels, int y, std:
   traceNearest(f.opaque, rays, opaque);
   SegmentPacket shellRays = rays;
   for (int i = 0; i < kPacketSize; ++i) {
-    const bool stencil = opaque[i].surface >= 0 && f.opaque.surfaces()[opaque[i].surface].outlined;
-    shellRays[i].active = rays[i].active && !stencil && !f.shells.surfaces().empty();
+    shellRays[i].active =
+        rays[i].active && !f.shells.surfaces().empty() && stencilLetsShells(f, opaque[i]);
     if (opaque[i].surface >= 0) shellRays[i].tfar = std::min(opaque[i].t, rays[i].tfar);
   }
   if (std::any_of(shellRays.begin(), shellRays.end(),
@@ -1355,10 +1376,10 @@ std::optional<double> drawnBefore(const Frame& f, const RayScene& set, double sx
   double tfar = std::numeric_limits<double>::max();
   if (&set == &f.opaque) return tfar;
   const SurfaceHit opaque = nearestAt(f, f.opaque, sx, sy, tfar);
-  const bool stencil = opaque.surface >= 0 && f.opaque.surfaces()[opaque.surface].outlined;
+  const bool shellsDrawn = stencilLetsShells(f, opaque);
   if (opaque.surface >= 0) tfar = opaque.t;
-  if (&set == &f.shells) return stencil ? std::nullopt : std::optional<double>(tfar);
-  if (!stencil && !f.shells.surfaces().empty()) {
+  if (&set == &f.shells) return shellsDrawn ? std::optional<double>(tfar) : std::nullopt;
+  if (shellsDrawn && !f.shells.surfaces().empty()) {
     const SurfaceHit shell = nearestAt(f, f.shells, sx, sy, tfar);
     if (shell.surface >= 0) tfar = std::min(tfar, shell.t);
   }

@@ -82,7 +82,7 @@ inline RaySegment segmentOf(const Ray& ray) {
 void traceNearest(const RayScene& scene, const SegmentPacket& rays,
                   std::array<SurfaceHit, kPacketSize>& out);
 // The same for one segment, on its own (rtcIntersect1, no context flag): where few rays are
-// traced, far apart. An inactive segment has no hit. An inactive segment has no hit.
+// traced, far apart. An inactive segment has no hit.
 SurfaceHit traceNearest(const RayScene& scene, const RaySegment& ray);
 // Whether each ray meets anything in its segment but what it excludes: an occlusion query,
 // which stops at the first hit it accepts.
