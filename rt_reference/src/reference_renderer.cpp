@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <span>
 #include <vector>
@@ -100,11 +99,10 @@ struct Frame {
   sh::ShadingConfig config{};
   sh::ShadingConfig unbanded{};
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
-  double spotCullCosine[sh::kMaxSpotLights]{};   // cos of each spot's outer cone edge
   sh::SpotCone spotCones[sh::kMaxSpotLights]{};  // sh::spotCone of each spot of the rig
-  // For the mask: -normalize(spot.direction) of the float view-space lights, and whether each
-  // spot has specular light; the sun's L, whether it has light at all, diffuse or specular.
-  glm::dvec3 maskSpotDirection[sh::kMaxSpotLights]{};
+  double spotCullCosine[sh::kMaxSpotLights]{};   // the cos of its outer cone edge (its model's)
+  // For the mask: whether each spot has specular light; the sun's L, whether it has light at
+  // all, diffuse or specular.
   bool spotSpecular[sh::kMaxSpotLights]{};
   glm::vec3 sunToLight{0.0f};
   bool sunOn = false;   // any colour (ambient included) non-zero
@@ -596,7 +594,8 @@ void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& position
     if (full && d > 0.0) {
       const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
       if (f.config.spotModel == sh::SPOT_OPENGL &&
-          std::abs(glm::dot(Ld, f.maskSpotDirection[i]) - f.spotCullCosine[i]) < kConeTolerance) {
+          std::abs(glm::dot(Ld, glm::dvec3(f.spotCones[i].axis)) - f.spotCullCosine[i]) <
+              kConeTolerance) {
         bits |= mask::kSpotCone;
       }
       if (f.spotSpecular[i] && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
@@ -1811,14 +1810,11 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   for (int i = 0; i < f.rig.spotCount; ++i) {
     const sh::SpotLight& spot = f.rig.spots[i];
     // The cone at every point (the no-attenuation hypothesis moves a spot's position only).
-    f.spotCones[i] = sh::spotCone(spot);
-    f.maskSpotDirection[i] = -glm::normalize(glm::dvec3(spot.direction));
+    const sh::SpotCone& cone = f.spotCones[i] = sh::spotCone(spot);
     f.spotSpecular[i] = glm::length(spot.specular) > 0.0f;
-    const double cosDelta =
-        std::max(std::cos(static_cast<double>(spot.openingAngle) * std::numbers::pi / 180.0), 0.0);
     f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
-                              ? std::pow(cosDelta, 1.01 + 0.5 * spot.exponent)
-                              : cosDelta;
+                              ? sh::direct3DOuterCosine(cone.cosDelta, spot.exponent)
+                              : cone.cosDelta;
   }
   const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);
   f.opaqueLooks = surfaceLooks(f, opaque, objects);

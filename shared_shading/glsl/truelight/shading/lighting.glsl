@@ -150,12 +150,18 @@ SHADING_FN float openGLSpotFactor(IN(vec3) L, IN(vec3) spotDir, float cosDelta, 
   return 0.0f;
 }
 
-// The course's Direct3D-like model: a smooth edge from cosOuter = (cos delta)^(1.01 + c/2) (a
-// slightly wider cone, wider for sharper spots) up to cosInner = cos delta; full inside.
+// The Direct3D-like model's outer cone, cosOuter = (cos delta)^(1.01 + c/2): a slightly wider
+// cone, wider for sharper spots. No light reaches beyond it.
+SHADING_FN float direct3DOuterCosine(float cosDelta, float exponent) {
+  return safePow(cosDelta, 1.01f + 0.5f * exponent);
+}
+
+// The course's Direct3D-like model: a smooth edge from cosOuter up to cosInner = cos delta; full
+// inside.
 SHADING_FN float direct3DSpotFactor(IN(vec3) L, IN(vec3) spotDir, float cosDelta, float exponent) {
   float cosGamma = dot(L, spotDir);
   float cosInner = cosDelta;
-  float cosOuter = safePow(cosDelta, 1.01f + 0.5f * exponent);
+  float cosOuter = direct3DOuterCosine(cosDelta, exponent);
   return safeSmoothstep(cosOuter, cosInner, cosGamma);
 }
 
