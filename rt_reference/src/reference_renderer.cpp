@@ -579,7 +579,9 @@ bool mayReach(const glm::dvec3& toLight, const glm::dvec3& direction, double k) 
 // The spots reaching positionView and, where `full`, their mask bits at that point (the cone
 // edge; the terminator and the specular power of a spot with specular light, on the unit N, O). A
 // spot that does not reach the point adds exactly 0 however close to its edge or terminator the
-// point lies.
+// point lies. One at or beyond the attenuation's end adds its ambient term only (N takes no part
+// in it), so neither its terminator nor its specular power can matter there: within float
+// rounding of that end the attenuation is below 1e-9.
 void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
              const glm::vec3& N, const glm::vec3& O, bool full, ReachingSpots& out,
              unsigned& bits) {
@@ -591,6 +593,8 @@ void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& position
     }
     const double d = glm::length(toLight);
     out.terminator[out.count] = false;
+    const bool attenuated =
+        d >= sh::kAttenuationEnd && hypothesisOf(f) != Hypothesis::NoAttenuation;
     if (full && d > 0.0) {
       const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
       if (f.config.spotModel == sh::SPOT_OPENGL &&
@@ -598,12 +602,12 @@ void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& position
               kConeTolerance) {
         bits |= mask::kSpotCone;
       }
-      if (f.spotSpecular[i] && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
+      const bool specular = f.spotSpecular[i] && !attenuated;
+      if (specular && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
         bits |= mask::kTerminator;
         out.terminator[out.count] = true;
       }
-      if (f.spotSpecular[i] &&
-          powerIllConditioned(f, mat, f.rig.spots[i].specular, N, toFloat(Ld), O)) {
+      if (specular && powerIllConditioned(f, mat, f.rig.spots[i].specular, N, toFloat(Ld), O)) {
         bits |= mask::kSpecularPower;
       }
     }

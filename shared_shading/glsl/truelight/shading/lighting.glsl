@@ -224,6 +224,9 @@ SHADING_FN SpotCone spotCone(IN(SpotLight) spot) {
 // annex's spotDir = -direction. The spot factor scales all three terms (ambient included), the
 // distance attenuation the diffuse and specular ones. A point exactly at the spot gets nothing.
 // `cone` is spotCone(spot).
+// Where coneFactor * attenuation is 0 (beyond the attenuation's end, outside the cone) the
+// diffuse and specular terms are 0 without their factors: the same values, since the factors
+// are finite and >= 0 and would be multiplied by that 0 first.
 SHADING_FN LightTerms spotLightContributionInCone(IN(Material) mat, IN(vec3) positionView,
                                                   IN(vec3) N, IN(vec3) O, IN(SpotLight) spot,
                                                   IN(SpotCone) cone, IN(ShadingConfig) cfg) {
@@ -231,12 +234,17 @@ SHADING_FN LightTerms spotLightContributionInCone(IN(Material) mat, IN(vec3) pos
   vec3 L = safeNormalize(toLight, vec3(0.0f));
   float coneFactor = spotFactor(cfg.spotModel, L, cone.axis, cone.cosDelta, spot.exponent);
   float attenuation = distanceAttenuation(length(toLight));
-  float diffuseFactor = lambertFactor(N, L);
-  float specFactor = specularFactor(cfg.specularModel, N, L, O, mat.shininess);
+  float reach = coneFactor * attenuation;
   LightTerms terms;
   terms.ambient = coneFactor * spot.ambient * mat.ambient;
-  terms.diffuse = (coneFactor * attenuation * diffuseFactor) * spot.diffuse * mat.diffuse;
-  terms.specular = (coneFactor * attenuation * specFactor) * spot.specular * mat.specular;
+  terms.diffuse = vec3(0.0f);
+  terms.specular = vec3(0.0f);
+  if (reach > 0.0f) {
+    float diffuseFactor = lambertFactor(N, L);
+    float specFactor = specularFactor(cfg.specularModel, N, L, O, mat.shininess);
+    terms.diffuse = (reach * diffuseFactor) * spot.diffuse * mat.diffuse;
+    terms.specular = (reach * specFactor) * spot.specular * mat.specular;
+  }
   return terms;
 }
 
