@@ -216,6 +216,30 @@ TEST(ShadeFragment, SpotStraightAbove) {
   EXPECT_EQ(vec3(color), vec3(0.0f));
 }
 
+// The same spot on its axis at distance d from the point: the attenuation halves the diffuse and
+// specular terms at 8.5 units and leaves exactly none from 10 on; the ambient term is the spot
+// factor's alone (1 on the axis) at every distance.
+TEST(LightTerms, SpotTermsAcrossTheAttenuation) {
+  Material mat{vec3(0.0f), vec3(0.2f), vec3(0.5f, 0.6f, 0.7f), vec3(0.3f), 10.0f};
+  const ShadingConfig cfg = defaultShadingConfig();
+  const vec3 point(0, -1, 0), N(0, 1, 0), O(0, 1, 0);  // L = N = O: both factors are 1
+  for (float d : {3.0f, 8.5f, 10.0f, 12.0f, 1e6f}) {
+    SpotLight spot{vec3(0.2f), vec3(1.0f, 0.5f, 0.0f), vec3(0, 0, 1), point + vec3(0, d, 0),
+                   vec3(0, -1, 0), 2.0f, 30.0f};
+    const LightTerms t = spotLightContribution(mat, point, N, O, spot, cfg);
+    const float a = distanceAttenuation(d);
+    EXPECT_EQ(a, d <= 7.0f ? 1.0f : d >= 10.0f ? 0.0f : 0.5f) << d;
+    EXPECT_NEAR(t.ambient.x, 0.2f * 0.2f, kEps) << d;
+    EXPECT_NEAR(t.diffuse.x, a * 1.0f * 0.5f, kEps) << d;
+    EXPECT_NEAR(t.diffuse.y, a * 0.5f * 0.6f, kEps) << d;
+    EXPECT_NEAR(t.specular.z, a * 1.0f * 0.3f, kEps) << d;
+    if (d >= 10.0f) {
+      EXPECT_EQ(t.diffuse, vec3(0.0f)) << d;
+      EXPECT_EQ(t.specular, vec3(0.0f)) << d;
+    }
+  }
+}
+
 TEST(ShadeFragment, ZeroNormalShadesLikeViewUp) {
   Material mat{vec3(0.0f), vec3(0.2f), vec3(0.5f), vec3(0.3f), 10.0f};
   DirectionalLight sun{vec3(0.1f), vec3(1.0f), vec3(0.5f), unit(0.3f, -1, 0.2f)};
