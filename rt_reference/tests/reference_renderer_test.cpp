@@ -123,6 +123,48 @@ TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
   EXPECT_GT(widest, 0.05);  // the highlight on the square's left half (R.O up to 0.37, s = 2)
 }
 
+// A spot in the square's plane, shining along it, meets every point at the terminator (N.L = 0).
+// Within its reach the point is flagged and its range holds the specular term of either side; a
+// spot beyond the attenuation's end (10 units) adds its ambient term only, on either side of the
+// terminator, so nothing is flagged there and the range is the colour itself.
+TEST(ReferenceRenderer, SpotBeyondItsAttenuationSetsNoTerminatorBit) {
+  const auto render = [](float spotX) {
+    scenes::Scene scene = headOnSquare(glm::vec3(0.2f), glm::vec3(0.6f));
+    scene.lights.sun.reset();
+    scene.materials[0].specular = glm::vec3(1.0f);
+    scene.materials[0].shininess = 2.0f;
+    scenes::SpotLight spot;
+    spot.name = "grazing";
+    spot.ambient = glm::vec3(0.1f);
+    spot.diffuse = glm::vec3(0.5f);
+    spot.specular = glm::vec3(1.0f);
+    spot.position = {spotX, 0.0f, -5.0f};
+    spot.direction = {1.0f, 0.0f, 0.0f};
+    spot.openingAngleDegrees = 80.0f;
+    scene.lights.spots.push_back(spot);
+    ReferenceSettings settings;
+    settings.celLevels = 0;
+    return renderReference(scene, 0, 33, 33, settings);
+  };
+  // The square spans x in [-2, 2]: the spot 3 to 7 units from it, then 11 to 15.
+  const reports::LayeredImage nearSpot = render(-5.0f), farSpot = render(-13.0f);
+  int covered = 0, nearFlagged = 0;
+  for (int y = 0; y < 33; ++y) {
+    for (int x = 0; x < 33; ++x) {
+      if (value(farSpot, "object.id", x, y) < 0) continue;
+      ++covered;
+      const unsigned nearBits = static_cast<unsigned>(value(nearSpot, "mask.bits", x, y));
+      if (nearBits & layers::mask::kTerminator) ++nearFlagged;
+      const unsigned farBits = static_cast<unsigned>(value(farSpot, "mask.bits", x, y));
+      EXPECT_EQ(farBits & layers::mask::kTerminator, 0u) << x << "," << y;
+      EXPECT_EQ(pixel(farSpot, layers::kColorLodMin, x, y), pixel(farSpot, layers::kColor, x, y));
+      EXPECT_EQ(pixel(farSpot, layers::kColorLodMax, x, y), pixel(farSpot, layers::kColor, x, y));
+    }
+  }
+  EXPECT_EQ(covered, 13 * 13);
+  EXPECT_EQ(nearFlagged, covered);
+}
+
 // A thin slab far away (60 x 60 m at 50 m): its front and back faces are 0.02 apart, a fraction of
 // a depth-buffer step at 50 m with a near plane of 1e-4 (0.9 m), so the back face may win the depth
 // test (no face culling) and its pixels are ill-conditioned, although both faces are of one object.
