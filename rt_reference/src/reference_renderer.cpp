@@ -117,6 +117,9 @@ struct Frame {
   glm::dmat4 view{1.0};
   // The world-space ray direction through image point (x, y) is x Dx + y Dy + D0.
   glm::dvec3 screenDx{0.0}, screenDy{0.0}, screenD0{0.0};
+  // The depth-fight window along a ray is fightWindowScale t^2 / tnear (renderPacket):
+  // kDepthSteps depthStep(1) near.
+  double fightWindowScale = 0.0;
 };
 
 Hypothesis hypothesisOf(const Frame& f) {
@@ -1029,8 +1032,10 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       exact[i] = {true, opaqueHits[i].t, {1.0 - u - v, u, v}};
     }
     if (!full) continue;
-    const double depth = exact[i].t / (rays[i].tnear / camera.near());
-    const double window = kDepthSteps * depthStep(camera, depth) * (rays[i].tnear / camera.near());
+    // kDepthSteps depth steps at the hit's view depth t / k as a distance along the ray (k =
+    // tnear / near, the ray's length per unit of view depth): depthStep is quadratic in the
+    // depth, so that is fightWindowScale t^2 / tnear, one division.
+    const double window = f.fightWindowScale * exact[i].t * exact[i].t / rays[i].tnear;
     fightRays[i].active = true;
     fightRays[i].tnear = std::max(rays[i].tnear, exact[i].t - window);
     fightRays[i].tfar = exact[i].t + window;
@@ -1790,6 +1795,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   f.view = camera.viewFromWorld();
   f.eye = glm::dvec3(camera.worldFromView()[3]);
   f.worldFromViewLinear = glm::dmat3(camera.worldFromView());
+  f.fightWindowScale = kDepthSteps * depthStep(camera, 1.0) * camera.near();
   f.screenD0 = f.worldFromViewLinear * camera.viewDirectionThrough(0.0, 0.0);
   f.screenDx = f.worldFromViewLinear * camera.viewDirectionThrough(1.0, 0.0) - f.screenD0;
   f.screenDy = f.worldFromViewLinear * camera.viewDirectionThrough(0.0, 1.0) - f.screenD0;

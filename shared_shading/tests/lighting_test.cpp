@@ -224,8 +224,10 @@ TEST(LightTerms, SpotTermsAcrossTheAttenuation) {
   const ShadingConfig cfg = defaultShadingConfig();
   const vec3 point(0, -1, 0), N(0, 1, 0), O(0, 1, 0);  // L = N = O: both factors are 1
   for (float d : {3.0f, 8.5f, 10.0f, 12.0f, 1e6f}) {
-    SpotLight spot{vec3(0.2f), vec3(1.0f, 0.5f, 0.0f), vec3(0, 0, 1), point + vec3(0, d, 0),
-                   vec3(0, -1, 0), 2.0f, 30.0f};
+    SpotLight spot{vec3(0.2f),     vec3(1.0f, 0.5f, 0.0f),
+                   vec3(0, 0, 1),  point + vec3(0, d, 0),
+                   vec3(0, -1, 0), 2.0f,
+                   30.0f};
     const LightTerms t = spotLightContribution(mat, point, N, O, spot, cfg);
     const float a = distanceAttenuation(d);
     EXPECT_EQ(a, d <= 7.0f ? 1.0f : d >= 10.0f ? 0.0f : 0.5f) << d;

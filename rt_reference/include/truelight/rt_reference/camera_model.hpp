@@ -40,8 +40,8 @@ class CameraModel {
   glm::dvec2 imagePoint(const glm::dvec3& p, double depth) const;
   // The world-space ray through the image point (x, y) (pixel centres at + 0.5), as the
   // reference traces every ray: from the eye (worldFromView's translation), along the view
-  // direction divided by its length, between the near and the far plane (view depth 1 lies at
-  // distance |view direction|, whose z is -1).
+  // direction times the inverse of its length (one division, not three), between the near and
+  // the far plane (view depth 1 lies at distance |view direction|, whose z is -1).
   Ray rayThrough(double x, double y) const;
 
  private:
@@ -70,7 +70,7 @@ inline Ray CameraModel::rayThrough(double x, double y) const {
   const double length = glm::length(view);
   Ray ray;
   ray.origin = glm::dvec3(worldFromView_[3]);
-  ray.direction = glm::dmat3(worldFromView_) * (view / length);
+  ray.direction = glm::dmat3(worldFromView_) * (view * (1.0 / length));
   ray.tnear = near_ * length;
   ray.tfar = far_ * length;
   return ray;
