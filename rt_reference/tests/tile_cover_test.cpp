@@ -109,6 +109,60 @@ TEST(TileCover, CoversRandomTrianglesAroundRandomCameras) {
   EXPECT_LT(covered, 0.75);  // and the cover leaves much of the images out
 }
 
+// Far from the origin float rounding moves what the rays meet: the eye and the vertices reach
+// Embree in float, whose steps are 1/32 m at 3e5 m, so triangles a metre away show up to pixels
+// off their exact (double) image. The cover's rounding margin must hold them: every ray through 9
+// points of each pixel that meets one lies in a covered tile (without the margin's rounding term,
+// a whole pixel alone, some do not).
+TEST(TileCover, CoversWhatFloatRoundingMovesFarFromTheOrigin) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const EmbreeDevice device;
+  long met = 0, missed = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    scenes::Scene scene = testing::emptyScene();
+    scenes::Camera& c = scene.cameras[0];
+    c.fovYDegrees = 60.0;
+    c.near = 1e-3;
+    c.position = {static_cast<float>(3e5 + u(rng) * 1e4), static_cast<float>(u(rng) * 100),
+                  static_cast<float>(-2e5 + u(rng) * 1e4)};
+    c.yawDegrees = u(rng) * 180;
+    c.pitchDegrees = u(rng) * 60;
+    const CameraModel camera(c, 64, 64);
+    const int m = testing::addMaterial(scene, {});
+    const glm::dvec3 eye(camera.worldFromView()[3]);
+    const glm::dvec3 ahead = glm::dmat3(camera.worldFromView()) * glm::dvec3(0.0, 0.0, -1.0);
+    for (int o = 0; o < 10; ++o) {
+      scenes::Mesh mesh;
+      const glm::dvec3 centre =
+          eye + ahead * (0.3 + 0.7 * (u(rng) + 1.0)) + glm::dvec3(u(rng), u(rng), u(rng)) * 0.3;
+      for (int k = 0; k < 3; ++k) {
+        scenes::Vertex v;
+        v.position = glm::vec3(centre + glm::dvec3(u(rng), u(rng), u(rng)) * 0.05);
+        mesh.vertices.push_back(v);
+      }
+      mesh.indices = {0, 1, 2};
+      testing::addObject(scene, "pane", testing::addMesh(scene, mesh), m, {});
+      scene.objects.back().glass = true;
+    }
+    const RayScene glass(device, scene, RTC_BUILD_QUALITY_MEDIUM, SurfaceSet::Glass);
+    const TileCover cover(glass, camera, 4, 4);
+    for (int y = 0; y < 64; ++y) {
+      for (int x = 0; x < 64; ++x) {
+        for (const double oy : {0.0, 0.5, 0.999}) {
+          for (const double ox : {0.0, 0.5, 0.999}) {
+            if (!rayMeets(glass, camera, x + ox, y + oy)) continue;
+            ++met;
+            missed += cover.covers(x / 4, y / 4) ? 0 : 1;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(missed, 0) << "of " << met << " rays that meet the glass";
+  EXPECT_GT(met, 10000);
+}
+
 // A box around the eye is cut at the near plane: seen from inside, it covers the whole image;
 // one wholly behind the eye covers nothing.
 TEST(TileCover, ABoxAroundTheEyeCoversEverythingOneBehindItNothing) {
