@@ -101,6 +101,7 @@ struct Frame {
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
   sh::SpotCone spotCones[sh::kMaxSpotLights]{};  // sh::spotCone of each spot of the rig
   double spotCullCosine[sh::kMaxSpotLights]{};   // the cos of its outer cone edge (its model's)
+  double spotReachCosine[sh::kMaxSpotLights]{};  // spotCullCosine - kCullMargin (mayReach's k)
   // For the mask: whether each spot has specular light; the sun's L, whether it has light at
   // all, diffuse or specular.
   bool spotSpecular[sh::kMaxSpotLights]{};
@@ -204,7 +205,9 @@ ScreenPlane::ScreenPlane(const Frame& f, const TriangleRef& tri) {
 bool ScreenPlane::at(double x, double y, glm::dvec3& b) const {
   const double d = d_.x * x + d_.y * y + d_.z;
   if (!(std::abs(d) > 1e-300) || d * tSign_ <= 0.0) return false;
-  const double u = (u_.x * x + u_.y * y + u_.z) / d, v = (v_.x * x + v_.y * y + v_.z) / d;
+  const double inverse = 1.0 / d;
+  const double u = (u_.x * x + u_.y * y + u_.z) * inverse,
+               v = (v_.x * x + v_.y * y + v_.z) * inverse;
   b = {1.0 - u - v, u, v};
   return true;
 }
@@ -212,9 +215,9 @@ bool ScreenPlane::at(double x, double y, glm::dvec3& b) const {
 void ScreenPlane::gradient(double x, double y, glm::dvec3& dx, glm::dvec3& dy) const {
   const double d = d_.x * x + d_.y * y + d_.z;
   const double u = u_.x * x + u_.y * y + u_.z, v = v_.x * x + v_.y * y + v_.z;
-  const double d2 = d * d;
-  const double ux = (u_.x * d - u * d_.x) / d2, uy = (u_.y * d - u * d_.y) / d2;
-  const double vx = (v_.x * d - v * d_.x) / d2, vy = (v_.y * d - v * d_.y) / d2;
+  const double inverse = 1.0 / (d * d);
+  const double ux = (u_.x * d - u * d_.x) * inverse, uy = (u_.y * d - u * d_.y) * inverse;
+  const double vx = (v_.x * d - v * d_.x) * inverse, vy = (v_.y * d - v * d_.y) * inverse;
   dx = {-ux - vx, ux, vx};
   dy = {-uy - vy, uy, vy};
 }
@@ -591,7 +594,7 @@ void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& position
   out.count = 0;
   for (int i = 0; i < f.rig.spotCount; ++i) {
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
-    if (!mayReach(toLight, f.rig.spotDirectionView[i], f.spotCullCosine[i] - kCullMargin)) {
+    if (!mayReach(toLight, f.rig.spotDirectionView[i], f.spotReachCosine[i])) {
       continue;
     }
     const double d = glm::length(toLight);
@@ -1634,7 +1637,7 @@ void values(const PixelResult& r, float (&v)[kPlaneCount]) {
   glm::dvec3 n(0.0);
   if (drawn && !r.zeroNormal) {
     const double length = glm::length(r.normalView);
-    n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
+    n = length > 0.0 ? r.normalView * (1.0 / length) : glm::dvec3(0.0, 1.0, 0.0);
   }
   for (int i = 0; i < 3; ++i) v[k++] = drawn ? static_cast<float>(r.positionView[i]) : 0.0f;
   for (int i = 0; i < 3; ++i) v[k++] = static_cast<float>(n[i]);
@@ -1825,6 +1828,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
     f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
                               ? sh::direct3DOuterCosine(cone.cosDelta, spot.exponent)
                               : cone.cosDelta;
+    f.spotReachCosine[i] = f.spotCullCosine[i] - kCullMargin;
   }
   const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);
   f.opaqueLooks = surfaceLooks(f, opaque, objects);

@@ -68,7 +68,8 @@ glm::dvec4 filtered(const LinearFootprint& p) {
          a * b * p.t11;
 }
 
-glm::dvec4 spreadOf(const LinearFootprint& p) {
+// Inlined: a LINEAR level lookup computes it on every call (GCC kept it out of line).
+[[gnu::always_inline]] inline glm::dvec4 spreadOf(const LinearFootprint& p) {
   return glm::max(glm::max(p.t00, p.t10), glm::max(p.t01, p.t11)) -
          glm::min(glm::min(p.t00, p.t10), glm::min(p.t01, p.t11));
 }
