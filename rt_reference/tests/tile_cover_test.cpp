@@ -20,6 +20,23 @@ bool rayMeets(const RayScene& set, const CameraModel& camera, double x, double y
   return traceNearest(set, segmentOf(camera.rayThrough(x, y))).surface >= 0;
 }
 
+// Of the rays through 9 points of each pixel (corners, edge midpoints, centre), those that meet
+// the set (`met`) and, of those, the ones in a tile the 4x4 cover leaves out (`missed`).
+void countRaysOutside(const RayScene& set, const CameraModel& camera, const TileCover& cover,
+                      long& met, long& missed) {
+  for (int y = 0; y < camera.height(); ++y) {
+    for (int x = 0; x < camera.width(); ++x) {
+      for (const double oy : {0.0, 0.5, 0.999}) {
+        for (const double ox : {0.0, 0.5, 0.999}) {
+          if (!rayMeets(set, camera, x + ox, y + oy)) continue;
+          ++met;
+          missed += cover.covers(x / 4, y / 4) ? 0 : 1;
+        }
+      }
+    }
+  }
+}
+
 // Every pixel, at its centre and at points near its corners (supersampled packets), whose ray
 // meets the outline shells or the glass of the street lies in a covered tile, from every camera
 // of the scene; and the cover leaves out part of the image (or it would save nothing).
@@ -92,17 +109,7 @@ TEST(TileCover, CoversRandomTrianglesAroundRandomCameras) {
     const CameraModel camera(c, w, h);
     const TileCover cover(glass, camera, 4, 4);
     covered += cover.coveredFraction() / 60.0;
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        for (const double oy : {0.0, 0.5, 0.999}) {
-          for (const double ox : {0.0, 0.5, 0.999}) {
-            if (!rayMeets(glass, camera, x + ox, y + oy)) continue;
-            ++met;
-            missed += cover.covers(x / 4, y / 4) ? 0 : 1;
-          }
-        }
-      }
-    }
+    countRaysOutside(glass, camera, cover, met, missed);
   }
   EXPECT_EQ(missed, 0) << "of " << met << " rays that meet the glass";
   EXPECT_GT(met, 10000);     // the triangles are seen
@@ -147,17 +154,7 @@ TEST(TileCover, CoversWhatFloatRoundingMovesFarFromTheOrigin) {
     }
     const RayScene glass(device, scene, RTC_BUILD_QUALITY_MEDIUM, SurfaceSet::Glass);
     const TileCover cover(glass, camera, 4, 4);
-    for (int y = 0; y < 64; ++y) {
-      for (int x = 0; x < 64; ++x) {
-        for (const double oy : {0.0, 0.5, 0.999}) {
-          for (const double ox : {0.0, 0.5, 0.999}) {
-            if (!rayMeets(glass, camera, x + ox, y + oy)) continue;
-            ++met;
-            missed += cover.covers(x / 4, y / 4) ? 0 : 1;
-          }
-        }
-      }
-    }
+    countRaysOutside(glass, camera, cover, met, missed);
   }
   EXPECT_EQ(missed, 0) << "of " << met << " rays that meet the glass";
   EXPECT_GT(met, 10000);
