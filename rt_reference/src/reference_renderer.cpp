@@ -587,7 +587,7 @@ bool mayReach(const glm::dvec3& toLight, const glm::dvec3& direction, double k) 
 // spot that does not reach the point adds exactly 0 however close to its edge or terminator the
 // point lies. One at or beyond the attenuation's end adds its ambient term only (N takes no part
 // in it), so neither its terminator nor its specular power can matter there: within float
-// rounding of that end the attenuation is below 1e-9.
+// rounding of that end the attenuation is below 1e-7 (coordinates up to 10^4).
 void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
              const glm::vec3& N, const glm::vec3& O, bool full, ReachingSpots& out,
              unsigned& bits) {
@@ -599,8 +599,11 @@ void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& position
     }
     const double d = glm::length(toLight);
     out.terminator[out.count] = false;
-    const bool attenuated =
-        d >= sh::kAttenuationEnd && hypothesisOf(f) != Hypothesis::NoAttenuation;
+    // (Not under the per-vertex hypothesis: its lighting comes from the vertices, which may lie
+    // nearer the spot than the fragment.)
+    const bool attenuated = d >= sh::kAttenuationEnd &&
+                            hypothesisOf(f) != Hypothesis::NoAttenuation &&
+                            hypothesisOf(f) != Hypothesis::Gouraud;
     if (full && d > 0.0) {
       const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
       if (f.config.spotModel == sh::SPOT_OPENGL &&
@@ -1637,7 +1640,7 @@ void values(const PixelResult& r, float (&v)[kPlaneCount]) {
   glm::dvec3 n(0.0);
   if (drawn && !r.zeroNormal) {
     const double length = glm::length(r.normalView);
-    n = length > 0.0 ? r.normalView * (1.0 / length) : glm::dvec3(0.0, 1.0, 0.0);
+    n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
   }
   for (int i = 0; i < 3; ++i) v[k++] = drawn ? static_cast<float>(r.positionView[i]) : 0.0f;
   for (int i = 0; i < 3; ++i) v[k++] = static_cast<float>(n[i]);

@@ -124,9 +124,9 @@ TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
 }
 
 // A spot in the square's plane, shining along it, meets every point at the terminator (N.L = 0).
-// Within its reach the point is flagged and its range holds the specular term of either side; a
-// spot beyond the attenuation's end (10 units) adds its ambient term only, on either side of the
-// terminator, so nothing is flagged there and the range is the colour itself.
+// Within its reach every point is flagged; a spot beyond the attenuation's end (10 units) adds its
+// ambient term only, on either side of the terminator, so nothing is flagged there and the range
+// is the colour itself.
 TEST(ReferenceRenderer, SpotBeyondItsAttenuationSetsNoTerminatorBit) {
   const auto render = [](float spotX) {
     scenes::Scene scene = headOnSquare(glm::vec3(0.2f), glm::vec3(0.6f));
@@ -146,7 +146,7 @@ TEST(ReferenceRenderer, SpotBeyondItsAttenuationSetsNoTerminatorBit) {
     settings.celLevels = 0;
     return renderReference(scene, 0, 33, 33, settings);
   };
-  // The square spans x in [-2, 2]: the spot 3 to 7 units from it, then 11 to 15.
+  // The square spans x and y in [-2, 2]: the spot 3 to 7.3 units from it, then 11 to 15.1.
   const reports::LayeredImage nearSpot = render(-5.0f), farSpot = render(-13.0f);
   int covered = 0, nearFlagged = 0;
   for (int y = 0; y < 33; ++y) {

@@ -74,10 +74,18 @@ double inRange(const Node& node, double min, double max) {
   return value;
 }
 
-// A colour component or grey level, >= 0.
+// A colour component or grey level, >= 0 and at most kLargestColour: the shading multiplies a
+// light's colour by a material's and sums 17 lights, which must stay finite in float (a larger
+// value would also round to infinity in float before that).
+constexpr double kLargestColour = 1e6;
+
 float colourComponent(const Node& node) {
   const double value = node.number();
   if (value < 0.0) node.fail("colours must be >= 0 (got " + formatNumber(value) + ")");
+  if (value > kLargestColour) {
+    node.fail("colours must be <= " + formatNumber(kLargestColour) + " (got " +
+              formatNumber(value) + "): their products in the lighting would overflow float");
+  }
   return static_cast<float>(value);
 }
 

@@ -388,6 +388,8 @@ const RuleCase kRules[] = {
      "/materials/matte/diffuse/1", "colours must be >= 0 (got -0.5)"},
     {"NegativeGreyAmbient", R"({"lights": {"globalAmbient": -1}})", "/lights/globalAmbient",
      "colours must be >= 0"},
+    {"HugeColour", R"({"materials": {"matte": {"specular": [1, 1, 2e6]}}})",
+     "/materials/matte/specular/2", "colours must be <= 1000000 (got 2000000)"},
     {"LodBiasTooLarge", R"({"textures": {"grass": {"lodBias": 17}}})", "/textures/grass/lodBias",
      "must be in [-16, 16] (got 17)"},
     {"ZeroFovY", R"({"cameras": {"main": {"fovY": 0}}})", "/cameras/main/fovY",

@@ -226,7 +226,8 @@ SHADING_FN SpotCone spotCone(IN(SpotLight) spot) {
 // `cone` is spotCone(spot).
 // Where coneFactor * attenuation is 0 (beyond the attenuation's end, outside the cone) the
 // diffuse and specular terms are 0 without their factors: the same values, since the factors
-// are finite and >= 0 and would be multiplied by that 0 first.
+// and the colours are finite and >= 0 (the scene format bounds colours) and the factors would
+// be multiplied by that 0 first.
 SHADING_FN LightTerms spotLightContributionInCone(IN(Material) mat, IN(vec3) positionView,
                                                   IN(vec3) N, IN(vec3) O, IN(SpotLight) spot,
                                                   IN(SpotCone) cone, IN(ShadingConfig) cfg) {
