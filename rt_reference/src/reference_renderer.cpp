@@ -101,7 +101,6 @@ struct Frame {
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
   sh::SpotCone spotCones[sh::kMaxSpotLights]{};  // sh::spotCone of each spot of the rig
   double spotCullCosine[sh::kMaxSpotLights]{};   // the cos of its outer cone edge (its model's)
-  double spotReachCosine[sh::kMaxSpotLights]{};  // spotCullCosine - kCullMargin (mayReach's k)
   // For the mask: whether each spot has specular light; the sun's L, whether it has light at
   // all, diffuse or specular.
   bool spotSpecular[sh::kMaxSpotLights]{};
@@ -585,26 +584,27 @@ bool mayReach(const glm::dvec3& toLight, const glm::dvec3& direction, double k) 
 // The spots reaching positionView and, where `full`, their mask bits at that point (the cone
 // edge; the terminator and the specular power of a spot with specular light, on the unit N, O). A
 // spot that does not reach the point adds exactly 0 however close to its edge or terminator the
-// point lies. One at or beyond the attenuation's end adds its ambient term only (N takes no part
-// in it), so neither its terminator nor its specular power can matter there: within float
-// rounding of that end the attenuation is below 1e-7 (coordinates up to 10^4).
+// point lies. One whose shared distance attenuation is 0 there (at or beyond its end) adds its
+// ambient term only (N takes no part in it), so neither its terminator nor its specular power
+// can matter: where float rounding of the distance decides, the attenuation is below 1e-7
+// (coordinates up to 10^4).
 void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
              const glm::vec3& N, const glm::vec3& O, bool full, ReachingSpots& out,
              unsigned& bits) {
   out.count = 0;
   for (int i = 0; i < f.rig.spotCount; ++i) {
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
-    if (!mayReach(toLight, f.rig.spotDirectionView[i], f.spotReachCosine[i])) {
+    if (!mayReach(toLight, f.rig.spotDirectionView[i], f.spotCullCosine[i] - kCullMargin)) {
       continue;
     }
     const double d = glm::length(toLight);
     out.terminator[out.count] = false;
-    // (Not under the per-vertex hypothesis: its lighting comes from the vertices, which may lie
-    // nearer the spot than the fragment.)
-    const bool attenuated = d >= sh::kAttenuationEnd &&
-                            hypothesisOf(f) != Hypothesis::NoAttenuation &&
-                            hypothesisOf(f) != Hypothesis::Gouraud;
     if (full && d > 0.0) {
+      // The shared attenuation at this distance (not under the per-vertex hypothesis: its
+      // lighting comes from the vertices, which may lie nearer the spot than the fragment).
+      const bool attenuated = sh::distanceAttenuation(static_cast<float>(d)) == 0.0f &&
+                              hypothesisOf(f) != Hypothesis::NoAttenuation &&
+                              hypothesisOf(f) != Hypothesis::Gouraud;
       const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
       if (f.config.spotModel == sh::SPOT_OPENGL &&
           std::abs(glm::dot(Ld, glm::dvec3(f.spotCones[i].axis)) - f.spotCullCosine[i]) <
@@ -1831,7 +1831,6 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
     f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
                               ? sh::direct3DOuterCosine(cone.cosDelta, spot.exponent)
                               : cone.cosDelta;
-    f.spotReachCosine[i] = f.spotCullCosine[i] - kCullMargin;
   }
   const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);
   f.opaqueLooks = surfaceLooks(f, opaque, objects);
