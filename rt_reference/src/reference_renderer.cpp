@@ -23,6 +23,7 @@
 #include "truelight/rt_reference/light_rig.hpp"
 #include "truelight/rt_reference/packet_tracer.hpp"
 #include "truelight/rt_reference/ray_scene.hpp"
+#include "truelight/rt_reference/spot_cull.hpp"
 #include "truelight/rt_reference/texture_sampler.hpp"
 #include "truelight/rt_reference/tile_cover.hpp"
 #include "truelight/rt_reference/uniform_neighbourhoods.hpp"
@@ -83,6 +84,13 @@ struct TexelBounds {
 constexpr std::size_t kMaxTabulatedTexels = std::size_t{1} << 18;
 constexpr std::size_t kTableBudgetBytes = std::size_t{64} << 20;
 
+// The spots a set of points may see, in scene order: all of the rig's, or those whose cone (with
+// the cull's margin) meets the sphere around a packet's opaque fragments (spotsNear).
+struct SpotCandidates {
+  int index[sh::kMaxSpotLights];
+  int count = 0;
+};
+
 struct Frame {
   Frame(const scenes::Scene& s, const CameraModel& c, const ReferenceSettings& st,
         const RayScene& o, const RayScene& sh, const RayScene& g)
@@ -101,6 +109,7 @@ struct Frame {
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
   sh::SpotCone spotCones[sh::kMaxSpotLights]{};  // sh::spotCone of each spot of the rig
   double spotCullCosine[sh::kMaxSpotLights]{};   // the cos of its outer cone edge (its model's)
+  SpotCandidates allSpots;                       // every spot of the rig
   // For the mask: whether each spot has specular light; the sun's L, whether it has light at
   // all, diffuse or specular.
   bool spotSpecular[sh::kMaxSpotLights]{};
@@ -161,6 +170,17 @@ struct TriangleRef {
   std::uint32_t index[3] = {0, 0, 0};
   const glm::dvec3& position(int k) const { return surface->positions[index[k]]; }
 };
+
+// The point of the triangle with barycentrics b, in world space; in view space.
+glm::dvec3 pointAt(const TriangleRef& tri, const glm::dvec3& b) {
+  glm::dvec3 p(0.0);
+  for (int k = 0; k < 3; ++k) p += b[k] * tri.position(k);
+  return p;
+}
+
+glm::dvec3 viewPoint(const Frame& f, const glm::dvec3& world) {
+  return glm::dvec3(f.view * glm::dvec4(world, 1.0));
+}
 
 TriangleRef triangleOf(const Frame& f, const RayScene& set, int surfaceIndex, int triangle) {
   TriangleRef ref;
@@ -462,6 +482,35 @@ bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, glm::dve
   return false;
 }
 
+// How far a LINEAR lookup on `level` (its footprint `l`) may move with GL's coordinates off by
+// `error`: a lookup moved by d < 1 texels changes by at most d times the range of the 4x4 texels
+// around its footprint (it may reach into the next one, so not just this one's spread); bounded
+// first by the level's whole range, which is enough where that is already negligible (the 4x4
+// block costs 16 more reads).
+glm::dvec4 linearMove(const Frame& f, const scenes::Texture& texture, int level,
+                      const TextureAt::Level& l, glm::dvec2 st, glm::dvec2 error) {
+  const scenes::Image& image = texture.levels[level];
+  const double texels = error.x * image.width + error.y * image.height;
+  const TexelBounds& b =
+      (*f.texelBounds)[static_cast<std::size_t>(&texture - f.scene.textures.data())][level];
+  const glm::dvec4 bound = texels * b.range;
+  if (texels < 1.0 && std::max({bound.r, bound.g, bound.b, bound.a}) > kNegligibleMove) {
+    return texels * (b.neighbourhood ? b.neighbourhood->atFootprint(l.footprint)
+                                     : linearNeighbourhoodSpread(image, texture.sampler.wrap, st));
+  }
+  return bound;
+}
+
+// GL implementations keep filtering weights to a few bits (8 on common GPUs and llvmpipe): with
+// each weight off by up to 2^-9, a bilinear lookup moves by up to 2^-8 of its texels' spread, and
+// the blend between levels by 2^-9 of theirs. The range's ends widened by that (spread: the
+// greatest of the levels read) and by the coordinates' move.
+void widen(const glm::dvec4& spread, const glm::dvec4& moved, TextureLookup& tex) {
+  const glm::dvec4 slack = spread * (3.0 / 512.0) + moved;
+  tex.color[1] -= slack;
+  tex.color[2] += slack;
+}
+
 // The texture at a fragment: the nominal lookup, and the least and greatest values over the
 // LOD range, the filtering slack and the precision of GL's interpolated coordinates; the NEAREST
 // texel-boundary bit where `full`.
@@ -475,6 +524,17 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
   const bool mipmapped = texture.sampler.mipmaps && texture.levels.size() > 1;
   const bool nearest = texture.sampler.filter == scenes::Filter::Nearest;
   if (mipmapped || (full && nearest)) levelsOfDetail(f, t, texture, sx, sy, mipmapped, tex.lambda);
+  if (!nearest && (!mipmapped || std::max({tex.lambda[0], tex.lambda[1], tex.lambda[2]}) <= 0.0)) {
+    // Level 0 alone at every lambda of the range (no mipmaps, or magnified throughout): its one
+    // footprint is the nominal value and both ends, and sets the slack; what the general path
+    // below computes for such a range, bit for bit.
+    const TextureAt::Level l = linearLevel(texture.levels[0], texture.sampler.wrap, st);
+    tex.color[0] = tex.color[1] = tex.color[2] = l.value;
+    const glm::dvec4 none(0.0);
+    widen(glm::max(none, l.spread),
+          full ? glm::max(none, linearMove(f, texture, 0, l, st, error)) : none, tex);
+    return tex;
+  }
   const TextureAt at(texture, st);
   tex.color[0] = tex.color[1] = tex.color[2] = at.sample(tex.lambda[0]);
   const int last = at.levelCount() - 1;
@@ -494,37 +554,18 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
     }
   }
   if (!nearest) {
-    // GL implementations keep filtering weights to a few bits (8 on common GPUs and llvmpipe):
-    // with each weight off by up to 2^-9, a bilinear lookup moves by up to 2^-8 of its texels'
-    // spread, and the blend between levels by 2^-9 of theirs.
+    // The slack of every level the range reads (widen).
     const int first =
         mipmapped ? std::clamp(static_cast<int>(std::floor(tex.lambda[1])), 0, last) : 0;
     const int final =
         mipmapped ? std::clamp(static_cast<int>(std::ceil(tex.lambda[2])), 0, last) : 0;
-    // A LINEAR lookup moved by d < 1 texels changes by at most d times the range of the 4x4
-    // texels around its footprint (it may reach into the next one, so not just this one's
-    // spread); bounded first by the level's whole range, which is enough where that is already
-    // negligible (the 4x4 block costs 16 more reads).
-    const std::vector<TexelBounds>& bounds =
-        (*f.texelBounds)[static_cast<std::size_t>(&texture - f.scene.textures.data())];
     glm::dvec4 spread(0.0), moved(0.0);
     for (int level = first; level <= final; ++level) {
-      spread = glm::max(spread, at.level(level).spread);
-      if (!full) continue;
-      const scenes::Image& image = texture.levels[level];
-      const double texels = error.x * image.width + error.y * image.height;
-      const TexelBounds& b = bounds[level];
-      glm::dvec4 bound = texels * b.range;
-      if (texels < 1.0 && std::max({bound.r, bound.g, bound.b, bound.a}) > kNegligibleMove) {
-        bound =
-            texels * (b.neighbourhood ? b.neighbourhood->atFootprint(at.level(level).footprint)
-                                      : linearNeighbourhoodSpread(image, texture.sampler.wrap, st));
-      }
-      moved = glm::max(moved, bound);
+      const TextureAt::Level& l = at.level(level);
+      spread = glm::max(spread, l.spread);
+      if (full) moved = glm::max(moved, linearMove(f, texture, level, l, st, error));
     }
-    const glm::dvec4 slack = spread * (3.0 / 512.0) + moved;
-    tex.color[1] -= slack;
-    tex.color[2] += slack;
+    widen(spread, moved, tex);
   }
   if (full && nearest && nearNearestBoundary(texture, st, error, tex.lambda)) {
     bits |= mask::kNearestTexel;
@@ -570,15 +611,31 @@ bool powerIllConditioned(const Frame& f, const sh::Material& mat, const glm::vec
          kPowerTolerance;
 }
 
-// Whether the spot may reach a point toLight away from it: not more than kCullMargin (in
-// cosine) outside its outer cone. dot(toLight / |toLight|, -direction) < k without a square
-// root or a division: the test runs for every spot at every fragment.
-bool mayReach(const glm::dvec3& toLight, const glm::dvec3& direction, double k) {
-  const double c = -glm::dot(toLight, direction), d2 = glm::dot(toLight, toLight);
-  if (!(d2 > 0.0)) return true;  // at the spot itself: the shared functions decide
-  const double kd2 = k * k * d2;
-  const bool outside = k >= 0.0 ? (c < 0.0 || c * c < kd2) : (c < 0.0 && c * c > kd2);
-  return !outside;
+// The spots that may reach any of `points` (view space; a packet's opaque fragments), in scene
+// order: each spot left out fails spotMayReach (with the cull's cosine) at every one of them, so
+// that spotsAt over the result finds the spots it finds over all, in the same order. Tested once
+// for the ball around them: the centre of their bounding box, the greatest distance to it.
+void spotsNear(const Frame& f, const glm::dvec3* points, int count, SpotCandidates& out) {
+  out.count = 0;
+  if (count == 0) return;
+  glm::dvec3 low = points[0], high = points[0];
+  for (int i = 1; i < count; ++i) {
+    low = glm::min(low, points[i]);
+    high = glm::max(high, points[i]);
+  }
+  const glm::dvec3 centre = 0.5 * (low + high);
+  double radius2 = 0.0;
+  for (int i = 0; i < count; ++i) {
+    const glm::dvec3 d = points[i] - centre;
+    radius2 = std::max(radius2, glm::dot(d, d));
+  }
+  const double radius = std::sqrt(radius2);
+  for (int i = 0; i < f.rig.spotCount; ++i) {
+    if (spotMayReachBall(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
+                         f.spotCullCosine[i] - kCullMargin, centre, radius)) {
+      out.index[out.count++] = i;
+    }
+  }
 }
 
 // The spots reaching positionView and, where `full`, their mask bits at that point (the cone
@@ -588,13 +645,14 @@ bool mayReach(const glm::dvec3& toLight, const glm::dvec3& direction, double k) 
 // ambient term only (N takes no part in it), so neither its terminator nor its specular power
 // can matter: where float rounding of the distance decides, the attenuation is below 1e-7
 // (coordinates up to 10^4).
-void spotsAt(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
-             const glm::vec3& N, const glm::vec3& O, bool full, ReachingSpots& out,
-             unsigned& bits) {
+void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Material& mat,
+             const glm::dvec3& positionView, const glm::vec3& N, const glm::vec3& O, bool full,
+             ReachingSpots& out, unsigned& bits) {
   out.count = 0;
-  for (int i = 0; i < f.rig.spotCount; ++i) {
+  for (int n = 0; n < candidates.count; ++n) {
+    const int i = candidates.index[n];
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
-    if (!mayReach(toLight, f.rig.spotDirectionView[i], f.spotCullCosine[i] - kCullMargin)) {
+    if (!spotMayReach(toLight, f.rig.spotDirectionView[i], f.spotCullCosine[i] - kCullMargin)) {
       continue;
     }
     const double d = glm::length(toLight);
@@ -660,7 +718,7 @@ unsigned lightingBits(const Frame& f, const sh::Material& mat, const glm::dvec3&
   const glm::vec3 O = sh::observerDirection(toFloat(positionView));
   unsigned bits = sunMask(f, mat, N, O);
   ReachingSpots unused;
-  spotsAt(f, mat, positionView, N, O, true, unused, bits);
+  spotsAt(f, f.allSpots, mat, positionView, N, O, true, unused, bits);
   return bits;
 }
 
@@ -703,10 +761,10 @@ void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTe
 // bands change only the sun's. A sun that is off (all colours zero) adds exactly 0 and is
 // skipped. Where `full`, the mask bits of the lighting (on N and O as the shaders compute them,
 // whatever the hypothesis) and, where a light is at the terminator, the banded terms' range.
-void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& positionView,
-                const glm::dvec3& positionWorld, const glm::dvec3& normalView, bool full,
-                sh::LightTerms& banded, sh::LightTerms& unbanded, unsigned& bits,
-                TermsRange& range) {
+void lightPoint(const Frame& f, const SpotCandidates& candidates, const sh::Material& mat,
+                const glm::dvec3& positionView, const glm::dvec3& positionWorld,
+                const glm::dvec3& normalView, bool full, sh::LightTerms& banded,
+                sh::LightTerms& unbanded, unsigned& bits, TermsRange& range) {
   const glm::vec3 p = toFloat(positionView), n = toFloat(normalView);
   const glm::vec3 shaderN = sh::surfaceNormal(n), shaderO = sh::observerDirection(p);
   glm::vec3 N = shaderN, O = shaderO;
@@ -716,7 +774,7 @@ void lightPoint(const Frame& f, const sh::Material& mat, const glm::dvec3& posit
     N = n;  // interpolated unit normals, not renormalized
   }
   ReachingSpots spots;
-  spotsAt(f, mat, positionView, shaderN, shaderO, full, spots, bits);
+  spotsAt(f, candidates, mat, positionView, shaderN, shaderO, full, spots, bits);
   const unsigned sunBits = full ? sunMask(f, mat, shaderN, shaderO) : 0u;
   bits |= sunBits;
 
@@ -791,15 +849,14 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
   return out;
 }
 
+// `spots`: those that may reach the fragment (its point, pointAt(t.tri, b)).
 void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::dvec3& b, double sx,
-           double sy, bool full, Shaded& out) {
+           double sy, bool full, const SpotCandidates& spots, Shaded& out) {
   const Hypothesis h = hypothesisOf(f);
-  glm::dvec3 positionWorld(0.0), normalView(0.0);
-  for (int k = 0; k < 3; ++k) {
-    positionWorld += b[k] * t.tri.position(k);
-    normalView += b[k] * t.normalViewVertex[k];
-  }
-  const glm::dvec3 positionView = glm::dvec3(f.view * glm::dvec4(positionWorld, 1.0));
+  const glm::dvec3 positionWorld = pointAt(t.tri, b);
+  glm::dvec3 normalView(0.0);
+  for (int k = 0; k < 3; ++k) normalView += b[k] * t.normalViewVertex[k];
+  const glm::dvec3 positionView = viewPoint(f, positionWorld);
   out.positionView = positionView;
   out.normalView = normalView;
   out.uv = uvAt(t, b);
@@ -817,16 +874,16 @@ void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::
     unsigned ignored = 0;
     TermsRange unused;
     for (int k = 0; k < 3; ++k) {
-      const glm::dvec3 pv = glm::dvec3(f.view * glm::dvec4(t.tri.position(k), 1.0));
-      lightPoint(f, look.material, pv, t.tri.position(k), t.normalViewVertex[k], false,
+      const glm::dvec3 pv = viewPoint(f, t.tri.position(k));
+      lightPoint(f, f.allSpots, look.material, pv, t.tri.position(k), t.normalViewVertex[k], false,
                  vertexTerms[k], vertexUnbanded[k], ignored, unused);
     }
     terms = mixTerms(vertexTerms, b);
     unbanded = mixTerms(vertexUnbanded, b);
     if (full) out.mask |= lightingBits(f, look.material, positionView, normalView);
   } else {
-    lightPoint(f, look.material, positionView, positionWorld, normalView, full, terms, unbanded,
-               out.mask, range);
+    lightPoint(f, spots, look.material, positionView, positionWorld, normalView, full, terms,
+               unbanded, out.mask, range);
   }
   // The same inputs give the same colour: composed once where the LOD range's ends are the
   // nominal texel (bit for bit; untextured fragments, levels that agree).
@@ -940,7 +997,7 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
     g.rank = f.glassLooks[g.tri.surfaceIndex].drawRank;
     const SurfaceLook& look = f.glassLooks[g.tri.surfaceIndex];
     shade(f, look, cache.get(f, f.glass, g.tri.surfaceIndex, g.tri.triangle, look), g.b, sx, sy,
-          full, g.shaded);
+          full, f.allSpots, g.shaded);
     if (full && std::abs(g.t - depth) < kDepthSteps * depthStep(f.camera, g.t) * 2.0) {
       r.mask |= mask::kDepth;
     }
@@ -1067,6 +1124,18 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
   }
   if (full) traceAny(f.opaque, fightRays, fights);
 
+  // The spots that may reach the packet's opaque fragments, tested once for all (spotsNear).
+  SpotCandidates spots;
+  {
+    glm::dvec3 points[kPacketSize];
+    int count = 0;
+    for (int i = 0; i < kPacketSize; ++i) {
+      if (!rays[i].active || opaqueHits[i].surface < 0) continue;
+      points[count++] = viewPoint(f, pointAt(opaqueTri[i], exact[i].b));
+    }
+    spotsNear(f, points, count, spots);
+  }
+
   std::array<double, kPacketSize> depth{};
   for (int i = 0; i < kPacketSize; ++i) {
     if (!rays[i].active) continue;
@@ -1078,7 +1147,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       Shaded s;
       const SurfaceLook& look = f.opaqueLooks[opaqueHits[i].surface];
       shade(f, look, cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look),
-            exact[i].b, sx, sy, full, s);
+            exact[i].b, sx, sy, full, spots, s);
       for (int k = 0; k < 3; ++k) r.color[k] = s.color[k];
       r.positionView = s.positionView;
       r.normalView = s.normalView;
@@ -1831,6 +1900,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
     f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
                               ? sh::direct3DOuterCosine(cone.cosDelta, spot.exponent)
                               : cone.cosDelta;
+    f.allSpots.index[f.allSpots.count++] = i;
   }
   const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);
   f.opaqueLooks = surfaceLooks(f, opaque, objects);

@@ -208,19 +208,22 @@ const TextureAt::Level& TextureAt::level(int index) const {
   return cache_[index];
 }
 
+TextureAt::Level linearLevel(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
+  const LinearFootprint p = linearFootprint(image, wrap, st);
+  TextureAt::Level out;
+  out.value = filtered(p);
+  out.spread = spreadOf(p);
+  out.footprint = p.origin;
+  return out;
+}
+
 TextureAt::Level TextureAt::compute(int index) const {
   const scenes::Image& image = texture_->levels[index];
   const scenes::Sampler& sampler = texture_->sampler;
+  if (sampler.filter == scenes::Filter::Linear) return linearLevel(image, sampler.wrap, st_);
   Level out;
-  if (sampler.filter == scenes::Filter::Nearest) {
-    out.value = nearestTexel(image, sampler.wrap, st_);
-    out.spread = glm::dvec4(0.0);
-  } else {
-    const LinearFootprint p = linearFootprint(image, sampler.wrap, st_);
-    out.value = filtered(p);
-    out.spread = spreadOf(p);
-    out.footprint = p.origin;
-  }
+  out.value = nearestTexel(image, sampler.wrap, st_);
+  out.spread = glm::dvec4(0.0);
   return out;
 }
 

@@ -105,6 +105,9 @@ class TextureAt {
   mutable Level overflow_;
 };
 
+// One LINEAR level at (s, t): TextureAt::level of a LINEAR texture's level `image`.
+TextureAt::Level linearLevel(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
+
 // The texture at (s, t) with level of detail lambda: magnification for lambda <= 0 (the
 // magnification filter), minification otherwise (the level 0 filter without mipmaps, between
 // the two nearest levels with them).
