@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the reference's primary visibility benchmark side by side with Embree's own `viewer`
 # (package embree-tools) on the same geometry (truelight scene export-obj), camera and size,
-# and the full shaded frame (bench/rt_reference_bench), and prints the ratios of this one run.
+# and the full shaded frame (bench/rt_reference_bench), in ROUNDS rounds, and prints the ratios.
 # Usage: scripts/bench-rt-vs-viewer.sh [BUILD_DIR] [CAMERA]   (defaults: build, overview)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -24,38 +24,53 @@ print(",".join(map(str, p)), ",".join(str(p[i] + f[i]) for i in range(3)))
 PY
 )
 fov=$(python3 -c "import json,sys; print(json.load(open('$scene'))['cameras']['$camera']['fovY'])")
-echo "== Embree viewer, $threads threads"
-viewer -i "$tmp/street.obj" --vp ${vp//,/ } --vi ${vi//,/ } --vu 0 1 0 --fov "$fov" \
-  --size 1280 720 --threads "$threads" --benchmark 3 10 >"$tmp/viewer.txt" 2>&1
-grep -E "MRAYPS_(AVG|MAX)|RENDER_AVG " "$tmp/viewer.txt"
-echo "== truelight primary visibility, $threads threads"
-TRUELIGHT_THREADS=$threads "$build/bench/rt_visibility_bench" --benchmark_repetitions=5 \
-  --benchmark_report_aggregates_only=true --benchmark_out="$tmp/visibility.json" 2>&1 |
-  grep -E "median"
-echo "== truelight shaded reference frame, $threads threads"
-TRUELIGHT_THREADS=$threads "$build/bench/rt_reference_bench" --benchmark_repetitions=3 \
-  --benchmark_report_aggregates_only=true --benchmark_out="$tmp/reference.json" 2>&1 |
-  grep -E "median"
-echo "== ratios (the same run)"
-python3 - "$tmp/viewer.txt" "$tmp/visibility.json" "$tmp/reference.json" <<'PY'
-import json, re, sys
-text = open(sys.argv[1]).read()
-fps = float(re.search(r"BENCHMARK_RENDER_AVG\s+([0-9.]+)", text).group(1))
-mrays = float(re.search(r"BENCHMARK_RENDER_MRAYPS_AVG\s+([0-9.]+)", text).group(1))
+# ROUNDS rounds (default 3), each the viewer, then ours, in turn: the host's speed drifts, so the
+# ratios are taken within a round and their median is the figure.
+rounds=${ROUNDS:-3}
+for ((r = 1; r <= rounds; r++)); do
+  echo "== round $r of $rounds: Embree viewer, $threads threads"
+  viewer -i "$tmp/street.obj" --vp ${vp//,/ } --vi ${vi//,/ } --vu 0 1 0 --fov "$fov" \
+    --size 1280 720 --threads "$threads" --benchmark 3 10 >"$tmp/viewer$r.txt" 2>&1
+  grep -E "MRAYPS_(AVG|MAX)|RENDER_AVG " "$tmp/viewer$r.txt"
+  echo "== round $r: truelight primary visibility, $threads threads"
+  TRUELIGHT_THREADS=$threads "$build/bench/rt_visibility_bench" --benchmark_repetitions=5 \
+    --benchmark_report_aggregates_only=true --benchmark_out="$tmp/visibility$r.json" 2>&1 |
+    grep -E "median"
+  echo "== round $r: truelight shaded reference frame, $threads threads"
+  TRUELIGHT_THREADS=$threads "$build/bench/rt_reference_bench" --benchmark_repetitions=3 \
+    --benchmark_report_aggregates_only=true --benchmark_out="$tmp/reference$r.json" 2>&1 |
+    grep -E "median"
+done
+echo "== ratios (each round's own, then their median)"
+python3 - "$tmp" "$rounds" <<'PY'
+import json, re, statistics, sys
+tmp, rounds = sys.argv[1], int(sys.argv[2])
 def medians(path):
     out = {}
     for b in json.load(open(path))["benchmarks"]:
         if b.get("aggregate_name") == "median":
             out[b["run_name"]] = b
     return out
-vis, ref = medians(sys.argv[2]), medians(sys.argv[3])
-viewer_ms = 1000.0 / fps
-print(f"viewer: {mrays:.1f} Mrays/s, {viewer_ms:.1f} ms a frame")
-for name, b in vis.items():
-    if "Mrays/s" in b:
-        print(f"{name}: {b['Mrays/s']:.1f} Mrays/s = {b['Mrays/s'] / mrays:.2f}x the viewer's (target >= 0.9)")
-for name, b in ref.items():
-    if "ReferenceFrame" in name:
-        ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
-        print(f"{name}: {ms:.0f} ms = {ms / viewer_ms:.1f}x the viewer's frame (target <= 3)")
+ratios = {}
+for r in range(1, rounds + 1):
+    text = open(f"{tmp}/viewer{r}.txt").read()
+    fps = float(re.search(r"BENCHMARK_RENDER_AVG\s+([0-9.]+)", text).group(1))
+    mrays = float(re.search(r"BENCHMARK_RENDER_MRAYPS_AVG\s+([0-9.]+)", text).group(1))
+    viewer_ms = 1000.0 / fps
+    print(f"round {r}: viewer {mrays:.1f} Mrays/s, {viewer_ms:.1f} ms a frame")
+    for name, b in medians(f"{tmp}/visibility{r}.json").items():
+        if "Mrays/s" in b:
+            x = b["Mrays/s"] / mrays
+            ratios.setdefault((name, "Mrays/s", ">= 0.9"), []).append(x)
+            print(f"  {name}: {b['Mrays/s']:.1f} Mrays/s = {x:.2f}x the viewer's")
+    for name, b in medians(f"{tmp}/reference{r}.json").items():
+        if "ReferenceFrame" in name:
+            ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
+            x = ms / viewer_ms
+            ratios.setdefault((name, "frame time", "<= 3"), []).append(x)
+            print(f"  {name}: {ms:.0f} ms = {x:.1f}x the viewer's frame")
+print("median over the rounds:")
+for (name, what, target), xs in ratios.items():
+    print(f"  {name}: {statistics.median(xs):.2f}x the viewer's {what} (target {target}; "
+          f"rounds {min(xs):.2f} to {max(xs):.2f})")
 PY
