@@ -2,12 +2,15 @@
 # Runs the reference's primary visibility benchmark side by side with Embree's own `viewer`
 # (package embree-tools) on the same geometry (truelight scene export-obj), camera and size,
 # and the full shaded frame (bench/rt_reference_bench), in ROUNDS rounds, and prints the ratios.
-# Usage: scripts/bench-rt-vs-viewer.sh [BUILD_DIR] [CAMERA]   (defaults: build, overview)
+# Usage: [ROUNDS=N] [TRUELIGHT_THREADS=T] scripts/bench-rt-vs-viewer.sh [BUILD_DIR] [CAMERA]
+#   (defaults: 3 rounds, 2 threads, build, overview)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$root/build}
 camera=${2:-overview}
 threads=${TRUELIGHT_THREADS:-2}
+rounds=${ROUNDS:-3}
+[[ $rounds =~ ^[1-9][0-9]*$ ]] || { echo "ROUNDS must be a whole number >= 1, not '$rounds'" >&2; exit 2; }
 scene=$root/scenes/street/street.json
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -26,7 +29,6 @@ PY
 fov=$(python3 -c "import json,sys; print(json.load(open('$scene'))['cameras']['$camera']['fovY'])")
 # ROUNDS rounds (default 3), each the viewer, then ours, in turn: the host's speed drifts, so the
 # ratios are taken within a round and their median is the figure.
-rounds=${ROUNDS:-3}
 for ((r = 1; r <= rounds; r++)); do
   echo "== round $r of $rounds: Embree viewer, $threads threads"
   viewer -i "$tmp/street.obj" --vp ${vp//,/ } --vi ${vi//,/ } --vu 0 1 0 --fov "$fov" \

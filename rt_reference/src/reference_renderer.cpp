@@ -619,9 +619,15 @@ void spotsNear(const Frame& f, const glm::dvec3* points, int count, SpotCandidat
   out.count = 0;
   if (count == 0) return;
   glm::dvec3 low = points[0], high = points[0];
-  for (int i = 1; i < count; ++i) {
+  bool finite = true;
+  for (int i = 0; i < count; ++i) {
     low = glm::min(low, points[i]);
     high = glm::max(high, points[i]);
+    finite = finite && std::isfinite(points[i].x + points[i].y + points[i].z);
+  }
+  if (!finite) {  // glm::min and max would pass over a NaN: every spot, as at the point itself
+    out = f.allSpots;
+    return;
   }
   const glm::dvec3 centre = 0.5 * (low + high);
   double radius2 = 0.0;

@@ -12,7 +12,9 @@ namespace truelight::rt {
 // inside it); elsewhere the nearest point is the apex. The two agree where they meet.
 bool spotMayReachBall(const glm::dvec3& apex, const glm::dvec3& axis, double k,
                       const glm::dvec3& centre, double radius) {
-  if (!(k >= 0.0 && k < 1.0)) return true;
+  // Near k = 1 the point test's rounding moves the cone's edge by about 2^-52 / sin theta of the
+  // distance: below 1e-9 of it for sin theta >= 4.5e-5, k <= 1 - 1e-9.
+  if (!(k >= 0.0 && k <= 1.0 - 1e-9)) return true;
   const glm::dvec3 v = centre - apex;
   const double along = glm::dot(v, axis), across = glm::length(v - along * axis);
   const double s = std::sqrt(1.0 - k * k), toApex = glm::length(v);

@@ -59,11 +59,18 @@ TEST(SpotCull, BallLeftOutOnlyWhereNoPointOfItIsReached) {
       const glm::dvec3 point = centre + r * randomUnit(rng);
       ASSERT_FALSE(reaches(apex, axis, k, point)) << "ball " << n << " point " << p;
     }
-    // Towards the axis line: the ball's point nearest the cone, roughly.
-    const glm::dvec3 v = centre - apex, foot = apex + glm::dot(v, axis) * axis;
-    if (glm::length(foot - centre) > 0.0) {
-      ASSERT_FALSE(reaches(apex, axis, k, centre + radius * glm::normalize(foot - centre)));
+    // The ball's point nearest the cone: towards the cone's nearest point, on its side or at
+    // the apex (the ball lies outside the cone).
+    const glm::dvec3 v = centre - apex;
+    const double along = glm::dot(v, axis);
+    const glm::dvec3 radial = v - along * axis;
+    const double across = glm::length(radial), s = std::sqrt(1.0 - k * k);
+    glm::dvec3 nearest = apex;
+    if (across > 0.0 && along * k + across * s > 0.0) {
+      const glm::dvec3 side = k * axis + s * (radial / across);
+      nearest = apex + glm::dot(v, side) * side;
     }
+    ASSERT_FALSE(reaches(apex, axis, k, centre + radius * glm::normalize(nearest - centre)));
   }
   EXPECT_GT(leftOut, kBalls / 5);
 }
@@ -90,6 +97,24 @@ TEST(SpotCull, BallTangentToTheConeFromEitherSide) {
   }
 }
 
+// Within rounding of the cone the ball is kept: touching it, or 1e-11 of the distances clear of
+// it, at coordinates near 1e4 with a small ball (where the margin matters); a margin of 0, or of
+// the wrong sign, fails this.
+TEST(SpotCull, BallWithinRoundingOfTheConeIsKept) {
+  for (double k : {0.0, 0.5, 0.999}) {
+    const glm::dvec3 apex(9000.0, 200.0, -7000.0);
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(0.3, -1.0, 0.2));
+    const double theta = std::acos(k);
+    const glm::dvec3 side = atAngle(axis, theta, 2.0),
+                     outward = atAngle(axis, theta + kPi / 2, 2.0);
+    const glm::dvec3 onSide = apex + 3000.0 * side;
+    const double radius = 0.01;
+    EXPECT_TRUE(spotMayReachBall(apex, axis, k, onSide + radius * outward, radius)) << k;
+    EXPECT_TRUE(spotMayReachBall(apex, axis, k, onSide + (radius + 3e-8) * outward, radius)) << k;
+    EXPECT_FALSE(spotMayReachBall(apex, axis, k, onSide + (radius + 1e-3) * outward, radius)) << k;
+  }
+}
+
 TEST(SpotCull, BallBehindTheApexOrAroundIt) {
   const glm::dvec3 apex(0.0, 4.0, 0.0), axis(0.0, -1.0, 0.0);
   const double k = 0.5;
@@ -109,7 +134,10 @@ TEST(SpotCull, BallBehindTheApexOrAroundIt) {
 TEST(SpotCull, WideConesAndNaNsAreKept) {
   const glm::dvec3 apex(0.0, 4.0, 0.0), axis(0.0, -1.0, 0.0);
   EXPECT_TRUE(spotMayReachBall(apex, axis, -0.1, apex - 10.0 * axis, 1.0));
-  EXPECT_TRUE(spotMayReachBall(apex, axis, 1.0, apex + 10.0 * axis, 1.0));
+  // A cone too narrow for the margin: kept even well off its axis.
+  EXPECT_TRUE(spotMayReachBall(apex, axis, 1.0, apex + 10.0 * axis + glm::dvec3(3, 0, 0), 1.0));
+  EXPECT_TRUE(
+      spotMayReachBall(apex, axis, 1.0 - 1e-12, apex + 10.0 * axis + glm::dvec3(3, 0, 0), 1.0));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(spotMayReachBall(apex, axis, 0.5, glm::dvec3(nan, 0.0, 0.0), 1.0));
   EXPECT_TRUE(spotMayReachBall(apex, axis, 0.5, apex - 10.0 * axis, nan));

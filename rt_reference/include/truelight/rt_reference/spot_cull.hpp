@@ -23,7 +23,7 @@ inline bool spotMayReach(const glm::dvec3& toLight, const glm::dvec3& axis, doub
 // Whether spotMayReach may hold anywhere in the ball (centre, radius) for the spot at `apex`:
 // false only where the ball's distance to the cone exceeds its radius by 1e-9 of the distances
 // (far above the rounding of either test), so that every point of it lies outside. Cones wider
-// than a half-space (k < 0), k >= 1 and NaNs: true.
+// than a half-space (k < 0), k above 1 - 1e-9 and NaNs: true.
 bool spotMayReachBall(const glm::dvec3& apex, const glm::dvec3& axis, double k,
                       const glm::dvec3& centre, double radius);
 
