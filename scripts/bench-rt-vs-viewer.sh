@@ -27,21 +27,32 @@ print(",".join(map(str, p)), ",".join(str(p[i] + f[i]) for i in range(3)))
 PY
 )
 fov=$(python3 -c "import json,sys; print(json.load(open('$scene'))['cameras']['$camera']['fovY'])")
+# Runs a command with its output in LOG; shows the lines matching PATTERN, or the whole log and
+# stops where the command fails or prints none of them.
+run() {
+  local log=$1 pattern=$2
+  shift 2
+  if ! "$@" >"$log" 2>&1 || ! grep -E "$pattern" "$log"; then
+    echo "failed or printed no figures: $*" >&2
+    cat "$log" >&2
+    exit 1
+  fi
+}
 # ROUNDS rounds (default 3), each the viewer, then ours, in turn: the host's speed drifts, so the
 # ratios are taken within a round and their median is the figure.
 for ((r = 1; r <= rounds; r++)); do
   echo "== round $r of $rounds: Embree viewer, $threads threads"
-  viewer -i "$tmp/street.obj" --vp ${vp//,/ } --vi ${vi//,/ } --vu 0 1 0 --fov "$fov" \
-    --size 1280 720 --threads "$threads" --benchmark 3 10 >"$tmp/viewer$r.txt" 2>&1
-  grep -E "MRAYPS_(AVG|MAX)|RENDER_AVG " "$tmp/viewer$r.txt"
+  run "$tmp/viewer$r.txt" "MRAYPS_(AVG|MAX)|RENDER_AVG " \
+    viewer -i "$tmp/street.obj" --vp ${vp//,/ } --vi ${vi//,/ } --vu 0 1 0 --fov "$fov" \
+    --size 1280 720 --threads "$threads" --benchmark 3 10
   echo "== round $r: truelight primary visibility, $threads threads"
-  TRUELIGHT_THREADS=$threads "$build/bench/rt_visibility_bench" --benchmark_repetitions=5 \
-    --benchmark_report_aggregates_only=true --benchmark_out="$tmp/visibility$r.json" 2>&1 |
-    grep -E "median"
+  run "$tmp/visibility$r.log" "median" env TRUELIGHT_THREADS="$threads" \
+    "$build/bench/rt_visibility_bench" --benchmark_repetitions=5 \
+    --benchmark_report_aggregates_only=true --benchmark_out="$tmp/visibility$r.json"
   echo "== round $r: truelight shaded reference frame, $threads threads"
-  TRUELIGHT_THREADS=$threads "$build/bench/rt_reference_bench" --benchmark_repetitions=3 \
-    --benchmark_report_aggregates_only=true --benchmark_out="$tmp/reference$r.json" 2>&1 |
-    grep -E "median"
+  run "$tmp/reference$r.log" "median" env TRUELIGHT_THREADS="$threads" \
+    "$build/bench/rt_reference_bench" --benchmark_repetitions=3 \
+    --benchmark_report_aggregates_only=true --benchmark_out="$tmp/reference$r.json"
 done
 echo "== ratios (each round's own, then their median)"
 python3 - "$tmp" "$rounds" <<'PY'
@@ -67,7 +78,7 @@ for r in range(1, rounds + 1):
             print(f"  {name}: {b['Mrays/s']:.1f} Mrays/s = {x:.2f}x the viewer's")
     for name, b in medians(f"{tmp}/reference{r}.json").items():
         if "ReferenceFrame" in name:
-            ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
+            ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
             x = ms / viewer_ms
             ratios.setdefault((name, "frame time", "<= 3"), []).append(x)
             print(f"  {name}: {ms:.0f} ms = {x:.1f}x the viewer's frame")
