@@ -85,7 +85,7 @@ constexpr std::size_t kMaxTabulatedTexels = std::size_t{1} << 18;
 constexpr std::size_t kTableBudgetBytes = std::size_t{64} << 20;
 
 // The spots a set of points may see, in scene order: all of the rig's, or those whose cone (with
-// the cull's margin) meets the sphere around a packet's opaque fragments (spotsNear).
+// the cull's margin) may meet the ball around a packet's opaque fragments (spotsNear).
 struct SpotCandidates {
   int index[sh::kMaxSpotLights];
   int count = 0;

@@ -137,6 +137,33 @@ TEST(TextureSampler, NeighbourhoodTableIsTheSpreadBitForBit) {
   EXPECT_EQ(bright.at({1.5 / 8, 1.5 / 8}), glm::dvec4(0.0));
 }
 
+// linearLevel, the reference's one-level path, is a LINEAR lookup and its footprint's spread bit
+// for bit, and what TextureAt gives for level 0 wherever lambda <= 0 (magnification).
+TEST(TextureSampler, LinearLevelIsTheLookupItsSpreadAndTextureAtsLevel) {
+  for (const auto& size : {glm::ivec2(1, 1), glm::ivec2(3, 5), glm::ivec2(8, 8)}) {
+    const scenes::Image img = image(size.x, size.y, pseudoRandom);
+    for (const scenes::Wrap wrap : {scenes::Wrap::Repeat, scenes::Wrap::ClampToEdge}) {
+      scenes::Texture texture;
+      texture.sampler = {wrap, scenes::Filter::Linear, true, 0.0f};
+      texture.levels = scenes::buildMipChain(img);
+      for (int i = -40; i <= 40; ++i) {
+        const glm::dvec2 st(i / 16.0 + 0.003, (i * 7 % 23) / 11.0 - 0.9);
+        const TextureAt::Level l = linearLevel(img, wrap, st);
+        const glm::dvec4 value = sampleLevel(img, wrap, scenes::Filter::Linear, st);
+        const glm::dvec4 spread = linearFootprintSpread(img, wrap, st);
+        const TextureAt at(texture, st);
+        for (int c = 0; c < 4; ++c) {
+          ASSERT_EQ(l.value[c], value[c]) << st.x << ", " << st.y;
+          ASSERT_EQ(l.spread[c], spread[c]) << st.x << ", " << st.y;
+          ASSERT_EQ(l.value[c], at.sample(-0.5)[c]) << st.x << ", " << st.y;
+          ASSERT_EQ(l.value[c], at.sample(0.0)[c]) << st.x << ", " << st.y;
+        }
+        ASSERT_EQ(l.footprint, at.level(0).footprint);
+      }
+    }
+  }
+}
+
 TEST(TextureSampler, TrilinearBetweenLevelsAndClampedAtTheLast) {
   scenes::Texture texture;
   texture.sampler = {scenes::Wrap::Repeat, scenes::Filter::Linear, true, 0.0f};
