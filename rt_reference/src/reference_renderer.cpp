@@ -171,15 +171,21 @@ struct TriangleRef {
   const glm::dvec3& position(int k) const { return surface->positions[index[k]]; }
 };
 
-// The point of the triangle with barycentrics b, in world space; in view space.
-glm::dvec3 pointAt(const TriangleRef& tri, const glm::dvec3& b) {
-  glm::dvec3 p(0.0);
-  for (int k = 0; k < 3; ++k) p += b[k] * tri.position(k);
-  return p;
-}
-
 glm::dvec3 viewPoint(const Frame& f, const glm::dvec3& world) {
   return glm::dvec3(f.view * glm::dvec4(world, 1.0));
+}
+
+// The point of a triangle with barycentrics b, in world and in view space: computed once per
+// fragment, for the packet's spot cull and for its shading alike.
+struct SurfacePoint {
+  glm::dvec3 world{0.0}, view{0.0};
+};
+
+SurfacePoint surfacePoint(const Frame& f, const TriangleRef& tri, const glm::dvec3& b) {
+  SurfacePoint p;
+  for (int k = 0; k < 3; ++k) p.world += b[k] * tri.position(k);
+  p.view = viewPoint(f, p.world);
+  return p;
 }
 
 TriangleRef triangleOf(const Frame& f, const RayScene& set, int surfaceIndex, int triangle) {
@@ -855,14 +861,16 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
   return out;
 }
 
-// `spots`: those that may reach the fragment (its point, pointAt(t.tri, b)).
-void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::dvec3& b, double sx,
-           double sy, bool full, const SpotCandidates& spots, Shaded& out) {
+// The fragment of t.tri with barycentrics b at `point` (surfacePoint); `spots`: those that may
+// reach that point.
+void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::dvec3& b,
+           const SurfacePoint& point, double sx, double sy, bool full, const SpotCandidates& spots,
+           Shaded& out) {
   const Hypothesis h = hypothesisOf(f);
-  const glm::dvec3 positionWorld = pointAt(t.tri, b);
+  const glm::dvec3& positionWorld = point.world;
+  const glm::dvec3& positionView = point.view;
   glm::dvec3 normalView(0.0);
   for (int k = 0; k < 3; ++k) normalView += b[k] * t.normalViewVertex[k];
-  const glm::dvec3 positionView = viewPoint(f, positionWorld);
   out.positionView = positionView;
   out.normalView = normalView;
   out.uv = uvAt(t, b);
@@ -1002,8 +1010,8 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
     }
     g.rank = f.glassLooks[g.tri.surfaceIndex].drawRank;
     const SurfaceLook& look = f.glassLooks[g.tri.surfaceIndex];
-    shade(f, look, cache.get(f, f.glass, g.tri.surfaceIndex, g.tri.triangle, look), g.b, sx, sy,
-          full, f.allSpots, g.shaded);
+    shade(f, look, cache.get(f, f.glass, g.tri.surfaceIndex, g.tri.triangle, look), g.b,
+          surfacePoint(f, g.tri, g.b), sx, sy, full, f.allSpots, g.shaded);
     if (full && std::abs(g.t - depth) < kDepthSteps * depthStep(f.camera, g.t) * 2.0) {
       r.mask |= mask::kDepth;
     }
@@ -1130,16 +1138,19 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
   }
   if (full) traceAny(f.opaque, fightRays, fights);
 
-  // The spots that may reach the packet's opaque fragments, tested once for all (spotsNear).
+  // The opaque fragments' points, and the spots that may reach them, tested once for all
+  // (spotsNear).
+  std::array<SurfacePoint, kPacketSize> opaquePoint;
   SpotCandidates spots;
   {
-    glm::dvec3 points[kPacketSize];
+    glm::dvec3 views[kPacketSize];
     int count = 0;
     for (int i = 0; i < kPacketSize; ++i) {
       if (!rays[i].active || opaqueHits[i].surface < 0) continue;
-      points[count++] = viewPoint(f, pointAt(opaqueTri[i], exact[i].b));
+      opaquePoint[i] = surfacePoint(f, opaqueTri[i], exact[i].b);
+      views[count++] = opaquePoint[i].view;
     }
-    spotsNear(f, points, count, spots);
+    spotsNear(f, views, count, spots);
   }
 
   std::array<double, kPacketSize> depth{};
@@ -1153,7 +1164,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       Shaded s;
       const SurfaceLook& look = f.opaqueLooks[opaqueHits[i].surface];
       shade(f, look, cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look),
-            exact[i].b, sx, sy, full, spots, s);
+            exact[i].b, opaquePoint[i], sx, sy, full, spots, s);
       for (int k = 0; k < 3; ++k) r.color[k] = s.color[k];
       r.positionView = s.positionView;
       r.normalView = s.normalView;
