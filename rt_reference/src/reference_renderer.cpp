@@ -1715,11 +1715,12 @@ Planes planesOf(reports::LayeredImage& image, bool supersampled) {
   return p;
 }
 
-// One pixel's output, channel by channel in the order of Planes::channel.
-void values(const PixelResult& r, float (&v)[kPlaneCount]) {
-  int k = 0;
+// One pixel's output, channel by channel in the order of Planes::channel: channel k to
+// v[k * stride] (a packet's strip, written in place).
+void values(const PixelResult& r, float* v, std::size_t stride) {
+  std::size_t k = 0;
   for (const glm::dvec4* c : {&r.color[0], &r.color[1], &r.color[2], &r.glassSorted}) {
-    for (int i = 0; i < 4; ++i) v[k++] = static_cast<float>((*c)[i]);
+    for (int i = 0; i < 4; ++i) v[stride * k++] = static_cast<float>((*c)[i]);
   }
   // Where nothing was drawn the auxiliary layers keep their clear value, 0.
   const bool drawn = r.object >= 0;
@@ -1728,13 +1729,14 @@ void values(const PixelResult& r, float (&v)[kPlaneCount]) {
     const double length = glm::length(r.normalView);
     n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
   }
-  for (int i = 0; i < 3; ++i) v[k++] = drawn ? static_cast<float>(r.positionView[i]) : 0.0f;
-  for (int i = 0; i < 3; ++i) v[k++] = static_cast<float>(n[i]);
-  for (int i = 0; i < 3; ++i) v[k++] = drawn ? static_cast<float>(r.lighting[i]) : 0.0f;
-  v[k++] = drawn ? static_cast<float>(r.uv.x) : 0.0f;
-  v[k++] = drawn ? static_cast<float>(r.uv.y) : 0.0f;
-  v[k++] = static_cast<float>(r.object);
-  v[k++] = static_cast<float>(r.mask);
+  for (int i = 0; i < 3; ++i)
+    v[stride * k++] = drawn ? static_cast<float>(r.positionView[i]) : 0.0f;
+  for (int i = 0; i < 3; ++i) v[stride * k++] = static_cast<float>(n[i]);
+  for (int i = 0; i < 3; ++i) v[stride * k++] = drawn ? static_cast<float>(r.lighting[i]) : 0.0f;
+  v[stride * k++] = drawn ? static_cast<float>(r.uv.x) : 0.0f;
+  v[stride * k++] = drawn ? static_cast<float>(r.uv.y) : 0.0f;
+  v[stride * k++] = static_cast<float>(r.object);
+  v[stride * k++] = static_cast<float>(r.mask);
 }
 
 // A band of kTileH rows, its values gathered channel by channel and written to the planes at
@@ -1754,10 +1756,8 @@ class BandValues {
   void collect(int x0, const std::array<PixelResult, kPacketSize>& results) {
     const int slot = (x0 / kTileW) % kStripPackets;
     for (int i = 0; i < kPacketSize; ++i) {
-      float one[kPlaneCount];
-      values(results[i], one);
       const int x = slot * kTileW + i % kTileW, y = i / kTileW;
-      for (int k = 0; k < kPlaneCount; ++k) strip_[k][y][x] = one[k];
+      values(results[i], &strip_[0][y][x], sizeof(strip_[0]) / sizeof(float));
     }
     if (slot == kStripPackets - 1 || x0 + kTileW >= width_) flush(x0 - slot * kTileW);
   }
