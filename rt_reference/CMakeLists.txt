@@ -21,8 +21,9 @@ target_compile_options(rt_reference PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-
 # x86-64 CPU since 2013 or so): the project is built where it runs (README), and the frame takes
 # 9% fewer instructions (docs/PERFORMANCE.md, session 8). -ffp-contract=off keeps every
 # multiply and add rounded on its own, as the baseline ISA (which has no FMA) computes them: the
-# output is the same bit for bit with either (checked on the 25 check views). A binary built so
-# stops with SIGILL on an older CPU: TRUELIGHT_RT_ISA=baseline builds one that runs anywhere.
+# output is the same bit for bit with either (scripts/check-isa-identity.sh, run by test.sh;
+# with contraction allowed it differs on every view it renders). A binary built so stops with
+# SIGILL on an older CPU: TRUELIGHT_RT_ISA=baseline builds one that runs anywhere.
 set(TRUELIGHT_RT_ISA "auto" CACHE STRING
     "rt_reference's instruction set: auto (x86-64-v3 where the build machine has it), x86-64-v3 or baseline")
 set_property(CACHE TRUELIGHT_RT_ISA PROPERTY STRINGS auto x86-64-v3 baseline)
@@ -45,10 +46,11 @@ endif()
 target_compile_options(rt_reference PRIVATE -ffp-contract=off)
 if(truelight_rt_v3)
   target_compile_options(rt_reference PRIVATE -march=x86-64-v3)
-  message(STATUS "rt_reference: x86-64-v3")
+  set(TRUELIGHT_RT_ISA_USED "x86-64-v3" CACHE INTERNAL "rt_reference's instruction set")
 else()
-  message(STATUS "rt_reference: the baseline x86-64 instruction set")
+  set(TRUELIGHT_RT_ISA_USED "baseline" CACHE INTERNAL "rt_reference's instruction set")
 endif()
+message(STATUS "rt_reference's instruction set: ${TRUELIGHT_RT_ISA_USED}")
 target_link_libraries(rt_reference PUBLIC scenes reports shared_shading embree TBB::tbb glm::glm
                                    PRIVATE truelight_warnings)
 

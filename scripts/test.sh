@@ -2,8 +2,10 @@
 # Builds truelight and runs every test:
 #   1. a release build, all tests (labels cpu and gl; gl tests use a headless EGL context; the
 #      gl tests include the gate on every mutant), then the gate on the project's suite;
-#   2. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests;
-#   3. a short libFuzzer run (clang) of the scene loader over the project's scenes.
+#   2. where the release build's reference is x86-64-v3, the `truelight` command built again for
+#      the baseline instruction set, and the reference's output of both compared byte for byte;
+#   3. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests;
+#   4. a short libFuzzer run (clang) of the scene loader over the project's scenes.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$TRUELIGHT_ROOT"
@@ -19,6 +21,9 @@ echo "== the gate on the project's suite (our shaders must pass every view)"
 if [ "${TRUELIGHT_QUICK:-0}" = 1 ]; then
   exit 0
 fi
+
+echo "== the reference's output on the baseline instruction set"
+bash scripts/check-isa-identity.sh build build-baseline
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 truelight_build build-asan -DCMAKE_BUILD_TYPE=Debug -DTRUELIGHT_SANITIZE=ON

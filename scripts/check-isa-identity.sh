@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The reference's output must not depend on the instruction set rt_reference was built for
+# (TRUELIGHT_RT_ISA; docs/ARCHITECTURE.md): where BUILD's reference is x86-64-v3, builds the
+# `truelight` command again for the baseline ISA in BASELINE (Release), renders the same views
+# with both and compares the EXR files byte for byte.
+# Usage: scripts/check-isa-identity.sh [BUILD] [BASELINE]   (defaults: build, build-baseline)
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+cd "$TRUELIGHT_ROOT"
+build=${1:-build}
+baseline=${2:-build-baseline}
+isa=$(sed -n 's/^TRUELIGHT_RT_ISA_USED:INTERNAL=//p' "$build/CMakeCache.txt")
+if [ "$isa" != "x86-64-v3" ]; then
+  echo "$build's reference is built for '${isa:-unknown}': nothing to compare"
+  exit 0
+fi
+TRUELIGHT_TARGETS=truelight truelight_build "$baseline" -DCMAKE_BUILD_TYPE=Release \
+  -DTRUELIGHT_RT_ISA=baseline
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+street=scenes/street/street.json
+views=(
+  "night-overview|$street --variant night --camera overview --size 640x360"
+  "day-close-gouraud|$street --camera close --size 320x180 --hypothesis gouraud"
+  "night-close-observer|$street --variant night --camera close --size 320x180 --hypothesis observer-world"
+  "lod-dense|scenes/focused/texture_lod.json --variant linear-dense --size 320x240"
+  "outlines|scenes/focused/outlines.json --size 320x240"
+  "glass-spp2|scenes/focused/glass_stack.json --size 160x120 --spp 2"
+)
+failed=0
+for v in "${views[@]}"; do
+  name=${v%%|*}
+  read -r -a args <<<"${v#*|}"
+  for tree in "$build" "$baseline"; do
+    mkdir -p "$out/$tree/$name"
+    "$tree/apps/truelight" render "${args[@]}" --renderer rt --out "$out/$tree/$name" >/dev/null
+  done
+  for f in "$out/$build/$name"/*.exr; do
+    if cmp -s "$f" "$out/$baseline/$name/$(basename "$f")"; then
+      echo "same bytes: $name ($(basename "$f"))"
+    else
+      echo "DIFFERENT: $name ($(basename "$f")): x86-64-v3 and baseline builds disagree" >&2
+      failed=1
+    fi
+  done
+done
+exit "$failed"
