@@ -260,34 +260,6 @@ double nearestTexelBoundaryDistance(const scenes::Image& image, scenes::Wrap wra
   return distance;
 }
 
-double scaleFactor(const scenes::Image& level0, const UvDerivatives& d) {
-  const double w = level0.width, h = level0.height;
-  // sqrt of the sum of squares rather than std::hypot (several times slower here): derivatives
-  // of texture coordinates are far from double's overflow and underflow. One square root: IEEE's
-  // is correctly rounded, hence monotonic, so max(sqrt x, sqrt y) = sqrt(max(x, y)) exactly
-  // (NaNs included: std::max keeps its first argument when either is NaN).
-  const double ux = w * d.dx.x, vx = h * d.dx.y, uy = w * d.dy.x, vy = h * d.dy.y;
-  return std::sqrt(std::max(ux * ux + vx * vx, uy * uy + vy * vy));
-}
-
-double scaleFactorLowerBound(const scenes::Image& level0, const UvDerivatives& d) {
-  const double mu = level0.width * std::max(std::abs(d.dx.x), std::abs(d.dy.x));
-  const double mv = level0.height * std::max(std::abs(d.dx.y), std::abs(d.dy.y));
-  return std::max(mu, mv);
-}
-
-double scaleFactorUpperBound(const scenes::Image& level0, const UvDerivatives& d) {
-  const double mu = level0.width * std::max(std::abs(d.dx.x), std::abs(d.dy.x));
-  const double mv = level0.height * std::max(std::abs(d.dx.y), std::abs(d.dy.y));
-  return mu + mv;
-}
-
-double levelOfDetail(const scenes::Texture& texture, double rho) {
-  // TEXTURE_MIN_LOD / MAX_LOD default to -1000 / 1000; log2(0) = -inf clamps to -1000.
-  const double lambda = std::log2(rho) + texture.sampler.lodBias;
-  return std::clamp(std::isnan(lambda) ? 0.0 : lambda, -1000.0, 1000.0);
-}
-
 int nearestLevel(const scenes::Texture& texture, double lambda) {
   if (lambda <= 0.0 || !texture.sampler.mipmaps) return 0;
   const int q = static_cast<int>(texture.levels.size()) - 1;

@@ -9,6 +9,8 @@
 // LINEAR, floor(t * h) under NEAREST.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -63,15 +65,39 @@ struct UvDerivatives {
   glm::dvec2 dy{0.0};
 };
 
-// The scale factor rho of GL's equation 8.7 (texels per pixel), exact form.
-double scaleFactor(const scenes::Image& level0, const UvDerivatives& d);
+// The scale factor rho of GL's equation 8.7 (texels per pixel), exact form. Inline, as the
+// three below: the reference computes them for every textured fragment, on derivatives it has
+// just computed (out of line, their loads waited on those stores).
+inline double scaleFactor(const scenes::Image& level0, const UvDerivatives& d) {
+  const double w = level0.width, h = level0.height;
+  // sqrt of the sum of squares rather than std::hypot (several times slower here): derivatives
+  // of texture coordinates are far from double's overflow and underflow. One square root: IEEE's
+  // is correctly rounded, hence monotonic, so max(sqrt x, sqrt y) = sqrt(max(x, y)) exactly
+  // (NaNs included: std::max keeps its first argument when either is NaN).
+  const double ux = w * d.dx.x, vx = h * d.dx.y, uy = w * d.dy.x, vy = h * d.dy.y;
+  return std::sqrt(std::max(ux * ux + vx * vx, uy * uy + vy * vy));
+}
+
 // The bounds that GL (8.14.1) allows an implementation's approximate scale factor:
 // max(m_u, m_v) <= f <= m_u + m_v.
-double scaleFactorLowerBound(const scenes::Image& level0, const UvDerivatives& d);
-double scaleFactorUpperBound(const scenes::Image& level0, const UvDerivatives& d);
+inline double scaleFactorLowerBound(const scenes::Image& level0, const UvDerivatives& d) {
+  const double mu = level0.width * std::max(std::abs(d.dx.x), std::abs(d.dy.x));
+  const double mv = level0.height * std::max(std::abs(d.dx.y), std::abs(d.dy.y));
+  return std::max(mu, mv);
+}
+
+inline double scaleFactorUpperBound(const scenes::Image& level0, const UvDerivatives& d) {
+  const double mu = level0.width * std::max(std::abs(d.dx.x), std::abs(d.dy.x));
+  const double mv = level0.height * std::max(std::abs(d.dx.y), std::abs(d.dy.y));
+  return mu + mv;
+}
 
 // lambda = log2(rho) + bias, as equation 8.6 computes it (TEXTURE_MIN/MAX_LOD at their defaults).
-double levelOfDetail(const scenes::Texture& texture, double rho);
+inline double levelOfDetail(const scenes::Texture& texture, double rho) {
+  // TEXTURE_MIN_LOD / MAX_LOD default to -1000 / 1000; log2(0) = -inf clamps to -1000.
+  const double lambda = std::log2(rho) + texture.sampler.lodBias;
+  return std::clamp(std::isnan(lambda) ? 0.0 : lambda, -1000.0, 1000.0);
+}
 
 // One texture at one (s, t), looked up at several levels of detail: each level's filtered value
 // (and, under LINEAR, the spread of its four texels) is computed once, on first use, so that the
