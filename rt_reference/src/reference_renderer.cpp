@@ -227,7 +227,7 @@ ScreenPlane::ScreenPlane(const Frame& f, const TriangleRef& tri) {
   tSign_ = glm::dot(e2, glm::cross(t, e1)) >= 0.0 ? 1.0 : -1.0;
 }
 
-bool ScreenPlane::at(double x, double y, glm::dvec3& b) const {
+inline bool ScreenPlane::at(double x, double y, glm::dvec3& b) const {
   const double d = d_.x * x + d_.y * y + d_.z;
   if (!(std::abs(d) > 1e-300) || d * tSign_ <= 0.0) return false;
   const double inverse = 1.0 / d;
@@ -237,7 +237,7 @@ bool ScreenPlane::at(double x, double y, glm::dvec3& b) const {
   return true;
 }
 
-void ScreenPlane::gradient(double x, double y, glm::dvec3& dx, glm::dvec3& dy) const {
+inline void ScreenPlane::gradient(double x, double y, glm::dvec3& dx, glm::dvec3& dy) const {
   const double d = d_.x * x + d_.y * y + d_.z;
   const double u = u_.x * x + u_.y * y + u_.z, v = v_.x * x + v_.y * y + v_.z;
   const double inverse = 1.0 / (d * d);

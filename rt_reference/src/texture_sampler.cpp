@@ -193,7 +193,7 @@ TextureAt::TextureAt(const scenes::Texture& texture, glm::dvec2 st)
   if (texture.levels.empty()) throw std::invalid_argument("a texture without levels");
 }
 
-const TextureAt::Level& TextureAt::level(int index) const {
+const TextureAt::Level& TextureAt::computeLevel(int index) const {
   if (index < 0 || index >= static_cast<int>(texture_->levels.size())) {
     throw std::out_of_range("texture level " + std::to_string(index) + " does not exist");
   }
@@ -201,10 +201,8 @@ const TextureAt::Level& TextureAt::level(int index) const {
     overflow_ = compute(index);
     return overflow_;
   }
-  if ((known_ & (1u << index)) == 0) {
-    cache_[index] = compute(index);
-    known_ |= 1u << index;
-  }
+  cache_[index] = compute(index);
+  known_ |= 1u << index;
   return cache_[index];
 }
 
@@ -225,16 +223,6 @@ TextureAt::Level TextureAt::compute(int index) const {
   out.value = nearestTexel(image, sampler.wrap, st_);
   out.spread = glm::dvec4(0.0);
   return out;
-}
-
-glm::dvec4 TextureAt::sample(double lambda) const {
-  // c = 0: the magnification filter equals the minification one within a level (8.14.3).
-  if (lambda <= 0.0 || !mipmapped_) return level(0).value;
-  const int q = static_cast<int>(texture_->levels.size()) - 1;
-  if (lambda >= q) return level(q).value;
-  const int d1 = static_cast<int>(std::floor(lambda));
-  const double f = lambda - d1;
-  return (1.0 - f) * level(d1).value + f * level(d1 + 1).value;
 }
 
 glm::dvec4 sampleTexture(const scenes::Texture& texture, glm::dvec2 st, double lambda) {

@@ -122,6 +122,7 @@ class TextureAt {
  private:
   static constexpr int kCachedLevels = 16;  // a 32768-texel level 0 has 16 levels
   Level compute(int index) const;
+  const Level& computeLevel(int index) const;  // level() where not cached yet
 
   const scenes::Texture* texture_;
   glm::dvec2 st_;
@@ -130,6 +131,23 @@ class TextureAt {
   mutable Level cache_[kCachedLevels];
   mutable Level overflow_;
 };
+
+// Inline, as sample below: a textured fragment reads a few levels through them, most already
+// computed.
+inline const TextureAt::Level& TextureAt::level(int index) const {
+  if (index >= 0 && index < kCachedLevels && (known_ & (1u << index)) != 0) return cache_[index];
+  return computeLevel(index);
+}
+
+inline glm::dvec4 TextureAt::sample(double lambda) const {
+  // c = 0: the magnification filter equals the minification one within a level (8.14.3).
+  if (lambda <= 0.0 || !mipmapped_) return level(0).value;
+  const int q = levelCount() - 1;
+  if (lambda >= q) return level(q).value;
+  const int d1 = static_cast<int>(std::floor(lambda));
+  const double f = lambda - d1;
+  return (1.0 - f) * level(d1).value + f * level(d1 + 1).value;
+}
 
 // One LINEAR level at (s, t): TextureAt::level of a LINEAR texture's level `image`.
 TextureAt::Level linearLevel(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
