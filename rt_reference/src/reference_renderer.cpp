@@ -773,7 +773,7 @@ void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTe
 // bands change only the sun's. A sun that is off (all colours zero) adds exactly 0 and is
 // skipped. Where `full`, the mask bits of the lighting (on N and O as the shaders compute them,
 // whatever the hypothesis) and, where a light is at the terminator, the banded terms' range.
-void lightPoint(const Frame& f, const SpotCandidates& candidates, const sh::Material& mat,
+[[gnu::flatten]] void lightPoint(const Frame& f, const SpotCandidates& candidates, const sh::Material& mat,
                 const glm::dvec3& positionView, const glm::dvec3& positionWorld,
                 const glm::dvec3& normalView, bool full, sh::LightTerms& banded,
                 sh::LightTerms& unbanded, unsigned& bits, TermsRange& range) {
