@@ -863,7 +863,7 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
 
 // The fragment of t.tri with barycentrics b at `point` (surfacePoint); `spots`: those that may
 // reach that point.
-void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::dvec3& b,
+[[gnu::flatten]] void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::dvec3& b,
            const SurfacePoint& point, double sx, double sy, bool full, const SpotCandidates& spots,
            Shaded& out) {
   const Hypothesis h = hypothesisOf(f);
