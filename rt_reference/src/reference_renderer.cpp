@@ -773,10 +773,14 @@ void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTe
 // bands change only the sun's. A sun that is off (all colours zero) adds exactly 0 and is
 // skipped. Where `full`, the mask bits of the lighting (on N and O as the shaders compute them,
 // whatever the hypothesis) and, where a light is at the terminator, the banded terms' range.
-[[gnu::flatten]] void lightPoint(const Frame& f, const SpotCandidates& candidates, const sh::Material& mat,
-                const glm::dvec3& positionView, const glm::dvec3& positionWorld,
-                const glm::dvec3& normalView, bool full, sh::LightTerms& banded,
-                sh::LightTerms& unbanded, unsigned& bits, TermsRange& range) {
+// Flattened (everything it calls inlined into it, as into shade below): measured, 3% fewer
+// instructions a frame each; the same flag on the edge pass's functions or on renderPacket
+// gave more (docs/PERFORMANCE.md, session 8).
+[[gnu::flatten]] void lightPoint(const Frame& f, const SpotCandidates& candidates,
+                                 const sh::Material& mat, const glm::dvec3& positionView,
+                                 const glm::dvec3& positionWorld, const glm::dvec3& normalView,
+                                 bool full, sh::LightTerms& banded, sh::LightTerms& unbanded,
+                                 unsigned& bits, TermsRange& range) {
   const glm::vec3 p = toFloat(positionView), n = toFloat(normalView);
   const glm::vec3 shaderN = sh::surfaceNormal(n), shaderO = sh::observerDirection(p);
   glm::vec3 N = shaderN, O = shaderO;
@@ -863,9 +867,9 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
 
 // The fragment of t.tri with barycentrics b at `point` (surfacePoint); `spots`: those that may
 // reach that point.
-[[gnu::flatten]] void shade(const Frame& f, const SurfaceLook& look, TriangleData& t, const glm::dvec3& b,
-           const SurfacePoint& point, double sx, double sy, bool full, const SpotCandidates& spots,
-           Shaded& out) {
+[[gnu::flatten]] void shade(const Frame& f, const SurfaceLook& look, TriangleData& t,
+                            const glm::dvec3& b, const SurfacePoint& point, double sx, double sy,
+                            bool full, const SpotCandidates& spots, Shaded& out) {
   const Hypothesis h = hypothesisOf(f);
   const glm::dvec3& positionWorld = point.world;
   const glm::dvec3& positionView = point.view;
