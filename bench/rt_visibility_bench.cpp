@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
@@ -30,8 +31,11 @@ void BM_PrimaryVisibility(benchmark::State& state) {
   const rt::EmbreeDevice device;
   const rt::RayScene rayScene(device, scene, static_cast<RTCBuildQuality>(state.range(2)));
   const rt::CameraModel camera(scene.cameras[scene.findCamera("overview")], width, height);
+  // Into the previous frame's buffer, as the viewer renders into its framebuffer (a new buffer
+  // per frame measured the kernel's page faults: 61 against 20 ms a frame on 2 threads here).
+  std::vector<rt::PrimaryHit> hits;
   for (auto _ : state) {
-    auto hits = rt::tracePrimaryVisibility(rayScene, camera);
+    rt::tracePrimaryVisibility(rayScene, camera, hits);
     benchmark::DoNotOptimize(hits.data());
   }
   const double rays = static_cast<double>(width) * height;

@@ -29,7 +29,10 @@ void traceTile(const RayScene& scene, const CameraModel& camera, int x0, int y0,
     if (!valid[i]) continue;
     const int x = x0 + i % kTile, y = y0 + i / kTile;
     PrimaryHit& hit = out[static_cast<std::size_t>(y) * camera.width() + x];
-    if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+    if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+      hit = PrimaryHit{};
+      continue;
+    }
     hit.surface = static_cast<std::int32_t>(packet.hit.geomID[i]);
     hit.triangle = static_cast<std::int32_t>(packet.hit.primID[i]);
     hit.u = packet.hit.u[i];
@@ -41,18 +44,24 @@ void traceTile(const RayScene& scene, const CameraModel& camera, int x0, int y0,
 }  // namespace
 
 std::vector<PrimaryHit> tracePrimaryVisibility(const RayScene& scene, const CameraModel& camera) {
-  std::vector<PrimaryHit> hits(static_cast<std::size_t>(camera.width()) * camera.height());
+  std::vector<PrimaryHit> hits;
+  tracePrimaryVisibility(scene, camera, hits);
+  return hits;
+}
+
+void tracePrimaryVisibility(const RayScene& scene, const CameraModel& camera,
+                            std::vector<PrimaryHit>& out) {
+  out.resize(static_cast<std::size_t>(camera.width()) * camera.height());
   const int tilesX = (camera.width() + kTile - 1) / kTile;
   const int tilesY = (camera.height() + kTile - 1) / kTile;
   tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 0, tilesX),
                     [&](const tbb::blocked_range2d<int>& range) {
                       for (int ty = range.rows().begin(); ty != range.rows().end(); ++ty) {
                         for (int tx = range.cols().begin(); tx != range.cols().end(); ++tx) {
-                          traceTile(scene, camera, tx * kTile, ty * kTile, hits);
+                          traceTile(scene, camera, tx * kTile, ty * kTile, out);
                         }
                       }
                     });
-  return hits;
 }
 
 }  // namespace truelight::rt

@@ -1,5 +1,6 @@
 #include "truelight/rt_reference/primary_visibility.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -99,6 +100,26 @@ TEST(PrimaryVisibility, IdenticalOnOneAndTwoThreads) {
   }
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(PrimaryHit)), 0);
+}
+
+// Into a buffer of another size whose entries all hold a hit: every entry is rewritten, the
+// misses included, so the result is the fresh one byte for byte.
+TEST(PrimaryVisibility, IntoAReusedBufferEqualsAFreshOne) {
+  const EmbreeDevice device;
+  const scenes::Scene scene = squareScene(4.0, -5.0);
+  const RayScene rayScene(device, scene);
+  const CameraModel camera(originCamera(90.0), 67, 45);
+  const std::vector<PrimaryHit> fresh = tracePrimaryVisibility(rayScene, camera);
+  std::vector<PrimaryHit> reused(100, PrimaryHit{7, 3, 0.25f, 0.5f, 2.0f});
+  tracePrimaryVisibility(rayScene, camera, reused);
+  ASSERT_EQ(reused.size(), fresh.size());
+  EXPECT_EQ(std::memcmp(reused.data(), fresh.data(), fresh.size() * sizeof(PrimaryHit)), 0);
+  const auto misses =
+      std::count_if(fresh.begin(), fresh.end(), [](const PrimaryHit& h) { return h.surface < 0; });
+  EXPECT_GT(misses, 0);  // the misses had a hit in the buffer before
+  std::fill(reused.begin(), reused.end(), PrimaryHit{7, 3, 0.25f, 0.5f, 2.0f});
+  tracePrimaryVisibility(rayScene, camera, reused);
+  EXPECT_EQ(std::memcmp(reused.data(), fresh.data(), fresh.size() * sizeof(PrimaryHit)), 0);
 }
 
 }  // namespace

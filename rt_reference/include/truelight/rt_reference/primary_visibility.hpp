@@ -23,5 +23,10 @@ struct PrimaryHit {
 // Row-major, row 0 at the top; width() * height() entries. Rays start at the near plane and end
 // at the far plane, as OpenGL's clipping does.
 std::vector<PrimaryHit> tracePrimaryVisibility(const RayScene& scene, const CameraModel& camera);
+// The same into `out`, resized to width() * height() and every entry written: a frame rendered
+// into the previous frame's buffer, as a viewer renders into its framebuffer (a new 18 MB
+// buffer per 1280x720 frame is that many page faults).
+void tracePrimaryVisibility(const RayScene& scene, const CameraModel& camera,
+                            std::vector<PrimaryHit>& out);
 
 }  // namespace truelight::rt
