@@ -32,7 +32,7 @@ void BM_PrimaryVisibility(benchmark::State& state) {
   const rt::RayScene rayScene(device, scene, static_cast<RTCBuildQuality>(state.range(2)));
   const rt::CameraModel camera(scene.cameras[scene.findCamera("overview")], width, height);
   // Into the previous frame's buffer, as the viewer renders into its framebuffer (a new buffer
-  // per frame measured the kernel's page faults: 61 against 20 ms a frame on 2 threads here).
+  // per frame measured the kernel's page faults: 61 against 11 ms a frame on 2 threads here).
   std::vector<rt::PrimaryHit> hits;
   for (auto _ : state) {
     rt::tracePrimaryVisibility(rayScene, camera, hits);

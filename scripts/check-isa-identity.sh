@@ -8,11 +8,19 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$TRUELIGHT_ROOT"
 build=${1:-build}
 baseline=${2:-build-baseline}
-isa=$(sed -n 's/^TRUELIGHT_RT_ISA_USED:INTERNAL=//p' "$build/CMakeCache.txt")
-if [ "$isa" != "x86-64-v3" ]; then
-  echo "$build's reference is built for '${isa:-unknown}': nothing to compare"
-  exit 0
-fi
+isa=$(sed -n 's/^TRUELIGHT_RT_ISA_USED:INTERNAL=//p' "$build/CMakeCache.txt" 2>/dev/null || true)
+case "$isa" in
+  x86-64-v3) ;;
+  baseline)
+    echo "$build's reference is built for the baseline ISA: nothing to compare"
+    exit 0
+    ;;
+  *)
+    echo "$build is not a configured truelight build (no TRUELIGHT_RT_ISA_USED in its cache)" >&2
+    exit 2
+    ;;
+esac
+cmake --build "$build" --target truelight >/dev/null  # up to date, as the baseline below
 TRUELIGHT_TARGETS=truelight truelight_build "$baseline" -DCMAKE_BUILD_TYPE=Release \
   -DTRUELIGHT_RT_ISA=baseline
 out=$(mktemp -d)
@@ -30,12 +38,11 @@ failed=0
 for v in "${views[@]}"; do
   name=${v%%|*}
   read -r -a args <<<"${v#*|}"
-  for tree in "$build" "$baseline"; do
-    mkdir -p "$out/$tree/$name"
-    "$tree/apps/truelight" render "${args[@]}" --renderer rt --out "$out/$tree/$name" >/dev/null
-  done
-  for f in "$out/$build/$name"/*.exr; do
-    if cmp -s "$f" "$out/$baseline/$name/$(basename "$f")"; then
+  mkdir -p "$out/v3/$name" "$out/baseline/$name"
+  "$build/apps/truelight" render "${args[@]}" --renderer rt --out "$out/v3/$name" >/dev/null
+  "$baseline/apps/truelight" render "${args[@]}" --renderer rt --out "$out/baseline/$name" >/dev/null
+  for f in "$out/v3/$name"/*.exr; do
+    if cmp -s "$f" "$out/baseline/$name/$(basename "$f")"; then
       echo "same bytes: $name ($(basename "$f"))"
     else
       echo "DIFFERENT: $name ($(basename "$f")): x86-64-v3 and baseline builds disagree" >&2

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -1719,12 +1720,13 @@ Planes planesOf(reports::LayeredImage& image, bool supersampled) {
   return p;
 }
 
-// One pixel's output, channel by channel in the order of Planes::channel: channel k to
-// v[k * stride] (a packet's strip, written in place).
-void values(const PixelResult& r, float* v, std::size_t stride) {
-  std::size_t k = 0;
+// One pixel's output, channel by channel in the order of Planes::channel: put(k, value) for k =
+// 0 .. kPlaneCount - 1 (into a packet's strip, in place).
+template <class Put>
+void values(const PixelResult& r, const Put& put) {
+  int k = 0;
   for (const glm::dvec4* c : {&r.color[0], &r.color[1], &r.color[2], &r.glassSorted}) {
-    for (int i = 0; i < 4; ++i) v[stride * k++] = static_cast<float>((*c)[i]);
+    for (int i = 0; i < 4; ++i) put(k++, static_cast<float>((*c)[i]));
   }
   // Where nothing was drawn the auxiliary layers keep their clear value, 0.
   const bool drawn = r.object >= 0;
@@ -1733,14 +1735,14 @@ void values(const PixelResult& r, float* v, std::size_t stride) {
     const double length = glm::length(r.normalView);
     n = length > 0.0 ? r.normalView / length : glm::dvec3(0.0, 1.0, 0.0);
   }
-  for (int i = 0; i < 3; ++i)
-    v[stride * k++] = drawn ? static_cast<float>(r.positionView[i]) : 0.0f;
-  for (int i = 0; i < 3; ++i) v[stride * k++] = static_cast<float>(n[i]);
-  for (int i = 0; i < 3; ++i) v[stride * k++] = drawn ? static_cast<float>(r.lighting[i]) : 0.0f;
-  v[stride * k++] = drawn ? static_cast<float>(r.uv.x) : 0.0f;
-  v[stride * k++] = drawn ? static_cast<float>(r.uv.y) : 0.0f;
-  v[stride * k++] = static_cast<float>(r.object);
-  v[stride * k++] = static_cast<float>(r.mask);
+  for (int i = 0; i < 3; ++i) put(k++, drawn ? static_cast<float>(r.positionView[i]) : 0.0f);
+  for (int i = 0; i < 3; ++i) put(k++, static_cast<float>(n[i]));
+  for (int i = 0; i < 3; ++i) put(k++, drawn ? static_cast<float>(r.lighting[i]) : 0.0f);
+  put(k++, drawn ? static_cast<float>(r.uv.x) : 0.0f);
+  put(k++, drawn ? static_cast<float>(r.uv.y) : 0.0f);
+  put(k++, static_cast<float>(r.object));
+  put(k++, static_cast<float>(r.mask));
+  assert(k == kPlaneCount);
 }
 
 // A band of kTileH rows, its values gathered channel by channel and written to the planes at
@@ -1761,7 +1763,7 @@ class BandValues {
     const int slot = (x0 / kTileW) % kStripPackets;
     for (int i = 0; i < kPacketSize; ++i) {
       const int x = slot * kTileW + i % kTileW, y = i / kTileW;
-      values(results[i], &strip_[0][y][x], sizeof(strip_[0]) / sizeof(float));
+      values(results[i], [&](int k, float v) { strip_[k][y][x] = v; });
     }
     if (slot == kStripPackets - 1 || x0 + kTileW >= width_) flush(x0 - slot * kTileW);
   }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -162,6 +163,28 @@ TEST(TextureSampler, LinearLevelIsTheLookupItsSpreadAndTextureAtsLevel) {
       }
     }
   }
+}
+
+// TextureAt's levels: each the level's own lookup, the same when read again from its cache, the
+// levels past the cache's 16 computed on each read; a level that does not exist is refused.
+TEST(TextureSampler, TextureAtLevelsAreTheLevelsLookupsCachedOrNot) {
+  scenes::Texture texture;
+  texture.sampler = {scenes::Wrap::Repeat, scenes::Filter::Linear, true, 0.0f};
+  texture.levels = scenes::buildMipChain(image(1 << 17, 1, pseudoRandom));
+  ASSERT_EQ(texture.levels.size(), 18u);  // more levels than TextureAt caches
+  const glm::dvec2 st(0.3712, 0.25);
+  const TextureAt at(texture, st);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int level = 17; level >= 0; --level) {  // 17 and 16 use the overflow slot in turn
+      const glm::dvec4 expected =
+          sampleLevel(texture.levels[level], texture.sampler.wrap, texture.sampler.filter, st);
+      const TextureAt::Level& l = at.level(level);
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(l.value[c], expected[c]) << "level " << level;
+    }
+  }
+  EXPECT_THROW(at.level(-1), std::out_of_range);
+  EXPECT_THROW(at.level(18), std::out_of_range);
+  EXPECT_THROW(TextureAt(texture, st).level(18), std::out_of_range);  // before any level is read
 }
 
 TEST(TextureSampler, TrilinearBetweenLevelsAndClampedAtTheLast) {
