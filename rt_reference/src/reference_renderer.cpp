@@ -437,9 +437,9 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
     bounds.high = -bounds.low;
     for (const glm::dvec2& dx : {dxFine, dxCoarse}) {
       for (const glm::dvec2& dy : {dyFine, dyCoarse}) {
-        const UvDerivatives d{dx, dy};
-        bounds.low = std::min(bounds.low, scaleFactorLowerBound(level0, d));
-        bounds.high = std::max(bounds.high, scaleFactorUpperBound(level0, d));
+        const ScaleFactorBounds candidate = scaleFactorBounds(level0, UvDerivatives{dx, dy});
+        bounds.low = std::min(bounds.low, candidate.low);
+        bounds.high = std::max(bounds.high, candidate.high);
       }
     }
     bounds.lambdaLow = levelUnlessMagnified(texture, bounds.low);
@@ -450,8 +450,7 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
   // The levels of min(exact bound, quad's) and max(exact bound, quad's), std::min and std::max's
   // choices spelt out: the quad's level where the quad's bound is chosen (mostly: the quad's
   // differences straddle the exact derivatives), the exact bound's computed only otherwise.
-  const double low = scaleFactorLowerBound(level0, exact);
-  const double high = scaleFactorUpperBound(level0, exact);
+  const auto [low, high] = scaleFactorBounds(level0, exact);
   lambda[1] =
       (bounds.low < low ? bounds.lambdaLow : levelUnlessMagnified(texture, low)) - kLodSlack;
   lambda[2] = (high < bounds.high ? bounds.lambdaHigh : levelOfDetail(texture, high)) + kLodSlack;

@@ -220,8 +220,8 @@ TEST(TextureSampler, LevelOfDetailFollowsEquation8Point7AndTheBias) {
   // Diagonal derivatives: exact sqrt(2) * 2, bounds max = 2 and sum = 4.
   const UvDerivatives diagonal{{2.0 / 64, 2.0 / 32}, {0.0, 0.0}};
   EXPECT_DOUBLE_EQ(scaleFactor(texture.levels[0], diagonal), std::sqrt(8.0));
-  EXPECT_DOUBLE_EQ(scaleFactorLowerBound(texture.levels[0], diagonal), 2.0);
-  EXPECT_DOUBLE_EQ(scaleFactorUpperBound(texture.levels[0], diagonal), 4.0);
+  EXPECT_DOUBLE_EQ(scaleFactorBounds(texture.levels[0], diagonal).low, 2.0);
+  EXPECT_DOUBLE_EQ(scaleFactorBounds(texture.levels[0], diagonal).high, 4.0);
   // Bit for bit the larger of the two lengths, each with its own square root (equation 8.7 as
   // written), over derivatives of every magnitude and NaN.
   std::uint64_t state = 12345;

@@ -66,7 +66,7 @@ struct UvDerivatives {
 };
 
 // The scale factor rho of GL's equation 8.7 (texels per pixel), exact form. Inline, as the
-// three below: the reference computes them for every textured fragment, on derivatives it has
+// two below: the reference computes them for every textured fragment, on derivatives it has
 // just computed (out of line, their loads waited on those stores).
 inline double scaleFactor(const scenes::Image& level0, const UvDerivatives& d) {
   const double w = level0.width, h = level0.height;
@@ -80,16 +80,13 @@ inline double scaleFactor(const scenes::Image& level0, const UvDerivatives& d) {
 
 // The bounds that GL (8.14.1) allows an implementation's approximate scale factor:
 // max(m_u, m_v) <= f <= m_u + m_v.
-inline double scaleFactorLowerBound(const scenes::Image& level0, const UvDerivatives& d) {
+struct ScaleFactorBounds {
+  double low = 0.0, high = 0.0;
+};
+inline ScaleFactorBounds scaleFactorBounds(const scenes::Image& level0, const UvDerivatives& d) {
   const double mu = level0.width * std::max(std::abs(d.dx.x), std::abs(d.dy.x));
   const double mv = level0.height * std::max(std::abs(d.dx.y), std::abs(d.dy.y));
-  return std::max(mu, mv);
-}
-
-inline double scaleFactorUpperBound(const scenes::Image& level0, const UvDerivatives& d) {
-  const double mu = level0.width * std::max(std::abs(d.dx.x), std::abs(d.dy.x));
-  const double mv = level0.height * std::max(std::abs(d.dx.y), std::abs(d.dy.y));
-  return mu + mv;
+  return {std::max(mu, mv), mu + mv};
 }
 
 // lambda = log2(rho) + bias, as equation 8.6 computes it (TEXTURE_MIN/MAX_LOD at their defaults).
