@@ -211,7 +211,7 @@ reports::LayeredImage readThroughOiio(const fs::path& file) {
     const std::string& name = spec.channelnames[c];
     const auto dot = name.rfind('.');
     image.addLayer(name.substr(0, dot), {name.substr(dot + 1)});
-    std::vector<float>& plane = image.channel(name);
+    reports::Plane& plane = image.channel(name);
     for (std::size_t p = 0; p < pixels; ++p) plane[p] = interleaved[p * spec.nchannels + c];
   }
   return image;
@@ -233,7 +233,7 @@ void BM_WriteExrThroughOiio(benchmark::State& state) {
   for (auto _ : state) {
     std::vector<float> interleaved(pixels * channels);
     for (std::size_t c = 0; c < channels; ++c) {
-      const std::vector<float>& plane = image.channel(image.channelNames()[c]);
+      const reports::Plane& plane = image.channel(image.channelNames()[c]);
       for (std::size_t q = 0; q < pixels; ++q) interleaved[q * channels + c] = plane[q];
     }
     OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(channels),

@@ -1,6 +1,7 @@
 # reports: EXR error maps, statistics, the diagnosis, the report files and the gate.
 add_library(reports STATIC
   src/layered_image.cpp
+  src/plane_allocator.cpp
   src/render_layers.cpp
   src/compare.cpp
   src/diagnosis.cpp

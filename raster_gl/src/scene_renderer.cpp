@@ -587,7 +587,7 @@ reports::LayeredImage readRenderLayers(const Framebuffer& target) {
     const std::vector<float> pixels = target.read(attachment, n);
     int c = 0;
     for (const char* channel : channels) {
-      std::vector<float>& plane = image.channel(layer + "." + channel);
+      reports::Plane& plane = image.channel(layer + "." + channel);
       for (std::size_t p = 0; p < plane.size(); ++p) plane[p] = pixels[p * n + c];
       ++c;
     }
@@ -599,7 +599,7 @@ reports::LayeredImage readRenderLayers(const Framebuffer& target) {
   copy(kLightingTarget, reports::layers::kLighting, {"R", "G", "B"});
   // The target holds index + 1, so that the clear value 0 reads as -1 (nothing).
   const std::vector<float> ids = target.read(kObjectTarget, 1);
-  std::vector<float>& plane = image.channel(std::string(reports::layers::kObject) + ".id");
+  reports::Plane& plane = image.channel(std::string(reports::layers::kObject) + ".id");
   for (std::size_t p = 0; p < plane.size(); ++p) plane[p] = std::round(ids[p]) - 1.0f;
   return image;
 }

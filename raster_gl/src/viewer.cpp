@@ -87,7 +87,7 @@ void saveWindow(const std::filesystem::path& file, int width, int height) {
   image.addLayer("color", {"R", "G", "B", "A"});
   const char* names[] = {"color.R", "color.G", "color.B", "color.A"};
   for (int c = 0; c < 4; ++c) {
-    std::vector<float>& plane = image.channel(names[c]);
+    reports::Plane& plane = image.channel(names[c]);
     for (int y = 0; y < height; ++y) {
       for (int x = 0; x < width; ++x) {
         // GL rows go up; the image's go down. The window is opaque whatever its alpha says.

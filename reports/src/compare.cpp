@@ -39,7 +39,7 @@ std::string channelOf(const char* layer, const std::string& c) {
 // The reference's accepted colour interval per pixel and channel: its colour, widened to the
 // LOD range layers where it has them (a GL implementation may sample anywhere in between).
 struct Intervals {
-  std::array<std::vector<float>, 3> lo, hi;
+  std::array<Plane, 3> lo, hi;
 };
 
 Intervals referenceIntervals(const LayeredImage& reference) {
@@ -189,7 +189,7 @@ void addErrorLayers(ViewComparison& out, const LayeredImage& raster, const Layer
     a[k] = L.channel("absdiff." + kRgb[k]).data();
     heat[k] = L.channel("heat." + kRgb[k]).data();
   }
-  L.channel("error.Y") = out.error;
+  L.channel("error.Y").assign(out.error.begin(), out.error.end());
   std::copy(mask, mask + n, L.channel("mask.bits").begin());
   const std::size_t w = static_cast<std::size_t>(out.width);
   forEachRowBlock(out.height, [&](int, int y0, int y1) {

@@ -49,13 +49,13 @@ bool LayeredImage::hasChannel(const std::string& fullName) const {
   return std::find(names_.begin(), names_.end(), fullName) != names_.end();
 }
 
-std::vector<float>& LayeredImage::channel(const std::string& fullName) {
+Plane& LayeredImage::channel(const std::string& fullName) {
   const auto it = std::find(names_.begin(), names_.end(), fullName);
   if (it == names_.end()) throw std::out_of_range("no channel '" + fullName + "'");
   return planes_[static_cast<std::size_t>(it - names_.begin())];
 }
 
-const std::vector<float>& LayeredImage::channel(const std::string& fullName) const {
+const Plane& LayeredImage::channel(const std::string& fullName) const {
   return const_cast<LayeredImage*>(this)->channel(fullName);
 }
 
@@ -170,7 +170,7 @@ LayeredImage readWithOiio(const std::filesystem::path& file) {
   for (int c = 0; c < spec.nchannels; ++c) {
     const auto [layer, channel] = splitChannelName(spec.channelnames[c]);
     image.addLayer(layer, {channel});
-    std::vector<float>& plane = image.channel(layer + "." + channel);
+    Plane& plane = image.channel(layer + "." + channel);
     for (std::size_t p = 0; p < pixels; ++p) plane[p] = interleaved[p * spec.nchannels + c];
   }
   return image;
@@ -230,7 +230,7 @@ void writeExr(const std::filesystem::path& file, const LayeredImage& image,
 
 void writePngPreview(const std::filesystem::path& file, const LayeredImage& image,
                      const std::string& layer) {
-  std::vector<const std::vector<float>*> planes;
+  std::vector<const Plane*> planes;
   for (const char* c : {"R", "G", "B", "A"}) {
     const std::string name = layer + "." + c;
     if (image.hasChannel(name)) planes.push_back(&image.channel(name));

@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -101,8 +105,8 @@ TEST_F(LayeredImageTest, ReadsForeignExrs) {
   const LayeredImage back = readImage(file);
   ASSERT_EQ(back.width(), 3);
   ASSERT_EQ(back.height(), 2);
-  EXPECT_EQ(back.channel("image.R"), (std::vector<float>{0, 3, 6, 9, 12, 15}));
-  EXPECT_EQ(back.channel("image.B"), (std::vector<float>{2, 5, 8, 11, 14, 17}));
+  EXPECT_EQ(back.channel("image.R"), (Plane{0, 3, 6, 9, 12, 15}));
+  EXPECT_EQ(back.channel("image.B"), (Plane{2, 5, 8, 11, 14, 17}));
 }
 
 TEST_F(LayeredImageTest, TruncatedExrIsAnErrorNamingTheFile) {
@@ -185,10 +189,54 @@ TEST_F(LayeredImageTest, PngPreviewClampsTheColourLayer) {
   const auto file = dir_ / "preview.png";
   writePngPreview(file, image, "color");
   const LayeredImage back = readImage(file);
-  EXPECT_EQ(back.channel("image.R"), (std::vector<float>{0.0f, 128.0f / 255.0f}));
-  EXPECT_EQ(back.channel("image.G"), (std::vector<float>{1.0f, 64.0f / 255.0f}));
-  EXPECT_EQ(back.channel("image.B"), (std::vector<float>{0.0f, 1.0f}));
+  EXPECT_EQ(back.channel("image.R"), (Plane{0.0f, 128.0f / 255.0f}));
+  EXPECT_EQ(back.channel("image.G"), (Plane{1.0f, 64.0f / 255.0f}));
+  EXPECT_EQ(back.channel("image.B"), (Plane{0.0f, 1.0f}));
   EXPECT_THROW(writePngPreview(dir_ / "x.png", image, "normal"), ImageIoError);
+}
+
+// The kB of huge pages in the mapping of /proc/self/smaps that holds `address`, or -1 if none
+// holds it.
+long hugePagesKbAt(const void* address) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto a = reinterpret_cast<std::uintptr_t>(address);
+  bool inside = false;
+  for (std::string line; std::getline(smaps, line);) {
+    std::uintptr_t begin = 0, end = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> begin >> dash >> end && dash == '-') {
+      inside = begin <= a && a < end;
+    } else if (inside && line.rfind("AnonHugePages:", 0) == 0) {
+      return std::stol(line.substr(14));
+    }
+  }
+  return -1;
+}
+
+TEST(PlaneAllocator, MapsLargePlanesAlignedZeroedAndInHugePages) {
+  LayeredImage image(1280, 720);
+  image.addLayer("color", {"R", "G"});
+  image.addLayer("tiny", {"Y"});
+  Plane& red = image.channel("color.R");
+  for (const Plane* plane : {&red, &image.channel("color.G")}) {
+    ASSERT_EQ(plane->size(), 1280u * 720u);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(plane->data()) % detail::kLargeBlockBytes, 0u);
+    for (float v : *plane) ASSERT_EQ(v, 0.0f);
+  }
+  for (std::size_t i = 0; i < red.size(); ++i) red[i] = static_cast<float>(i);
+  EXPECT_EQ(red.back(), static_cast<float>(red.size() - 1));
+  // A small image's planes come from operator new, as before.
+  LayeredImage small(7, 3);
+  small.addLayer("mask", {"Y"});
+  EXPECT_EQ(small.channel("mask.Y"), Plane(21, 0.0f));
+  // Whether the kernel gave huge pages: the mode is the bracketed word of the sysfs file.
+  std::ifstream modeFile("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes((std::istreambuf_iterator<char>(modeFile)), std::istreambuf_iterator<char>());
+  if (modes.find("[never]") != std::string::npos || modes.empty()) {
+    GTEST_SKIP() << "transparent huge pages are off here: " << modes;
+  }
+  EXPECT_GT(hugePagesKbAt(red.data()), 0) << "THP " << modes;
 }
 
 TEST(RenderLayers, HoldTheLayersBothRenderersWrite) {
@@ -197,7 +245,7 @@ TEST(RenderLayers, HoldTheLayersBothRenderersWrite) {
        {"color.A", "position.Z", "normal.X", "uv.V", "object.id", "lighting.B"}) {
     EXPECT_TRUE(image.hasChannel(name)) << name;
   }
-  EXPECT_EQ(image.channel("object.id"), std::vector<float>(6, -1.0f));
+  EXPECT_EQ(image.channel("object.id"), (Plane(6, -1.0f)));
 }
 
 }  // namespace

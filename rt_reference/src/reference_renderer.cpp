@@ -18,6 +18,7 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include "truelight/reports/plane_allocator.hpp"
 #include "truelight/reports/render_layers.hpp"
 #include "truelight/rt_reference/camera_model.hpp"
 #include "truelight/rt_reference/embree_device.hpp"
@@ -945,6 +946,8 @@ struct EdgeIds {
   std::int32_t shellSurface = -1, shellTriangle = -1;
   std::int32_t glassSurface = -1, glassTriangle = -1;
 };
+// One per pixel (22 MB at 1280x720): in huge pages where the kernel gives them.
+using EdgeIdPlane = std::vector<EdgeIds, reports::PlaneAllocator<EdgeIds>>;
 
 struct PixelResult {
   glm::dvec4 color[3];
@@ -1320,7 +1323,7 @@ void validate(const scenes::Scene& scene, int camera, const ReferenceSettings& s
 // ---- The edge pass --------------------------------------------------------------------------
 
 struct IdPlane {
-  const std::vector<EdgeIds>* pixels;
+  const EdgeIdPlane* pixels;
   std::int32_t EdgeIds::*surface;
   std::int32_t EdgeIds::*triangle;
   const RayScene* set;
@@ -1412,7 +1415,7 @@ bool sameOrContinuous(const Frame& f, const RayScene& set, int surfaceA, int tri
 constexpr int kProbesPerPixel = 4;
 constexpr int kProbedPixels = kPacketSize / kProbesPerPixel;
 
-void probeAround(const Frame& f, const std::vector<EdgeIds>& pixels, int y, std::span<const int> xs,
+void probeAround(const Frame& f, const EdgeIdPlane& pixels, int y, std::span<const int> xs,
                  std::span<unsigned> bits) {
   const int count = static_cast<int>(xs.size());
   const double d = kEdgeDistancePixels;
@@ -1609,7 +1612,7 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
   }
 }
 
-void markEdges(const Frame& f, const std::vector<EdgeIds>& pixels, float* maskPlane) {
+void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
   const int w = f.camera.width(), h = f.camera.height();
   const IdPlane opaque{&pixels, &EdgeIds::opaqueSurface, &EdgeIds::opaqueTriangle, &f.opaque};
   const IdPlane shells{&pixels, &EdgeIds::shellSurface, &EdgeIds::shellTriangle, &f.shells};
@@ -1940,8 +1943,8 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   // Every pixel's ids are written below: a thread's buffer is kept from frame to frame (22 MB at
   // 1280x720, whose page faults were a measurable part of the frame).
   // (A reference: inside the tasks below the name of a thread_local is the worker's own.)
-  thread_local std::vector<EdgeIds> keptIds;
-  std::vector<EdgeIds>& pixels = keptIds;
+  thread_local EdgeIdPlane keptIds;
+  EdgeIdPlane& pixels = keptIds;
   pixels.resize(static_cast<std::size_t>(width) * height);
 
   const int tilesX = (width + kTileW - 1) / kTileW, tilesY = (height + kTileH - 1) / kTileH;

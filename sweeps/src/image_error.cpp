@@ -30,8 +30,8 @@ ImageError imageError(const reports::LayeredImage& image, const std::string& lay
   std::vector<float> perPixel(n, 0.0f);
   double sumSquares = 0.0;
   for (const char* c : kChannels) {
-    const std::vector<float>& a = image.channel(layer + c);
-    const std::vector<float>& b = reference.channel(referenceLayer + c);
+    const reports::Plane& a = image.channel(layer + c);
+    const reports::Plane& b = reference.channel(referenceLayer + c);
     for (std::size_t i = 0; i < n; ++i) {
       const double d = static_cast<double>(a[i]) - b[i];
       sumSquares += d * d;

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "truelight/reports/plane_allocator.hpp"
+
 namespace truelight::reports {
 
 // Reading or writing an image failed; the message names the file and the reason.
@@ -28,15 +30,15 @@ class LayeredImage {
   void addLayer(const std::string& layer, const std::vector<std::string>& channels);
   bool hasChannel(const std::string& fullName) const;
   // The plane of one channel (row-major, row 0 at the top), by its full name `layer.c`.
-  std::vector<float>& channel(const std::string& fullName);
-  const std::vector<float>& channel(const std::string& fullName) const;
+  Plane& channel(const std::string& fullName);
+  const Plane& channel(const std::string& fullName) const;
   const std::vector<std::string>& channelNames() const { return names_; }
 
  private:
   int width_;
   int height_;
   std::vector<std::string> names_;
-  std::vector<std::vector<float>> planes_;
+  std::vector<Plane> planes_;
 };
 
 // The lossless EXR codecs (the lossy ones, DWAA/DWAB, B44 and PXR24, destroy small errors).
