@@ -1,5 +1,6 @@
 #include "truelight/reports/layered_image.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <cstdint>
@@ -226,7 +227,7 @@ TEST(PlaneAllocator, MapsLargePlanesAlignedZeroedAndInHugePages) {
   }
   for (std::size_t i = 0; i < red.size(); ++i) red[i] = static_cast<float>(i);
   EXPECT_EQ(red.back(), static_cast<float>(red.size() - 1));
-  // A small image's planes come from operator new, as before.
+  // A small image's planes (under 2 MiB: operator new's) are zeroed as well.
   LayeredImage small(7, 3);
   small.addLayer("mask", {"Y"});
   EXPECT_EQ(small.channel("mask.Y"), Plane(21, 0.0f));
@@ -237,6 +238,24 @@ TEST(PlaneAllocator, MapsLargePlanesAlignedZeroedAndInHugePages) {
     GTEST_SKIP() << "transparent huge pages are off here: " << modes;
   }
   EXPECT_GT(hugePagesKbAt(red.data()), 0) << "THP " << modes;
+}
+
+TEST(PlaneAllocator, KeepsAFreedLargeBlockForTheNextOfItsSize) {
+  PlaneAllocator<float> allocator;
+  const std::size_t n = 1280 * 720;
+  float* first = allocator.allocate(n);
+  std::fill(first, first + n, 7.0f);
+  allocator.deallocate(first, n);
+  // The kept block comes back as it was left (a new mapping would be zero pages).
+  float* again = allocator.allocate(n);
+  EXPECT_EQ(again, first);
+  EXPECT_EQ(again[0], 7.0f);
+  EXPECT_EQ(again[n - 1], 7.0f);
+  allocator.deallocate(again, n);
+  // A plane of that size built on it is zeroed all the same.
+  LayeredImage image(1280, 720);
+  image.addLayer("color", {"R"});
+  for (float v : image.channel("color.R")) ASSERT_EQ(v, 0.0f);
 }
 
 TEST(RenderLayers, HoldTheLayersBothRenderersWrite) {

@@ -3,7 +3,8 @@
 // layers takes one page fault per 2 MiB instead of one per 4 KiB. Measured here (a virtual
 // machine, THP in madvise mode): 107 MB of fresh planes, zeroed, 300 ms in 4 KiB pages and 12 ms
 // in huge pages. Where the kernel gives no huge pages (THP off, none free) the mapping works in
-// ordinary pages, as before. Smaller blocks come from operator new.
+// ordinary pages, as before. Freed large blocks are kept (up to 512 MiB) for the next plane of
+// the same size, as glibc keeps freed heap memory. Smaller blocks come from operator new.
 #pragma once
 
 #include <cstddef>
@@ -13,7 +14,8 @@
 namespace truelight::reports {
 
 namespace detail {
-// A zeroed block of `bytes` (>= kLargeBlockBytes), 2 MiB aligned; throws std::bad_alloc.
+// A block of `bytes` (>= kLargeBlockBytes), 2 MiB aligned, not necessarily zeroed (a kept
+// one); throws std::bad_alloc.
 void* mapLargeBlock(std::size_t bytes);
 void unmapLargeBlock(void* block, std::size_t bytes) noexcept;
 inline constexpr std::size_t kLargeBlockBytes = std::size_t{2} << 20;
