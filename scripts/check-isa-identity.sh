@@ -21,8 +21,14 @@ case "$isa" in
     ;;
 esac
 cmake --build "$build" --target truelight >/dev/null  # up to date, as the baseline below
-TRUELIGHT_TARGETS=truelight truelight_build "$baseline" -DCMAKE_BUILD_TYPE=Release \
-  -DTRUELIGHT_RT_ISA=baseline
+# The baseline is built by BUILD's compilers, so that the instruction set is the one difference.
+compiler() { sed -n "s/^CMAKE_$1_COMPILER:[A-Z]*=//p" "$2/CMakeCache.txt" 2>/dev/null || true; }
+cc=$(compiler C "$build") cxx=$(compiler CXX "$build")
+if [ -f "$baseline/CMakeCache.txt" ] && [ "$(compiler CXX "$baseline")" != "$cxx" ]; then
+  rm -rf "$baseline"
+fi
+CC=$cc CXX=$cxx TRUELIGHT_TARGETS=truelight truelight_build "$baseline" \
+  -DCMAKE_BUILD_TYPE=Release -DTRUELIGHT_RT_ISA=baseline
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 street=scenes/street/street.json

@@ -4,11 +4,19 @@ set -euo pipefail
 TRUELIGHT_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # truelight_build DIR [CMAKE_ARGS...]: configure and build into DIR: every target, or only
-# those named in TRUELIGHT_TARGETS.
+# those named in TRUELIGHT_TARGETS. A new DIR is configured with Clang unless CC / CXX name
+# other compilers (the reference's frame is 14% faster built by Clang 14 than by GCC 12, with
+# the same output: docs/PERFORMANCE.md); a configured DIR keeps its compilers (CMake would
+# otherwise wipe its cache, and choices such as TRUELIGHT_RT_ISA with it).
 truelight_build() {
   local dir=$1
   shift
-  cmake -S "$TRUELIGHT_ROOT" -B "$dir" -G Ninja "$@" >"$dir.configure.log" 2>&1 || {
+  local compilers=()
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    compilers=(-DCMAKE_C_COMPILER="${CC:-clang}" -DCMAKE_CXX_COMPILER="${CXX:-clang++}")
+  fi
+  cmake -S "$TRUELIGHT_ROOT" -B "$dir" -G Ninja "${compilers[@]}" "$@" \
+    >"$dir.configure.log" 2>&1 || {
     cat "$dir.configure.log"
     return 1
   }

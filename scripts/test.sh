@@ -4,7 +4,8 @@
 #      gl tests include the gate on every mutant), then the gate on the project's suite;
 #   2. where the release build's reference is x86-64-v3, the `truelight` command built again for
 #      the baseline instruction set, and the reference's output of both compared byte for byte;
-#   3. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests;
+#   3. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
+#      (the release build is Clang's: each compiler builds the project warning-free);
 #   4. a short libFuzzer run (clang) of the scene loader over the project's scenes.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -26,7 +27,8 @@ echo "== the reference's output on the baseline instruction set"
 bash scripts/check-isa-identity.sh build build-baseline
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-truelight_build build-asan -DCMAKE_BUILD_TYPE=Debug -DTRUELIGHT_SANITIZE=ON
+CC=gcc CXX=g++ truelight_build build-asan -DCMAKE_BUILD_TYPE=Debug -DTRUELIGHT_SANITIZE=ON \
+  -DTRUELIGHT_WERROR=ON
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # cpu tests with LeakSanitizer on; gl tests without it: Mesa's llvmpipe leaks 2x56 bytes per
 # context from code without symbols (softpipe leaks nothing), which no suppression can name.
