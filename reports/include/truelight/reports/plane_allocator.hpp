@@ -25,6 +25,7 @@ template <class T>
 class PlaneAllocator {
  public:
   using value_type = T;
+  static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__, "operator new's alignment");
 
   PlaneAllocator() = default;
   template <class U>
@@ -34,14 +35,14 @@ class PlaneAllocator {
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
     const std::size_t bytes = n * sizeof(T);
     if (bytes >= detail::kLargeBlockBytes) return static_cast<T*>(detail::mapLargeBlock(bytes));
-    return static_cast<T*>(::operator new (bytes, std::align_val_t{alignof(T)}));
+    return static_cast<T*>(::operator new(bytes));
   }
   void deallocate(T* p, std::size_t n) noexcept {
     const std::size_t bytes = n * sizeof(T);
     if (bytes >= detail::kLargeBlockBytes) {
       detail::unmapLargeBlock(p, bytes);
     } else {
-      ::operator delete (p, std::align_val_t{alignof(T)});
+      ::operator delete(p);
     }
   }
 
