@@ -24,7 +24,13 @@ cmake --build "$build" --target truelight >/dev/null  # up to date, as the basel
 # The baseline is built by BUILD's compilers, so that the instruction set is the one difference.
 compiler() { sed -n "s/^CMAKE_$1_COMPILER:[A-Z]*=//p" "$2/CMakeCache.txt" 2>/dev/null || true; }
 cc=$(compiler C "$build") cxx=$(compiler CXX "$build")
-if [ -f "$baseline/CMakeCache.txt" ] && [ "$(compiler CXX "$baseline")" != "$cxx" ]; then
+if [ -f "$baseline/CMakeCache.txt" ] &&
+  { [ "$(compiler C "$baseline")" != "$cc" ] || [ "$(compiler CXX "$baseline")" != "$cxx" ]; }; then
+  # Configured by other compilers: built again from scratch, if it is a truelight build folder.
+  if ! grep -q '^TRUELIGHT_RT_ISA_USED:' "$baseline/CMakeCache.txt"; then
+    echo "$baseline is not a truelight build folder: not removing it" >&2
+    exit 2
+  fi
   rm -rf "$baseline"
 fi
 CC=$cc CXX=$cxx TRUELIGHT_TARGETS=truelight truelight_build "$baseline" \

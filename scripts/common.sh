@@ -4,22 +4,32 @@ set -euo pipefail
 TRUELIGHT_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # truelight_build DIR [CMAKE_ARGS...]: configure and build into DIR: every target, or only
-# those named in TRUELIGHT_TARGETS. A new DIR is configured with Clang unless CC / CXX name
+# those named in TRUELIGHT_TARGETS. A new DIR is configured with Clang unless CC and CXX name
 # other compilers (the reference's frame is 14% faster built by Clang 14 than by GCC 12, with
 # the same output: docs/PERFORMANCE.md); a configured DIR keeps its compilers (CMake would
-# otherwise wipe its cache, and choices such as TRUELIGHT_RT_ISA with it).
+# otherwise wipe its cache, and choices such as TRUELIGHT_RT_ISA with it), and CXX naming
+# another one is an error.
 truelight_build() {
   local dir=$1
   shift
   local compilers=()
   if [ ! -f "$dir/CMakeCache.txt" ]; then
     compilers=(-DCMAKE_C_COMPILER="${CC:-clang}" -DCMAKE_CXX_COMPILER="${CXX:-clang++}")
+  elif [ -n "${CXX:-}" ]; then
+    local cached wanted
+    cached=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$dir/CMakeCache.txt")
+    wanted=$(command -v "$CXX" || echo "$CXX")
+    if [ "$(readlink -f "$cached")" != "$(readlink -f "$wanted")" ]; then
+      echo "$dir was configured with $cached, not CXX=$CXX: remove $dir, or unset CXX" >&2
+      return 2
+    fi
   fi
   cmake -S "$TRUELIGHT_ROOT" -B "$dir" -G Ninja "${compilers[@]}" "$@" \
     >"$dir.configure.log" 2>&1 || {
     cat "$dir.configure.log"
     return 1
   }
+  echo "$dir: $(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$dir/CMakeCache.txt")"
   local targets=()
   for t in ${TRUELIGHT_TARGETS:-}; do targets+=(--target "$t"); done
   cmake --build "$dir" --parallel "$(nproc)" "${targets[@]}"

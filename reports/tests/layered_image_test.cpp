@@ -6,8 +6,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -196,26 +199,34 @@ TEST_F(LayeredImageTest, PngPreviewClampsTheColourLayer) {
   EXPECT_THROW(writePngPreview(dir_ / "x.png", image, "normal"), ImageIoError);
 }
 
-// The kB of huge pages in the mapping of /proc/self/smaps that holds `address`, or -1 if none
-// holds it.
-long hugePagesKbAt(const void* address) {
+// The lines of /proc/self/smaps that describe the mapping holding `address` (empty if none).
+std::vector<std::string> smapsOf(const void* address) {
   std::ifstream smaps("/proc/self/smaps");
   const auto a = reinterpret_cast<std::uintptr_t>(address);
+  std::vector<std::string> lines;
   bool inside = false;
   for (std::string line; std::getline(smaps, line);) {
     std::uintptr_t begin = 0, end = 0;
     char dash = 0;
     std::istringstream head(line);
     if (head >> std::hex >> begin >> dash >> end && dash == '-') {
+      if (inside) break;
       inside = begin <= a && a < end;
-    } else if (inside && line.rfind("AnonHugePages:", 0) == 0) {
-      return std::stol(line.substr(14));
     }
+    if (inside) lines.push_back(line);
   }
-  return -1;
+  return lines;
 }
 
-TEST(PlaneAllocator, MapsLargePlanesAlignedZeroedAndInHugePages) {
+std::string smapsField(const std::vector<std::string>& lines, const std::string& field) {
+  for (const std::string& line : lines) {
+    if (line.rfind(field + ":", 0) == 0) return line.substr(field.size() + 1);
+  }
+  return "";
+}
+
+TEST(PlaneAllocator, MapsLargePlanesAlignedZeroedAndMarkedForHugePages) {
+  if (!detail::kMapsLargeBlocks) GTEST_SKIP() << "AddressSanitizer: planes from operator new";
   LayeredImage image(1280, 720);
   image.addLayer("color", {"R", "G"});
   image.addLayer("tiny", {"Y"});
@@ -231,16 +242,23 @@ TEST(PlaneAllocator, MapsLargePlanesAlignedZeroedAndInHugePages) {
   LayeredImage small(7, 3);
   small.addLayer("mask", {"Y"});
   EXPECT_EQ(small.channel("mask.Y"), Plane(21, 0.0f));
-  // Whether the kernel gave huge pages: the mode is the bracketed word of the sysfs file.
-  std::ifstream modeFile("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string modes((std::istreambuf_iterator<char>(modeFile)), std::istreambuf_iterator<char>());
-  if (modes.find("[never]") != std::string::npos || modes.empty()) {
-    GTEST_SKIP() << "transparent huge pages are off here: " << modes;
+  // madvise(MADV_HUGEPAGE) marks the mapping "hg" whatever THP's mode; whether the kernel then
+  // had free huge pages (AnonHugePages) depends on the machine, so it is only reported.
+  if (!std::filesystem::exists("/sys/kernel/mm/transparent_hugepage")) {
+    GTEST_SKIP() << "this kernel has no transparent huge pages";
   }
-  EXPECT_GT(hugePagesKbAt(red.data()), 0) << "THP " << modes;
+  const std::vector<std::string> mapping = smapsOf(red.data());
+  ASSERT_FALSE(mapping.empty()) << "no mapping in /proc/self/smaps holds the plane";
+  std::istringstream flags(smapsField(mapping, "VmFlags"));
+  const std::vector<std::string> words{std::istream_iterator<std::string>(flags),
+                                       std::istream_iterator<std::string>()};
+  EXPECT_NE(std::find(words.begin(), words.end(), "hg"), words.end())
+      << "VmFlags:" << smapsField(mapping, "VmFlags");
+  std::cout << "huge pages in the plane's mapping:" << smapsField(mapping, "AnonHugePages") << "\n";
 }
 
 TEST(PlaneAllocator, KeepsAFreedLargeBlockForTheNextOfItsSize) {
+  if (!detail::kMapsLargeBlocks) GTEST_SKIP() << "AddressSanitizer: planes from operator new";
   PlaneAllocator<float> allocator;
   const std::size_t n = 1280 * 720;
   float* first = allocator.allocate(n);
@@ -256,6 +274,31 @@ TEST(PlaneAllocator, KeepsAFreedLargeBlockForTheNextOfItsSize) {
   LayeredImage image(1280, 720);
   image.addLayer("color", {"R"});
   for (float v : image.channel("color.R")) ASSERT_EQ(v, 0.0f);
+}
+
+TEST(PlaneAllocator, GivesBackTheOldestKeptBlocksBeyond512MiB) {
+  if (!detail::kMapsLargeBlocks) GTEST_SKIP() << "AddressSanitizer: planes from operator new";
+  // 130 blocks of 4 MiB freed (520 MiB): the first freed is no longer kept, the last is.
+  PlaneAllocator<float> allocator;
+  const std::size_t n = std::size_t{1} << 20;  // 4 MiB of floats
+  std::vector<float*> blocks;
+  for (int i = 0; i < 130; ++i) {
+    blocks.push_back(allocator.allocate(n));
+    blocks.back()[0] = static_cast<float>(i + 1);
+  }
+  for (float* block : blocks) allocator.deallocate(block, n);
+  // A kept block comes back with its mark, newest first; the oldest were unmapped (the kernel
+  // may map the same address again, but as zero pages).
+  float* last = allocator.allocate(n);
+  EXPECT_EQ(last, blocks.back());
+  EXPECT_EQ(last[0], 130.0f);
+  std::vector<float*> again{last};
+  for (int i = 1; i < 128; ++i) again.push_back(allocator.allocate(n));
+  EXPECT_EQ(again.back()[0], 3.0f);  // 128 blocks (512 MiB) kept: the 3rd to the 130th
+  float* fresh = allocator.allocate(n);
+  EXPECT_EQ(fresh[0], 0.0f);
+  again.push_back(fresh);
+  for (float* block : again) allocator.deallocate(block, n);
 }
 
 TEST(RenderLayers, HoldTheLayersBothRenderersWrite) {
