@@ -22,10 +22,10 @@ case "$isa" in
 esac
 cmake --build "$build" --target truelight >/dev/null  # up to date, as the baseline below
 # The baseline is built by BUILD's compilers, so that the instruction set is the one difference.
-compiler() { sed -n "s/^CMAKE_$1_COMPILER:[A-Z]*=//p" "$2/CMakeCache.txt" 2>/dev/null || true; }
-cc=$(compiler C "$build") cxx=$(compiler CXX "$build")
+cc=$(truelight_cached_compiler C "$build") cxx=$(truelight_cached_compiler CXX "$build")
 if [ -f "$baseline/CMakeCache.txt" ] &&
-  { [ "$(compiler C "$baseline")" != "$cc" ] || [ "$(compiler CXX "$baseline")" != "$cxx" ]; }; then
+  { [ "$(truelight_cached_compiler C "$baseline")" != "$cc" ] ||
+    [ "$(truelight_cached_compiler CXX "$baseline")" != "$cxx" ]; }; then
   # Configured by other compilers: built again from scratch, if it is a truelight build folder.
   if ! grep -q '^TRUELIGHT_RT_ISA_USED:' "$baseline/CMakeCache.txt"; then
     echo "$baseline is not a truelight build folder: not removing it" >&2

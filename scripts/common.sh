@@ -3,6 +3,12 @@
 set -euo pipefail
 TRUELIGHT_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
+# truelight_cached_compiler LANG DIR: the C or CXX compiler DIR was configured with (empty if
+# DIR is not configured).
+truelight_cached_compiler() {
+  sed -n "s/^CMAKE_$1_COMPILER:[A-Z]*=//p" "$2/CMakeCache.txt" 2>/dev/null || true
+}
+
 # truelight_build DIR [CMAKE_ARGS...]: configure and build into DIR: every target, or only
 # those named in TRUELIGHT_TARGETS. A new DIR is configured with Clang unless CC and CXX name
 # other compilers (the reference's frame is 14% faster built by Clang 14 than by GCC 12, with
@@ -17,7 +23,7 @@ truelight_build() {
     compilers=(-DCMAKE_C_COMPILER="${CC:-clang}" -DCMAKE_CXX_COMPILER="${CXX:-clang++}")
   elif [ -n "${CXX:-}" ]; then
     local cached wanted
-    cached=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$dir/CMakeCache.txt")
+    cached=$(truelight_cached_compiler CXX "$dir")
     wanted=$(command -v "$CXX" || echo "$CXX")
     if [ "$(readlink -f "$cached")" != "$(readlink -f "$wanted")" ]; then
       echo "$dir was configured with $cached, not CXX=$CXX: remove $dir, or unset CXX" >&2
@@ -29,7 +35,7 @@ truelight_build() {
     cat "$dir.configure.log"
     return 1
   }
-  echo "$dir: $(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$dir/CMakeCache.txt")"
+  echo "$dir: $(truelight_cached_compiler CXX "$dir")"
   local targets=()
   for t in ${TRUELIGHT_TARGETS:-}; do targets+=(--target "$t"); done
   cmake --build "$dir" --parallel "$(nproc)" "${targets[@]}"

@@ -24,14 +24,15 @@ void unmapLargeBlock(void* block, std::size_t bytes) noexcept;
 inline constexpr std::size_t kLargeBlockBytes = std::size_t{2} << 20;
 // Under AddressSanitizer every block comes from operator new, so that ASan sees the planes (a
 // use after free, a write past the end; a kept block would hide both).
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kMapsLargeBlocks = false;
-#elif defined(__has_feature)
+#if defined(__SANITIZE_ADDRESS__)  // GCC
+#define TRUELIGHT_PLANES_UNDER_ASAN 1
+#elif defined(__has_feature)  // Clang
 #if __has_feature(address_sanitizer)
-inline constexpr bool kMapsLargeBlocks = false;
-#else
-inline constexpr bool kMapsLargeBlocks = true;
+#define TRUELIGHT_PLANES_UNDER_ASAN 1
 #endif
+#endif
+#ifdef TRUELIGHT_PLANES_UNDER_ASAN
+inline constexpr bool kMapsLargeBlocks = false;
 #else
 inline constexpr bool kMapsLargeBlocks = true;
 #endif
