@@ -586,9 +586,10 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
 // left out is at least kCullMargin in cosine outside its (outer) cone, where the shared
 // functions give all its terms exactly 0, so the sums are unchanged bit for bit.
 struct ReachingSpots {
-  sh::SpotLight spots[sh::kMaxSpotLights];
-  int index[sh::kMaxSpotLights];        // in the rig (its cone: Frame::spotCones)
-  bool terminator[sh::kMaxSpotLights];  // where `full`: N.L within the tolerance of 0
+  const sh::SpotLight* spots[sh::kMaxSpotLights];  // the rig's, or one of `moved`
+  sh::SpotLight moved[sh::kMaxSpotLights];         // the no-attenuation hypothesis's copies
+  int index[sh::kMaxSpotLights];                   // in the rig (its cone: Frame::spotCones)
+  bool terminator[sh::kMaxSpotLights];             // where `full`: N.L within the tolerance of 0
   int count = 0;
 };
 
@@ -692,13 +693,16 @@ void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Materia
       }
     }
     out.index[out.count] = i;
-    sh::SpotLight& spot = out.spots[out.count++];
-    spot = f.rig.spots[i];
+    out.spots[out.count] = &f.rig.spots[i];
     // no-attenuation: a spot farther than the attenuation start moved along L to distance 1:
     // the same L, cone, Lambert and specular factors, attenuation 1.
     if (hypothesisOf(f) == Hypothesis::NoAttenuation && d > sh::kAttenuationStart) {
-      spot.position = toFloat(positionView + toLight / d);
+      sh::SpotLight& moved = out.moved[out.count];
+      moved = f.rig.spots[i];
+      moved.position = toFloat(positionView + toLight / d);
+      out.spots[out.count] = &moved;
     }
+    ++out.count;
   }
 }
 
@@ -797,7 +801,7 @@ void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTe
 
   sh::LightTerms spotTerms[sh::kMaxSpotLights];
   for (int i = 0; i < spots.count; ++i) {
-    spotTerms[i] = sh::spotLightContributionInCone(mat, p, N, O, spots.spots[i],
+    spotTerms[i] = sh::spotLightContributionInCone(mat, p, N, O, *spots.spots[i],
                                                    f.spotCones[spots.index[i]], f.config);
   }
   const auto sum = [&](const sh::ShadingConfig& cfg) {
@@ -814,7 +818,7 @@ void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTe
   range.low = range.high = sh::noLight();
   for (int i = 0; i < spots.count; ++i) {
     if (!spots.terminator[i]) continue;
-    const sh::SpotLight& spot = spots.spots[i];
+    const sh::SpotLight& spot = *spots.spots[i];
     const sh::SpotCone& cone = f.spotCones[spots.index[i]];
     const glm::vec3 L = sh::safeNormalize(spot.position - p, glm::vec3(0.0f));
     widenAtTerminator(
@@ -949,16 +953,12 @@ struct EdgeIds {
 // One per pixel (22 MB at 1280x720): in huge pages where the kernel gives them.
 using EdgeIdPlane = std::vector<EdgeIds, reports::PlaneAllocator<EdgeIds>>;
 
-struct PixelResult {
-  glm::dvec4 color[3];
+// The opaque fragment is shaded into the pixel's own Shaded part (a copy of it from a Shaded of
+// its own was a measurable store-to-load stall).
+struct PixelResult : Shaded {
   glm::dvec4 glassSorted{0.0};
-  glm::dvec3 positionView{0.0};
-  glm::dvec3 normalView{0.0};
-  glm::dvec3 lighting{0.0};
-  glm::dvec2 uv{0.0};
   int object = -1;
   bool zeroNormal = false;  // written as 0 (outline shells), not normalized
-  unsigned mask = 0;
   EdgeIds ids;
 };
 
@@ -1168,17 +1168,10 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     depth[i] = std::numeric_limits<double>::infinity();
     bool drawn = false;
     if (opaqueHits[i].surface >= 0) {
-      Shaded s;
       const SurfaceLook& look = f.opaqueLooks[opaqueHits[i].surface];
       shade(f, look, cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look),
-            exact[i].b, opaquePoint[i], sx, sy, full, spots, s);
-      for (int k = 0; k < 3; ++k) r.color[k] = s.color[k];
-      r.positionView = s.positionView;
-      r.normalView = s.normalView;
-      r.lighting = s.lighting;
-      r.uv = s.uv;
+            exact[i].b, opaquePoint[i], sx, sy, full, spots, r);  // r.mask is 0 (reset)
       r.object = opaqueTri[i].surface->object;
-      r.mask |= s.mask;
       r.ids.opaqueSurface = opaqueHits[i].surface;
       r.ids.opaqueTriangle = opaqueHits[i].triangle;
       depth[i] = exact[i].t;
@@ -1747,73 +1740,49 @@ void values(const PixelResult& r, const Put& put) {
   assert(k == kPlaneCount);
 }
 
-// A band of kTileH rows, its values gathered channel by channel and written to the planes at
-// the end, 29 x kTileH long contiguous runs. Each packet's values are transposed in a strip that
-// stays in L1 and copied into the band (L2) a strip at a time. Measured here: stores spread
-// across the 29 planes pixel by pixel, or 64-byte strips written to them between packets, cost
-// 2x to 3x a memset of the same bytes; gathering straight into the band missed L1 as much.
-class BandValues {
+// The packets' values, gathered strip by strip (kStripPackets packets side by side: each plane's
+// row of a strip is one 64-byte cache line) and written from there straight into the planes. A
+// whole aligned line goes with streaming stores (the planes are not read back by the frame, and
+// an ordinary store would read each line before writing it); the caller fences. Other lines (a
+// plane not 64-byte aligned, the image's right-hand edge) take ordinary stores.
+class StripWriter {
  public:
-  // The band's storage is the calling thread's, kept from task to task and frame to frame (a
-  // new 600 KB buffer per task was a measurable count of page faults).
-  explicit BandValues(int width) : width_(width), v_(kept()) {
-    v_.resize(static_cast<std::size_t>(kPlaneCount) * kTileH * width);
-  }
+  StripWriter(const Planes& planes, int width, int height)
+      : planes_(planes), width_(width), height_(height) {}
 
-  // Packet x0 / kTileW of the band; packets come left to right.
-  void collect(int x0, const std::array<PixelResult, kPacketSize>& results) {
+  // Packet (x0, y0); packets come left to right along each row of packets.
+  void collect(int x0, int y0, const std::array<PixelResult, kPacketSize>& results) {
     const int slot = (x0 / kTileW) % kStripPackets;
     for (int i = 0; i < kPacketSize; ++i) {
       const int x = slot * kTileW + i % kTileW, y = i / kTileW;
       values(results[i], [&](int k, float v) { strip_[k][y][x] = v; });
     }
-    if (slot == kStripPackets - 1 || x0 + kTileW >= width_) flush(x0 - slot * kTileW);
-  }
-
-  // Each plane's rows of the band are one contiguous run, in the band as in the plane: copied
-  // with streaming stores (the planes are not read back by the frame; glibc's memmove uses
-  // ordinary stores at this size, which read every line before writing it). The caller fences.
-  void write(const Planes& p, int y0, int height) const {
-    const std::size_t count = static_cast<std::size_t>(std::min(kTileH, height - y0)) * width_;
-    for (int k = 0; k < kPlaneCount; ++k) {
-      const float* from = at(k, 0);
-      float* to = p.channel[k] + static_cast<std::size_t>(y0) * width_;
-      std::size_t i = 0;
-      for (; i < count && reinterpret_cast<std::uintptr_t>(to + i) % 16 != 0; ++i) to[i] = from[i];
-      for (; i + 4 <= count; i += 4) _mm_stream_ps(to + i, _mm_loadu_ps(from + i));
-      for (; i < count; ++i) to[i] = from[i];
-    }
+    if (slot == kStripPackets - 1 || x0 + kTileW >= width_) flush(x0 - slot * kTileW, y0);
   }
 
  private:
   static constexpr int kStripPackets = 4;
   static constexpr int kStripWidth = kStripPackets * kTileW;
+  static_assert(kStripWidth * sizeof(float) == 64, "a strip's row is one cache line");
 
-  void flush(int x0) {
-    const int columns = std::min(kStripWidth, width_ - x0);
+  void flush(int x0, int y0) {
+    const int columns = std::min(kStripWidth, width_ - x0), rows = std::min(kTileH, height_ - y0);
     for (int k = 0; k < kPlaneCount; ++k) {
-      for (int y = 0; y < kTileH; ++y) {
-        if (columns == kStripWidth) {
-          std::memcpy(at(k, y) + x0, strip_[k][y], sizeof(strip_[k][y]));  // constant: inlined
+      for (int y = 0; y < rows; ++y) {
+        const float* from = strip_[k][y];
+        float* to = planes_.channel[k] + static_cast<std::size_t>(y0 + y) * width_ + x0;
+        if (columns == kStripWidth && reinterpret_cast<std::uintptr_t>(to) % 64 == 0) {
+          for (int i = 0; i < kStripWidth; i += 4) _mm_stream_ps(to + i, _mm_load_ps(from + i));
         } else {
-          std::copy_n(strip_[k][y], columns, at(k, y) + x0);
+          std::copy_n(from, columns, to);
         }
       }
     }
   }
-  float* at(int k, int y) { return &v_[(static_cast<std::size_t>(k) * kTileH + y) * width_]; }
-  const float* at(int k, int y) const {
-    return &v_[(static_cast<std::size_t>(k) * kTileH + y) * width_];
-  }
 
-  static std::vector<float>& kept() {
-    thread_local std::vector<float> storage;
-    return storage;
-  }
-
-  int width_;
-  std::vector<float>& v_;
-  float strip_[kPlaneCount][kTileH][kStripWidth];
+  const Planes& planes_;
+  int width_, height_;
+  alignas(64) float strip_[kPlaneCount][kTileH][kStripWidth];
 };
 
 // Per texture, per level: the greatest minus the least texel, channel by channel, and under
@@ -1953,14 +1922,14 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
     _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
     std::array<PixelResult, kPacketSize> results, samples;
     Worker worker;
-    BandValues band(width);
+    StripWriter strip(planes, width, height);
     std::array<glm::dvec4, kPacketSize> sum;
     for (int ty = r.begin(); ty != r.end(); ++ty) {
       const int y0 = ty * kTileH;
       for (int tx = 0; tx < tilesX; ++tx) {
         const int x0 = tx * kTileW;
         renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
-        band.collect(x0, results);
+        strip.collect(x0, y0, results);
         for (int i = 0; i < kPacketSize; ++i) {
           const int x = x0 + i % kTileW, y = y0 + i / kTileW;
           if (x >= width || y >= height) continue;
@@ -1983,9 +1952,8 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
           }
         }
       }
-      band.write(planes, y0, height);
     }
-    _mm_sfence();  // the band's streaming stores are visible before the task ends
+    _mm_sfence();  // the strips' streaming stores are visible before the task ends
   });
   markEdges(f, pixels, planes.channel[kPlaneCount - 1]);
 }

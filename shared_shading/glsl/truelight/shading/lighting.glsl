@@ -59,9 +59,13 @@ SHADING_FN LightTerms noLight() {
 // The unit vector along v, or fallback when v has no direction (zero, tiny, infinite or NaN
 // components). Dividing by the largest component first keeps dot(v, v) in [1, 3], so no finite
 // vector overflows or underflows. (GPUs need not honour NaN: the NaN test is for the C++ build.)
+// A component is finite exactly where its magnitude is <= the largest float (a NaN compares
+// false): three comparisons, where any(isnan) || any(isinf) took six tests and two reductions.
 SHADING_FN vec3 safeNormalize(IN(vec3) v, IN(vec3) fallback) {
-  float largest = max(max(abs(v.x), abs(v.y)), abs(v.z));
-  if (any(isnan(v)) || any(isinf(v)) || largest < kTinyComponent) {
+  float ax = abs(v.x), ay = abs(v.y), az = abs(v.z);
+  float largest = max(max(ax, ay), az);
+  if (!(ax <= kLargestFloat && ay <= kLargestFloat && az <= kLargestFloat) ||
+      largest < kTinyComponent) {
     return fallback;
   }
   return normalize(v / largest);
