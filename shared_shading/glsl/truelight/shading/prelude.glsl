@@ -7,6 +7,8 @@
 //   - no overloading, recursion, pointers, swizzles (use .x/.r and vec3(v4)), uint or switch;
 //   - mod, not fmod; float(i), not casts; structs are filled member by member;
 //   - functions are marked SHADING_FN, parameters IN(T), OUT(T), INOUT(T), IN_ARRAY(T, name, N);
+//   - IN parameters are read-only (C++ passes them by const reference), and no OUT or INOUT
+//     argument is also passed as an IN one;
 //   - constants are SHADING_CONST(T, name, value), scalars only;
 //   - names must be neither GLSL nor C++ keywords (sample, filter, input, output, this, new...).
 #pragma once
