@@ -78,5 +78,5 @@ truelight_add_test(rt_reference_test LABEL cpu
   SOURCES tests/camera_model_test.cpp tests/primary_visibility_test.cpp
           tests/hypothesis_test.cpp tests/reference_renderer_test.cpp tests/spot_cull_test.cpp
           tests/texture_sampler_test.cpp
-          tests/tile_cover_test.cpp tests/uniform_neighbourhoods_test.cpp
+          tests/packet_tracer_test.cpp tests/tile_cover_test.cpp tests/uniform_neighbourhoods_test.cpp
   LIBS rt_reference)

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include <embree3/rtcore.h>
 
@@ -125,6 +127,83 @@ void traceAny(const RayScene& scene, const SegmentPacket& rays,
   for (int i = 0; i < kPacketSize; ++i) {
     out[i] = rays[i].active && p.packet.ray.tfar[i] == -std::numeric_limits<float>::infinity();
   }
+}
+
+namespace {
+
+struct NearQuery {
+  const RayScene* scene;
+  glm::dvec3 low, high;
+  int surface, triangle;
+  bool found = false;
+};
+
+// Whether the triangle v meets the box [low, high]: no separating axis among the box's three,
+// the triangle's normal and the nine cross products of their edges (Akenine-Moller's test, in
+// double). NaNs separate nothing: such a triangle meets the box.
+bool triangleMeetsBox(const glm::dvec3 (&v)[3], const glm::dvec3& low, const glm::dvec3& high) {
+  const glm::dvec3 centre = 0.5 * (low + high), half = 0.5 * (high - low);
+  const glm::dvec3 p[3] = {v[0] - centre, v[1] - centre, v[2] - centre};
+  const auto separates = [&](const glm::dvec3& axis) {
+    const double a = glm::dot(axis, p[0]), b = glm::dot(axis, p[1]), c = glm::dot(axis, p[2]);
+    const double r = glm::dot(half, glm::abs(axis));
+    return std::min({a, b, c}) > r || std::max({a, b, c}) < -r;
+  };
+  const glm::dvec3 units[3] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+  const glm::dvec3 edges[3] = {p[1] - p[0], p[2] - p[1], p[0] - p[2]};
+  for (const glm::dvec3& u : units) {
+    if (separates(u)) return false;
+  }
+  if (separates(glm::cross(edges[0], edges[1]))) return false;
+  for (const glm::dvec3& u : units) {
+    for (const glm::dvec3& e : edges) {
+      if (separates(glm::cross(u, e))) return false;
+    }
+  }
+  return true;
+}
+
+bool nearCandidate(RTCPointQueryFunctionArguments* args) {
+  auto& q = *static_cast<NearQuery*>(args->userPtr);
+  const int surface = static_cast<int>(args->geomID), triangle = static_cast<int>(args->primID);
+  if (surface == q.surface && triangle == q.triangle) return false;
+  const Surface& s = q.scene->surfaces()[surface];
+  const std::vector<std::uint32_t>& indices = q.scene->scene().meshes[s.mesh].indices;
+  glm::dvec3 v[3];
+  double largest = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    v[k] = s.positions[indices[3 * static_cast<std::size_t>(triangle) + k]];
+    largest = std::max({largest, std::abs(v[k].x), std::abs(v[k].y), std::abs(v[k].z)});
+  }
+  // The box widened for the rounding of this triangle's vertices to float in Embree's buffers.
+  const glm::dvec3 slack(1e-5 * largest);
+  if (!triangleMeetsBox(v, q.low - slack, q.high + slack)) return false;
+  q.found = true;
+  args->query->radius = 0.0f;  // nothing more to look for
+  return true;
+}
+
+}  // namespace
+
+bool othersNear(const RayScene& scene, const glm::dvec3& low, const glm::dvec3& high, int surface,
+                int triangle) {
+  const glm::dvec3 centre = 0.5 * (low + high);
+  const double radius = 0.5 * glm::length(high - low);
+  if (!std::isfinite(centre.x + centre.y + centre.z + radius)) return true;
+  NearQuery q{&scene, low, high, surface, triangle};
+  RTCPointQuery query;
+  query.x = static_cast<float>(centre.x);
+  query.y = static_cast<float>(centre.y);
+  query.z = static_cast<float>(centre.z);
+  query.time = 0.0f;
+  // The ball around the box, widened for the query point's and the radius's rounding to float
+  // and for Embree's node bounds (float): every box meeting the box meets the ball.
+  const double reach = std::max({std::abs(centre.x), std::abs(centre.y), std::abs(centre.z)});
+  query.radius = static_cast<float>(radius * (1.0 + 1e-5) + 1e-5 * reach + 1e-30);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene.handle(), &query, &context, nearCandidate, &q);
+  return q.found;
 }
 
 void traceAll(const RayScene& scene, const SegmentPacket& rays,

@@ -1073,6 +1073,39 @@ bool stencilLetsShells(const Frame& f, const SurfaceHit& opaque) {
 // A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
 // glass hits (12 KB), the primary and the depth-fight segments (1.4 KB each) of a packet, not to
 // be initialized again for every packet (each is filled before it is read).
+// Whether a packet's depth-fight windows can be seen to meet nothing but their own triangle
+// without tracing them: all on one triangle (95% of the street's packets), and no other
+// triangle's bounding box meets the box around the windows, widened by 1e-5 of the rays' extent
+// (far above Embree's float rounding of the rays, 6e-8 of it). traceAny could then report only
+// hits on that triangle, which it excludes: its answer is false for every lane.
+bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays) {
+  int surface = -1, triangle = -1;
+  glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
+  double scale = 0.0;
+  const auto largest = [](const glm::dvec3& v) {
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  };
+  for (const RaySegment& r : fightRays) {
+    if (!r.active) continue;
+    if (surface < 0) {
+      surface = r.excludeSurface;
+      triangle = r.excludeTriangle;
+    } else if (r.excludeSurface != surface || r.excludeTriangle != triangle) {
+      return false;
+    }
+    for (const double t : {r.tnear, r.tfar}) {
+      const glm::dvec3 p = r.origin + t * r.direction;
+      if (!std::isfinite(p.x + p.y + p.z)) return false;
+      low = glm::min(low, p);
+      high = glm::max(high, p);
+    }
+    scale = std::max(scale, largest(r.origin) + std::abs(r.tfar) * largest(r.direction));
+  }
+  if (surface < 0) return true;  // no window
+  const glm::dvec3 margin(1e-5 * scale);
+  return !othersNear(f.opaque, low - margin, high + margin, surface, triangle);
+}
+
 struct Worker {
   TriangleCache cache;
   std::array<HitList, kPacketSize> glassHits;
@@ -1143,7 +1176,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     }
     traceNearest(f.shells, shellRays, shellHits);
   }
-  if (full) traceAny(f.opaque, fightRays, fights);
+  if (full && !fightWindowsClear(f, fightRays)) traceAny(f.opaque, fightRays, fights);
 
   // The opaque fragments' points, and the spots that may reach them, tested once for all
   // (spotsNear).

@@ -1,0 +1,74 @@
+#include "truelight/rt_reference/packet_tracer.hpp"
+
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace truelight::rt {
+namespace {
+
+// `copies` squares of side 2 in the plane z = 0, each split along its diagonal from (-1, -1) to
+// (1, 1): triangle 0 below it (y < x), triangle 1 above. Built by hand, as in
+// primary_visibility_test.cpp.
+scenes::Scene squares(int copies) {
+  scenes::Scene scene;
+  scenes::Mesh mesh;
+  mesh.name = "square";
+  for (auto [x, y] : {std::pair{-1.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 1.0f}, {-1.0f, 1.0f}}) {
+    scenes::Vertex v;
+    v.position = {x, y, 0.0f};
+    v.normal = {0.0f, 0.0f, 1.0f};
+    mesh.vertices.push_back(v);
+  }
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  scene.meshes.push_back(mesh);
+  scene.materials.push_back({});
+  for (int i = 0; i < copies; ++i) {
+    scenes::Object object;
+    object.name = "square" + std::to_string(i);
+    object.mesh = 0;
+    object.material = 0;
+    scene.objects.push_back(object);
+  }
+  return scene;
+}
+
+glm::dvec3 around(double x, double y, double z, double half) {
+  return {x - half, y - half, z - half};
+}
+glm::dvec3 upTo(double x, double y, double z, double half) {
+  return {x + half, y + half, z + half};
+}
+
+// The depth-fight pre-test (othersNear) looks at the triangles themselves, not their bounding
+// boxes: the other half of the square has the whole square as its box.
+TEST(PacketTracer, OthersNearSeesOnlyTrianglesThatMeetTheBox) {
+  const EmbreeDevice device;
+  const scenes::Scene scene = squares(1);
+  const RayScene set(device, scene);
+  // Well inside triangle 0 (y < x): only triangle 0 is there.
+  EXPECT_FALSE(othersNear(set, around(0.5, -0.5, 0.0, 0.01), upTo(0.5, -0.5, 0.0, 0.01), 0, 0));
+  // The same box with triangle 1 left out instead: triangle 0 meets it.
+  EXPECT_TRUE(othersNear(set, around(0.5, -0.5, 0.0, 0.01), upTo(0.5, -0.5, 0.0, 0.01), 0, 1));
+  // Across the diagonal: triangle 1 meets it.
+  EXPECT_TRUE(othersNear(set, around(0.2, 0.2, 0.0, 0.01), upTo(0.2, 0.2, 0.0, 0.01), 0, 0));
+  // Above the plane (z from 0.02 to 0.04), over triangle 1: nothing there.
+  EXPECT_FALSE(othersNear(set, around(-0.5, 0.5, 0.03, 0.01), upTo(-0.5, 0.5, 0.03, 0.01), 0, 0));
+  // Far away: nothing.
+  EXPECT_FALSE(othersNear(set, around(5.0, 5.0, 5.0, 0.5), upTo(5.0, 5.0, 5.0, 0.5), 0, 0));
+  // Unsure (NaN): near.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(othersNear(set, around(nan, 0.0, 0.0, 0.01), upTo(0.0, 0.0, 0.0, 0.01), 0, 0));
+}
+
+// Two coplanar copies fight: the other copy's triangle is near wherever the first one is.
+TEST(PacketTracer, OthersNearSeesACoplanarCopy) {
+  const EmbreeDevice device;
+  const scenes::Scene scene = squares(2);
+  const RayScene set(device, scene);
+  EXPECT_TRUE(othersNear(set, around(0.5, -0.5, 0.0, 0.01), upTo(0.5, -0.5, 0.0, 0.01), 0, 0));
+  EXPECT_TRUE(othersNear(set, around(0.5, -0.5, 0.0, 0.01), upTo(0.5, -0.5, 0.0, 0.01), 1, 0));
+}
+
+}  // namespace
+}  // namespace truelight::rt
