@@ -1070,12 +1070,9 @@ bool stencilLetsShells(const Frame& f, const SurfaceHit& opaque) {
   return opaque.surface < 0 || !f.opaque.surfaces()[opaque.surface].outlined;
 }
 
-// A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
-// glass hits (12 KB), the primary and the depth-fight segments (1.4 KB each) of a packet, not to
-// be initialized again for every packet (each is filled before it is read).
 // Whether a packet's depth-fight windows can be seen to meet nothing but their own triangle
 // without tracing them: all on one triangle (95% of the street's packets), and no other
-// triangle's bounding box meets the box around the windows, widened by 1e-5 of the rays' extent
+// triangle meets the box around the windows, widened by 1e-5 of the rays' extent
 // (far above Embree's float rounding of the rays, 6e-8 of it). traceAny could then report only
 // hits on that triangle, which it excludes: its answer is false for every lane.
 bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays) {
@@ -1106,6 +1103,9 @@ bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays) {
   return !othersNear(f.opaque, low - margin, high + margin, surface, triangle);
 }
 
+// A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
+// glass hits (12 KB), the primary and the depth-fight segments (1.4 KB each) of a packet, not to
+// be initialized again for every packet (each is filled before it is read).
 struct Worker {
   TriangleCache cache;
   std::array<HitList, kPacketSize> glassHits;

@@ -87,9 +87,10 @@ SurfaceHit traceNearest(const RayScene& scene, const RaySegment& ray);
 // Whether each ray meets anything in its segment but what it excludes: an occlusion query,
 // which stops at the first hit it accepts.
 void traceAny(const RayScene& scene, const SegmentPacket& rays, std::array<bool, kPacketSize>& out);
-// Whether any triangle of `scene` but triangle `triangle` of surface `surface` has a bounding box
-// that meets the box [low, high] (world space): an Embree point query around the box. False
-// only where every other triangle's box lies outside it; true where unsure (NaNs, infinities).
+// Whether any triangle of `scene` but triangle `triangle` of surface `surface` meets the box
+// [low, high] (world space; the box widened, for each triangle, by 1e-5 of its coordinates for
+// their rounding to float): an Embree point query around the box, each triangle it finds tested
+// against the box by separating axes. True where unsure (NaNs, infinities).
 bool othersNear(const RayScene& scene, const glm::dvec3& low, const glm::dvec3& high, int surface,
                 int triangle);
 void traceAll(const RayScene& scene, const SegmentPacket& rays,
