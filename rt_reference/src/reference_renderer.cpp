@@ -123,6 +123,9 @@ struct Frame {
   std::vector<SurfaceLook> glassLooks;
   // Per texture of the scene, per level: what bounds a LINEAR lookup's move (TexelBounds).
   const std::vector<std::vector<TexelBounds>>* texelBounds = nullptr;
+  // Per texture: the scale factor below which the greatest end of a LOD range is <= 0
+  // (greatestLevel).
+  std::vector<double> greatestLevelBelowZero;
   glm::dvec3 eye{0.0};
   glm::dmat3 worldFromViewLinear{1.0};
   glm::dmat4 view{1.0};
@@ -304,7 +307,7 @@ struct TriangleData {
   struct QuadBounds {
     int column = -1, windowRow = -1;
     double low = 0.0, high = 0.0;
-    double lambdaLow = 0.0, lambdaHigh = 0.0;  // levelUnlessMagnified of low, levelOfDetail of high
+    double lambdaLow = 0.0, lambdaHigh = 0.0;  // levelUnlessMagnified of low, greatestLevel of high
   };
   QuadBounds quads[4];
 };
@@ -390,12 +393,23 @@ double levelUnlessMagnified(const scenes::Texture& texture, double rho) {
   return levelOfDetail(texture, rho);
 }
 
+// levelOfDetail(rho) + kLodSlack, the greatest end of a LOD range, where it may be above 0; 0
+// where rho shows without the logarithm that it is not: below the texture's
+// greatestLevelBelowZero, 2^-(kLodSlack + bias) less a relative 2^-20 (far beyond log2's error, an
+// ulp or two). A range whose every end is <= 0 reads level 0 alone, whatever their values
+// (lookUpTexture, nearNearestBoundary). 75% of the night overview's mipmapped fragments.
+double greatestLevel(const Frame& f, const scenes::Texture& texture, double rho) {
+  const std::size_t index = static_cast<std::size_t>(&texture - f.scene.textures.data());
+  if (rho < f.greatestLevelBelowZero[index]) return 0.0;
+  return levelOfDetail(texture, rho) + kLodSlack;
+}
+
 // The range of lambda GL allows: derivatives per 2x2 quad (fine: this row and column; coarse:
 // the quad's other row or column), the scale factor anywhere in GL's bounds; the nominal value
 // is equation 8.7 with the exact derivatives at the sample. With `quad` (mipmaps), the nominal
-// and the least are levelUnlessMagnified (the least then minus the slack): below 0 their values
-// matter nowhere. Without, they are the nominal value and it -/+ kLodSlack (the greatest sets the
-// NEAREST test's tolerance).
+// and the least are levelUnlessMagnified (the least then minus the slack), the greatest is
+// greatestLevel: below 0 their values matter nowhere. Without, they are the nominal value and it
+// -/+ kLodSlack (the greatest sets the NEAREST test's tolerance).
 void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& texture, double sx,
                     double sy, bool quad, double (&lambda)[3]) {
   const scenes::Image& level0 = texture.levels[0];
@@ -444,7 +458,7 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
       }
     }
     bounds.lambdaLow = levelUnlessMagnified(texture, bounds.low);
-    bounds.lambdaHigh = levelOfDetail(texture, bounds.high);
+    bounds.lambdaHigh = greatestLevel(f, texture, bounds.high);
     bounds.column = column & ~1;
     bounds.windowRow = windowY & ~1;
   }
@@ -454,7 +468,7 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
   const auto [low, high] = scaleFactorBounds(level0, exact);
   lambda[1] =
       (bounds.low < low ? bounds.lambdaLow : levelUnlessMagnified(texture, low)) - kLodSlack;
-  lambda[2] = (high < bounds.high ? bounds.lambdaHigh : levelOfDetail(texture, high)) + kLodSlack;
+  lambda[2] = high < bounds.high ? bounds.lambdaHigh : greatestLevel(f, texture, high);
 }
 
 // GL interpolates uv / w and 1 / w in float across the triangle and divides: each carries an
@@ -1894,6 +1908,12 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
 
   Frame f(scene, camera, settings, opaque, shells, glass);
   f.texelBounds = &geometry_->texelBounds;
+  for (const scenes::Texture& texture : scene.textures) {
+    // rho below it: log2(rho) + bias + kLodSlack < -2^-20 / ln 2 (none where the power is not
+    // finite: an absurd bias).
+    const double below = std::exp2(-(kLodSlack + texture.sampler.lodBias)) * (1.0 - 0x1p-20);
+    f.greatestLevelBelowZero.push_back(std::isfinite(below) ? below : 0.0);
+  }
   f.view = camera.viewFromWorld();
   f.eye = glm::dvec3(camera.worldFromView()[3]);
   f.worldFromViewLinear = glm::dmat3(camera.worldFromView());
