@@ -1598,7 +1598,9 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
       const double length2 = glm::dot(e, e);
       if (!(length2 > 0.0)) continue;  // a point: the edges on either side end at it
       // Every centre within d of the segment lies in its bounding box widened by d; with
-      // |slope| <= 1 along the walk, within 2d across of where the segment crosses its column.
+      // |slope| <= 1 along the walk, less than 2d across from where the segment (its end, beyond
+      // it) crosses its column: only the centres that close are tried, 1e-6 px more for the
+      // rounding (at d = 0.01 px, mostly none: the band's 2 or 3 centres a column were tried).
       const bool alongX = std::abs(e.x) >= std::abs(e.y);
       const int extent = alongX ? w : h, across = alongX ? h : w;
       const double lo = (alongX ? std::min(a.x, b.x) : std::min(a.y, b.y)) - d;
@@ -1611,9 +1613,9 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
         const double u =
             along != 0.0 ? std::clamp((c - (alongX ? a.x : a.y)) / along, 0.0, 1.0) : 0.0;
         const double other = std::clamp(alongX ? a.y + u * e.y : a.x + u * e.x, -2.0, across + 2.0);
-        const int j0 = std::max(static_cast<int>(std::floor(other - 0.5 - 2.0 * d)), 0);
-        const int j1 =
-            std::min(static_cast<int>(std::floor(other - 0.5 + 2.0 * d)) + 1, across - 1);
+        const double band = 2.0 * d + 1e-6;
+        const int j0 = std::max(static_cast<int>(std::ceil(other - 0.5 - band)), 0);
+        const int j1 = std::min(static_cast<int>(std::floor(other - 0.5 + band)), across - 1);
         for (int j = j0; j <= j1; ++j) {
           const glm::dvec2 q = alongX ? glm::dvec2(c, j + 0.5) : glm::dvec2(j + 0.5, c);
           const double r = std::clamp(glm::dot(q - a, e) / length2, 0.0, 1.0);
