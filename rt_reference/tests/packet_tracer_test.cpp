@@ -4,24 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include "test_scenes.hpp"
+
 namespace truelight::rt {
 namespace {
 
-// `copies` squares of side 2 in the plane z = 0, each split along its diagonal from (-1, -1) to
-// (1, 1): triangle 0 below it (y < x), triangle 1 above. Built by hand, as in
-// primary_visibility_test.cpp.
+// `copies` squares of side 2 in the plane z = 0 (testing::handBuiltSquare): triangle 0 below
+// the diagonal from (-1, -1) to (1, 1) (y < x), triangle 1 above.
 scenes::Scene squares(int copies) {
   scenes::Scene scene;
-  scenes::Mesh mesh;
-  mesh.name = "square";
-  for (auto [x, y] : {std::pair{-1.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 1.0f}, {-1.0f, 1.0f}}) {
-    scenes::Vertex v;
-    v.position = {x, y, 0.0f};
-    v.normal = {0.0f, 0.0f, 1.0f};
-    mesh.vertices.push_back(v);
-  }
-  mesh.indices = {0, 1, 2, 0, 2, 3};
-  scene.meshes.push_back(mesh);
+  scene.meshes.push_back(testing::handBuiltSquare(1.0f));
   scene.materials.push_back({});
   for (int i = 0; i < copies; ++i) {
     scenes::Object object;

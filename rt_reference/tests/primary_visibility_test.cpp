@@ -7,41 +7,23 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include "test_scenes.hpp"
+
 namespace truelight::rt {
 namespace {
 
-// A square of side `size` in the plane z = `z`, facing +Z, built by hand (not by the scenes
-// module's primitives) so that this test depends only on the reference's own code.
+// A square of side `size` in the plane z = `z`, facing +Z (testing::handBuiltSquare).
 scenes::Scene squareScene(double size, double z) {
   scenes::Scene scene;
-  scenes::Mesh mesh;
-  mesh.name = "square";
-  const float h = static_cast<float>(size / 2.0);
-  for (auto [x, y] : {std::pair{-h, -h}, {h, -h}, {h, h}, {-h, h}}) {
-    scenes::Vertex v;
-    v.position = {x, y, 0.0f};
-    v.normal = {0.0f, 0.0f, 1.0f};
-    mesh.vertices.push_back(v);
-  }
-  mesh.indices = {0, 1, 2, 0, 2, 3};
-  scene.meshes.push_back(mesh);
+  scene.meshes.push_back(testing::handBuiltSquare(static_cast<float>(size / 2.0)));
   scene.materials.push_back({});
   scenes::Object object;
   object.name = "square";
   object.mesh = 0;
   object.material = 0;
-  object.transform.push_back({scenes::TransformStep::Kind::Translate, {0.0, 0.0, z}, 0.0});
+  object.transform.push_back(testing::translate({0.0, 0.0, z}));
   scene.objects.push_back(object);
   return scene;
-}
-
-scenes::Camera originCamera(double fovY) {
-  scenes::Camera camera;
-  camera.name = "origin";
-  camera.fovYDegrees = fovY;
-  camera.near = 0.1;
-  camera.far = 100.0;
-  return camera;
 }
 
 TEST(PrimaryVisibility, HitsExactlyWhereThePixelCentreLooksAtTheSquare) {
@@ -49,7 +31,7 @@ TEST(PrimaryVisibility, HitsExactlyWhereThePixelCentreLooksAtTheSquare) {
   const scenes::Scene scene = squareScene(4.0, -5.0);
   const RayScene rayScene(device, scene);
   const int size = 64;
-  const CameraModel camera(originCamera(90.0), size, size);
+  const CameraModel camera(testing::originCamera(90.0), size, size);
   const auto hits = tracePrimaryVisibility(rayScene, camera);
   ASSERT_EQ(hits.size(), static_cast<std::size_t>(size * size));
   int covered = 0;
@@ -77,7 +59,7 @@ TEST(PrimaryVisibility, ClipsAtTheNearAndFarPlanes) {
   for (double z : {-0.05, -150.0}) {
     const scenes::Scene scene = squareScene(400.0, z);
     const RayScene rayScene(device, scene);
-    const CameraModel camera(originCamera(60.0), 16, 16);
+    const CameraModel camera(testing::originCamera(60.0), 16, 16);
     for (const PrimaryHit& hit : tracePrimaryVisibility(rayScene, camera)) {
       EXPECT_EQ(hit.surface, -1) << "square at z = " << z << " should be clipped";
     }
@@ -88,7 +70,8 @@ TEST(PrimaryVisibility, IdenticalOnOneAndTwoThreads) {
   const EmbreeDevice device;
   const scenes::Scene scene = squareScene(4.0, -5.0);
   const RayScene rayScene(device, scene);
-  const CameraModel camera(originCamera(70.0), 203, 101);  // sizes not multiples of the tile
+  const CameraModel camera(testing::originCamera(70.0), 203,
+                           101);  // sizes not multiples of the tile
   std::vector<PrimaryHit> one, two;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
@@ -108,7 +91,7 @@ TEST(PrimaryVisibility, IntoAReusedBufferEqualsAFreshOne) {
   const EmbreeDevice device;
   const scenes::Scene scene = squareScene(4.0, -5.0);
   const RayScene rayScene(device, scene);
-  const CameraModel camera(originCamera(90.0), 67, 45);
+  const CameraModel camera(testing::originCamera(90.0), 67, 45);
   const std::vector<PrimaryHit> fresh = tracePrimaryVisibility(rayScene, camera);
   std::vector<PrimaryHit> reused(100, PrimaryHit{7, 3, 0.25f, 0.5f, 2.0f});
   tracePrimaryVisibility(rayScene, camera, reused);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include <glm/glm.hpp>
 
@@ -17,6 +18,23 @@ inline scenes::TransformStep translate(glm::dvec3 t) {
 
 inline scenes::TransformStep rotate(glm::dvec3 axis, double degrees) {
   return {scenes::TransformStep::Kind::Rotate, glm::normalize(axis), degrees};
+}
+
+// A square of half-side `half` in the plane z = 0, facing +Z, built by hand (not by the scenes
+// module's primitives, so that a test of the tracing depends only on the reference's own code):
+// split along its diagonal from (-half, -half) to (half, half), triangle 0 below it (y < x),
+// triangle 1 above.
+inline scenes::Mesh handBuiltSquare(float half) {
+  scenes::Mesh mesh;
+  mesh.name = "square";
+  for (auto [x, y] : {std::pair{-half, -half}, {half, -half}, {half, half}, {-half, half}}) {
+    scenes::Vertex v;
+    v.position = {x, y, 0.0f};
+    v.normal = {0.0f, 0.0f, 1.0f};
+    mesh.vertices.push_back(v);
+  }
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  return mesh;
 }
 
 // A camera at the origin looking down -Z.
