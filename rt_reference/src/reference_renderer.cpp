@@ -1729,7 +1729,8 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
 
 // ---- Output ---------------------------------------------------------------------------------
 
-// The frame's output channels, in the order values() fills them; the mask is the last.
+// The frame's output channels, in the order colours() and auxiliaryValues() give them; the mask
+// is the last.
 constexpr int kPlaneCount = 29;
 
 struct Planes {
@@ -1764,14 +1765,18 @@ Planes planesOf(reports::LayeredImage& image, bool supersampled) {
   return p;
 }
 
-// One pixel's output, channel by channel in the order of Planes::channel: put(k, value) for k =
-// 0 .. kPlaneCount - 1 (into a packet's strip, in place).
+// One pixel's output in the order of Planes::channel: first the four RGBA colours (channels 0 ..
+// kColourChannels - 1, each colour's R, G, B, A), then, through put(k, value), the others (k =
+// kColourChannels .. kPlaneCount - 1).
+constexpr int kColours = 4, kColourChannels = 4 * kColours;
+
+std::array<const glm::dvec4*, kColours> colours(const PixelResult& r) {
+  return {&r.color[0], &r.color[1], &r.color[2], &r.glassSorted};
+}
+
 template <class Put>
-void values(const PixelResult& r, const Put& put) {
-  int k = 0;
-  for (const glm::dvec4* c : {&r.color[0], &r.color[1], &r.color[2], &r.glassSorted}) {
-    for (int i = 0; i < 4; ++i) put(k++, static_cast<float>((*c)[i]));
-  }
+void auxiliaryValues(const PixelResult& r, const Put& put) {
+  int k = kColourChannels;
   // Where nothing was drawn the auxiliary layers keep their clear value, 0.
   const bool drawn = r.object >= 0;
   glm::dvec3 n(0.0);
@@ -1799,12 +1804,27 @@ class StripWriter {
   StripWriter(const Planes& planes, int width, int height)
       : planes_(planes), width_(width), height_(height) {}
 
-  // Packet (x0, y0); packets come left to right along each row of packets.
+  // Packet (x0, y0); packets come left to right along each row of packets. The colours of a
+  // row's four pixels go as one 4x4 transpose each: a channel's four values, one store.
   void collect(int x0, int y0, const std::array<PixelResult, kPacketSize>& results) {
+    static_assert(kTileW == 4, "a packet's row is one transpose of four pixels");
     const int slot = (x0 / kTileW) % kStripPackets;
-    for (int i = 0; i < kPacketSize; ++i) {
-      const int x = slot * kTileW + i % kTileW, y = i / kTileW;
-      values(results[i], [&](int k, float v) { strip_[k][y][x] = v; });
+    for (int y = 0; y < kTileH; ++y) {
+      const PixelResult* row = &results[static_cast<std::size_t>(y) * kTileW];
+      const std::array<const glm::dvec4*, kColours> c[kTileW] = {colours(row[0]), colours(row[1]),
+                                                                 colours(row[2]), colours(row[3])};
+      for (int g = 0; g < kColours; ++g) {
+        __m128 v[kTileW];  // pixel p's RGBA as floats, rounded as static_cast<float> rounds
+        for (int p = 0; p < kTileW; ++p) {
+          const double* d = &(*c[p][g])[0];
+          v[p] = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(d)), _mm_cvtpd_ps(_mm_loadu_pd(d + 2)));
+        }
+        _MM_TRANSPOSE4_PS(v[0], v[1], v[2], v[3]);  // v[i]: channel i of the four pixels
+        for (int i = 0; i < 4; ++i) _mm_store_ps(&strip_[4 * g + i][y][slot * kTileW], v[i]);
+      }
+      for (int p = 0; p < kTileW; ++p) {
+        auxiliaryValues(row[p], [&](int k, float v) { strip_[k][y][slot * kTileW + p] = v; });
+      }
     }
     if (slot == kStripPackets - 1 || x0 + kTileW >= width_) flush(x0 - slot * kTileW, y0);
   }
