@@ -45,7 +45,10 @@ struct LinearFootprint {
   glm::ivec2 origin{0};  // (i0, j0) before wrapping
 };
 
-LinearFootprint linearFootprint(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st) {
+// Inlined into its callers: returned through memory (four texels, 144 bytes), it cost linearLevel
+// 7% more instructions and the cubemap's lookup 3%.
+[[gnu::always_inline]] inline LinearFootprint linearFootprint(const scenes::Image& image,
+                                                              scenes::Wrap wrap, glm::dvec2 st) {
   const double u = prepare(st.x, wrap) * image.width;
   const double v = prepare(st.y, wrap) * image.height;
   const int i0 = floorIndex(u - 0.5), j0 = floorIndex(v - 0.5);
