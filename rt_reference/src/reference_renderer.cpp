@@ -1599,8 +1599,8 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
       if (!(length2 > 0.0)) continue;  // a point: the edges on either side end at it
       // Every centre within d of the segment lies in its bounding box widened by d; with
       // |slope| <= 1 along the walk, less than 2d across from where the segment (its end, beyond
-      // it) crosses its column: only the centres that close are tried, 1e-6 px more for the
-      // rounding (at d = 0.01 px, mostly none: the band's 2 or 3 centres a column were tried).
+      // it) crosses its column. Only the centres that close are tried (1e-6 px more for the
+      // rounding): at d = 0.01 px, a column mostly has none.
       const bool alongX = std::abs(e.x) >= std::abs(e.y);
       const int extent = alongX ? w : h, across = alongX ? h : w;
       const double lo = (alongX ? std::min(a.x, b.x) : std::min(a.y, b.y)) - d;
