@@ -173,7 +173,7 @@ bool nearCandidate(RTCPointQueryFunctionArguments* args) {
   double largest = 0.0;
   for (int k = 0; k < 3; ++k) {
     v[k] = s.positions[indices[3 * static_cast<std::size_t>(triangle) + k]];
-    largest = std::max({largest, std::abs(v[k].x), std::abs(v[k].y), std::abs(v[k].z)});
+    largest = std::max(largest, largestMagnitude(v[k]));
   }
   // The box widened for the rounding of this triangle's vertices to float in Embree's buffers.
   const glm::dvec3 slack(1e-5 * largest);
@@ -198,8 +198,8 @@ bool othersNear(const RayScene& scene, const glm::dvec3& low, const glm::dvec3& 
   query.time = 0.0f;
   // The ball around the box, widened for the query point's and the radius's rounding to float
   // and for Embree's node bounds (float): every box meeting the box meets the ball.
-  const double reach = std::max({std::abs(centre.x), std::abs(centre.y), std::abs(centre.z)});
-  query.radius = static_cast<float>(radius * (1.0 + 1e-5) + 1e-5 * reach + 1e-30);
+  query.radius =
+      static_cast<float>(radius * (1.0 + 1e-5) + 1e-5 * largestMagnitude(centre) + 1e-30);
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(scene.handle(), &query, &context, nearCandidate, &q);

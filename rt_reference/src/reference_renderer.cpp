@@ -125,7 +125,7 @@ struct Frame {
   const std::vector<std::vector<TexelBounds>>* texelBounds = nullptr;
   // Per texture: the scale factor below which the greatest end of a LOD range is <= 0
   // (greatestLevel).
-  std::vector<double> greatestLevelBelowZero;
+  const std::vector<double>* greatestLevelBelowZero = nullptr;
   glm::dvec3 eye{0.0};
   glm::dmat3 worldFromViewLinear{1.0};
   glm::dmat4 view{1.0};
@@ -135,6 +135,11 @@ struct Frame {
   // kDepthSteps depthStep(1) near.
   double fightWindowScale = 0.0;
 };
+
+// The index in f.scene.textures of one of its textures.
+std::size_t textureIndex(const Frame& f, const scenes::Texture& texture) {
+  return static_cast<std::size_t>(&texture - f.scene.textures.data());
+}
 
 Hypothesis hypothesisOf(const Frame& f) {
   return f.settings.hypothesis.kind;
@@ -399,8 +404,7 @@ double levelUnlessMagnified(const scenes::Texture& texture, double rho) {
 // ulp or two). A range whose every end is <= 0 reads level 0 alone, whatever their values
 // (lookUpTexture, nearNearestBoundary). 75% of the night overview's mipmapped fragments.
 double greatestLevel(const Frame& f, const scenes::Texture& texture, double rho) {
-  const std::size_t index = static_cast<std::size_t>(&texture - f.scene.textures.data());
-  if (rho < f.greatestLevelBelowZero[index]) return 0.0;
+  if (rho < (*f.greatestLevelBelowZero)[textureIndex(f, texture)]) return 0.0;
   return levelOfDetail(texture, rho) + kLodSlack;
 }
 
@@ -512,8 +516,7 @@ glm::dvec4 linearMove(const Frame& f, const scenes::Texture& texture, int level,
                       const TextureAt::Level& l, glm::dvec2 st, glm::dvec2 error) {
   const scenes::Image& image = texture.levels[level];
   const double texels = error.x * image.width + error.y * image.height;
-  const TexelBounds& b =
-      (*f.texelBounds)[static_cast<std::size_t>(&texture - f.scene.textures.data())][level];
+  const TexelBounds& b = (*f.texelBounds)[textureIndex(f, texture)][level];
   const glm::dvec4 bound = texels * b.range;
   if (texels < 1.0 && std::max({bound.r, bound.g, bound.b, bound.a}) > kNegligibleMove) {
     return texels * (b.neighbourhood ? b.neighbourhood->atFootprint(l.footprint)
@@ -1093,9 +1096,6 @@ bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays) {
   int surface = -1, triangle = -1;
   glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
   double scale = 0.0;
-  const auto largest = [](const glm::dvec3& v) {
-    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  };
   for (const RaySegment& r : fightRays) {
     if (!r.active) continue;
     if (surface < 0) {
@@ -1110,7 +1110,8 @@ bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays) {
       low = glm::min(low, p);
       high = glm::max(high, p);
     }
-    scale = std::max(scale, largest(r.origin) + std::abs(r.tfar) * largest(r.direction));
+    scale = std::max(scale,
+                     largestMagnitude(r.origin) + std::abs(r.tfar) * largestMagnitude(r.direction));
   }
   if (surface < 0) return true;  // no window
   const glm::dvec3 margin(1e-5 * scale);
@@ -1811,12 +1812,10 @@ class StripWriter {
     const int slot = (x0 / kTileW) % kStripPackets;
     for (int y = 0; y < kTileH; ++y) {
       const PixelResult* row = &results[static_cast<std::size_t>(y) * kTileW];
-      const std::array<const glm::dvec4*, kColours> c[kTileW] = {colours(row[0]), colours(row[1]),
-                                                                 colours(row[2]), colours(row[3])};
       for (int g = 0; g < kColours; ++g) {
         __m128 v[kTileW];  // pixel p's RGBA as floats, rounded as static_cast<float> rounds
         for (int p = 0; p < kTileW; ++p) {
-          const double* d = &(*c[p][g])[0];
+          const double* d = &(*colours(row[p])[g])[0];
           v[p] = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(d)), _mm_cvtpd_ps(_mm_loadu_pd(d + 2)));
         }
         _MM_TRANSPOSE4_PS(v[0], v[1], v[2], v[3]);  // v[i]: channel i of the four pixels
@@ -1882,6 +1881,17 @@ std::vector<std::vector<TexelBounds>> texelBoundsOf(const scenes::Scene& scene) 
   return out;
 }
 
+// Per texture, Frame::greatestLevelBelowZero: rho below it gives log2(rho) + bias + kLodSlack
+// < -2^-20 / ln 2 (none where the power is not finite: an absurd bias).
+std::vector<double> greatestLevelThresholds(const scenes::Scene& scene) {
+  std::vector<double> out;
+  for (const scenes::Texture& texture : scene.textures) {
+    const double below = std::exp2(-(kLodSlack + texture.sampler.lodBias)) * (1.0 - 0x1p-20);
+    out.push_back(std::isfinite(below) ? below : 0.0);
+  }
+  return out;
+}
+
 }  // namespace
 
 struct ReferenceRenderer::Geometry {
@@ -1889,12 +1899,14 @@ struct ReferenceRenderer::Geometry {
       : opaque(device, scene, quality, SurfaceSet::Opaque),
         shells(device, scene, quality, SurfaceSet::OutlineShells),
         glass(device, scene, quality, SurfaceSet::Glass),
-        texelBounds(texelBoundsOf(scene)) {}
+        texelBounds(texelBoundsOf(scene)),
+        greatestLevelBelowZero(greatestLevelThresholds(scene)) {}
   EmbreeDevice device;
   RayScene opaque;
   RayScene shells;
   RayScene glass;
   std::vector<std::vector<TexelBounds>> texelBounds;
+  std::vector<double> greatestLevelBelowZero;
 };
 
 ReferenceRenderer::ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings)
@@ -1930,12 +1942,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
 
   Frame f(scene, camera, settings, opaque, shells, glass);
   f.texelBounds = &geometry_->texelBounds;
-  for (const scenes::Texture& texture : scene.textures) {
-    // rho below it: log2(rho) + bias + kLodSlack < -2^-20 / ln 2 (none where the power is not
-    // finite: an absurd bias).
-    const double below = std::exp2(-(kLodSlack + texture.sampler.lodBias)) * (1.0 - 0x1p-20);
-    f.greatestLevelBelowZero.push_back(std::isfinite(below) ? below : 0.0);
-  }
+  f.greatestLevelBelowZero = &geometry_->greatestLevelBelowZero;
   f.view = camera.viewFromWorld();
   f.eye = glm::dvec3(camera.worldFromView()[3]);
   f.worldFromViewLinear = glm::dmat3(camera.worldFromView());

@@ -25,11 +25,12 @@ scenes::Scene squares(int copies) {
   return scene;
 }
 
-glm::dvec3 around(double x, double y, double z, double half) {
-  return {x - half, y - half, z - half};
-}
-glm::dvec3 upTo(double x, double y, double z, double half) {
-  return {x + half, y + half, z + half};
+// othersNear for the cube of half-side `half` around (x, y, z), triangle `triangle` of surface
+// `surface` left out.
+bool othersNearCube(const RayScene& set, double x, double y, double z, double half, int surface,
+                    int triangle) {
+  const glm::dvec3 centre(x, y, z);
+  return othersNear(set, centre - half, centre + half, surface, triangle);
 }
 
 // The depth-fight pre-test (othersNear) looks at the triangles themselves, not their bounding
@@ -39,18 +40,18 @@ TEST(PacketTracer, OthersNearSeesOnlyTrianglesThatMeetTheBox) {
   const scenes::Scene scene = squares(1);
   const RayScene set(device, scene);
   // Well inside triangle 0 (y < x): only triangle 0 is there.
-  EXPECT_FALSE(othersNear(set, around(0.5, -0.5, 0.0, 0.01), upTo(0.5, -0.5, 0.0, 0.01), 0, 0));
+  EXPECT_FALSE(othersNearCube(set, 0.5, -0.5, 0.0, 0.01, 0, 0));
   // The same box with triangle 1 left out instead: triangle 0 meets it.
-  EXPECT_TRUE(othersNear(set, around(0.5, -0.5, 0.0, 0.01), upTo(0.5, -0.5, 0.0, 0.01), 0, 1));
+  EXPECT_TRUE(othersNearCube(set, 0.5, -0.5, 0.0, 0.01, 0, 1));
   // Across the diagonal: triangle 1 meets it.
-  EXPECT_TRUE(othersNear(set, around(0.2, 0.2, 0.0, 0.01), upTo(0.2, 0.2, 0.0, 0.01), 0, 0));
+  EXPECT_TRUE(othersNearCube(set, 0.2, 0.2, 0.0, 0.01, 0, 0));
   // Above the plane (z from 0.02 to 0.04), over triangle 1: nothing there.
-  EXPECT_FALSE(othersNear(set, around(-0.5, 0.5, 0.03, 0.01), upTo(-0.5, 0.5, 0.03, 0.01), 0, 0));
+  EXPECT_FALSE(othersNearCube(set, -0.5, 0.5, 0.03, 0.01, 0, 0));
   // Far away: nothing.
-  EXPECT_FALSE(othersNear(set, around(5.0, 5.0, 5.0, 0.5), upTo(5.0, 5.0, 5.0, 0.5), 0, 0));
-  // Unsure (NaN): near.
+  EXPECT_FALSE(othersNearCube(set, 5.0, 5.0, 5.0, 0.5, 0, 0));
+  // Unsure (NaN in the box's low corner): near.
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_TRUE(othersNear(set, around(nan, 0.0, 0.0, 0.01), upTo(0.0, 0.0, 0.0, 0.01), 0, 0));
+  EXPECT_TRUE(othersNear(set, {nan, -0.01, -0.01}, {0.01, 0.01, 0.01}, 0, 0));
 }
 
 // Two coplanar copies fight: the other copy's triangle is near wherever the first one is.
@@ -58,8 +59,8 @@ TEST(PacketTracer, OthersNearSeesACoplanarCopy) {
   const EmbreeDevice device;
   const scenes::Scene scene = squares(2);
   const RayScene set(device, scene);
-  EXPECT_TRUE(othersNear(set, around(0.5, -0.5, 0.0, 0.01), upTo(0.5, -0.5, 0.0, 0.01), 0, 0));
-  EXPECT_TRUE(othersNear(set, around(0.5, -0.5, 0.0, 0.01), upTo(0.5, -0.5, 0.0, 0.01), 1, 0));
+  EXPECT_TRUE(othersNearCube(set, 0.5, -0.5, 0.0, 0.01, 0, 0));
+  EXPECT_TRUE(othersNearCube(set, 0.5, -0.5, 0.0, 0.01, 1, 0));
 }
 
 }  // namespace

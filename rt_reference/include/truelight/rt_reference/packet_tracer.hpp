@@ -7,7 +7,9 @@
 // from a segment (the packet traces and the visibility pass) and of a segment from a camera ray.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include <glm/glm.hpp>
 
@@ -87,6 +89,12 @@ SurfaceHit traceNearest(const RayScene& scene, const RaySegment& ray);
 // Whether each ray meets anything in its segment but what it excludes: an occlusion query,
 // which stops at the first hit it accepts.
 void traceAny(const RayScene& scene, const SegmentPacket& rays, std::array<bool, kPacketSize>& out);
+// The largest of |v.x|, |v.y|, |v.z|: the scale of a point's float rounding, by which othersNear
+// widens its boxes and its callers theirs.
+inline double largestMagnitude(const glm::dvec3& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
 // Whether any triangle of `scene` but triangle `triangle` of surface `surface` meets the box
 // [low, high] (world space; the box widened, for each triangle, by 1e-5 of its coordinates for
 // their rounding to float): an Embree point query around the box, each triangle it finds tested
