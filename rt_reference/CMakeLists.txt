@@ -8,6 +8,7 @@ add_library(rt_reference STATIC
   src/primary_visibility.cpp
   src/ray_scene.cpp
   src/reference_renderer.cpp
+  src/screen_plane.cpp
   src/spot_cull.cpp
   src/texture_sampler.cpp
   src/tile_cover.cpp)
@@ -77,6 +78,6 @@ target_link_libraries(rt_reference PUBLIC scenes reports shared_shading embree T
 truelight_add_test(rt_reference_test LABEL cpu
   SOURCES tests/camera_model_test.cpp tests/primary_visibility_test.cpp
           tests/hypothesis_test.cpp tests/reference_renderer_test.cpp tests/spot_cull_test.cpp
-          tests/texture_sampler_test.cpp
+          tests/screen_plane_test.cpp tests/texture_sampler_test.cpp
           tests/packet_tracer_test.cpp tests/tile_cover_test.cpp tests/uniform_neighbourhoods_test.cpp
   LIBS rt_reference)

@@ -25,6 +25,7 @@
 #include "truelight/rt_reference/light_rig.hpp"
 #include "truelight/rt_reference/packet_tracer.hpp"
 #include "truelight/rt_reference/ray_scene.hpp"
+#include "truelight/rt_reference/screen_plane.hpp"
 #include "truelight/rt_reference/spot_cull.hpp"
 #include "truelight/rt_reference/texture_sampler.hpp"
 #include "truelight/rt_reference/tile_cover.hpp"
@@ -208,53 +209,9 @@ TriangleRef triangleOf(const Frame& f, const RayScene& set, int surfaceIndex, in
   return ref;
 }
 
-// A triangle's barycentrics as functions of the image point (x, y): the ray direction is
-// linear in (x, y), so Moller-Trumbore's triple products are too, and u = U/D, v = V/D with U,
-// V, D affine in (x, y). Exact (no finite differences), cheap to evaluate at many points.
-class ScreenPlane {
- public:
-  ScreenPlane() = default;
-  ScreenPlane(const Frame& f, const TriangleRef& tri);
-  // False where the plane is edge-on or behind the eye.
-  bool at(double x, double y, glm::dvec3& b) const;
-  // d b_k / dx and d b_k / dy at (x, y) (the quotient rule).
-  void gradient(double x, double y, glm::dvec3& dx, glm::dvec3& dy) const;
-
- private:
-  glm::dvec3 u_{0.0}, v_{0.0}, d_{0.0};  // coefficients of x, y, 1
-  double tSign_ = 1.0;                   // the sign D must have for t > 0
-};
-
-ScreenPlane::ScreenPlane(const Frame& f, const TriangleRef& tri) {
-  const glm::dvec3 e1 = tri.position(1) - tri.position(0), e2 = tri.position(2) - tri.position(0);
-  const glm::dvec3 t = f.eye - tri.position(0);
-  const auto coefficients = [&](const glm::dvec3& a) {
-    return glm::dvec3(glm::dot(f.screenDx, a), glm::dot(f.screenDy, a), glm::dot(f.screenD0, a));
-  };
-  u_ = coefficients(glm::cross(e2, t));
-  v_ = coefficients(glm::cross(t, e1));
-  d_ = coefficients(glm::cross(e2, e1));
-  tSign_ = glm::dot(e2, glm::cross(t, e1)) >= 0.0 ? 1.0 : -1.0;
-}
-
-inline bool ScreenPlane::at(double x, double y, glm::dvec3& b) const {
-  const double d = d_.x * x + d_.y * y + d_.z;
-  if (!(std::abs(d) > 1e-300) || d * tSign_ <= 0.0) return false;
-  const double inverse = 1.0 / d;
-  const double u = (u_.x * x + u_.y * y + u_.z) * inverse,
-               v = (v_.x * x + v_.y * y + v_.z) * inverse;
-  b = {1.0 - u - v, u, v};
-  return true;
-}
-
-inline void ScreenPlane::gradient(double x, double y, glm::dvec3& dx, glm::dvec3& dy) const {
-  const double d = d_.x * x + d_.y * y + d_.z;
-  const double u = u_.x * x + u_.y * y + u_.z, v = v_.x * x + v_.y * y + v_.z;
-  const double inverse = 1.0 / (d * d);
-  const double ux = (u_.x * d - u * d_.x) * inverse, uy = (u_.y * d - u * d_.y) * inverse;
-  const double vx = (v_.x * d - v * d_.x) * inverse, vy = (v_.y * d - v * d_.y) * inverse;
-  dx = {-ux - vx, ux, vx};
-  dy = {-uy - vy, uy, vy};
+ScreenPlane screenPlane(const Frame& f, const TriangleRef& tri) {
+  return ScreenPlane({f.eye, f.screenDx, f.screenDy, f.screenD0}, tri.position(0), tri.position(1),
+                     tri.position(2));
 }
 
 // Signed screen-space distances (pixels, positive inside) from (sx, sy) to the lines of the
@@ -315,6 +272,10 @@ struct TriangleData {
     double lambdaLow = 0.0, lambdaHigh = 0.0;  // levelUnlessMagnified of low, greatestLevel of high
   };
   QuadBounds quads[4];
+  // Whether every LOD range of the packet whose first pixel is (packetColumn, packetRow) reads
+  // level 0 alone (magnifiedAcrossPacket); -1: not known yet.
+  int packetColumn = -1, packetRow = -1;
+  bool packetMagnified = false;
 };
 
 glm::dvec2 uvAt(const TriangleData& t, const glm::dvec3& b) {
@@ -357,8 +318,9 @@ class TriangleCache {
   static void fill(const Frame& f, const RayScene& set, int surface, int triangle,
                    const SurfaceLook& look, TriangleData& d) {
     for (TriangleData::QuadBounds& q : d.quads) q = TriangleData::QuadBounds{};
+    d.packetColumn = d.packetRow = -1;
     d.tri = triangleOf(f, set, surface, triangle);
-    d.plane = ScreenPlane(f, d.tri);
+    d.plane = screenPlane(f, d.tri);
     for (int k = 0; k < 3; ++k) {
       const scenes::Vertex& v = d.tri.mesh->vertices[d.tri.index[k]];
       d.normalViewVertex[k] = look.normalView * glm::dvec3(v.normal);
@@ -475,6 +437,34 @@ void levelsOfDetail(const Frame& f, TriangleData& t, const scenes::Texture& text
   lambda[2] = high < bounds.high ? bounds.lambdaHigh : greatestLevel(f, texture, high);
 }
 
+// Whether every LOD range of the packet holding image point (sx, sy) has all three ends <= 0
+// (so that its lookups read level 0 alone, whatever the ends' values): the scale factor's bound
+// over the box of the packet's samples and of their quads' partner centres (half a pixel more
+// around it) below greatestLevel's threshold, with a relative 10^-9 to spare. Each end that
+// levelsOfDetail would compute is then <= 0: the greatest is greatestLevel of a bound below the
+// threshold, the others are below it. Once per packet and triangle; 71% of the night overview's
+// mipmapped fragments.
+bool magnifiedAcrossPacket(const Frame& f, TriangleData& t, const scenes::Texture& texture,
+                           double sx, double sy) {
+  const int column = static_cast<int>(std::floor(sx)) & ~(kTileW - 1);
+  const int row = static_cast<int>(std::floor(sy)) & ~(kTileH - 1);
+  if (t.packetColumn == column && t.packetRow == row) return t.packetMagnified;
+  t.packetColumn = column;
+  t.packetRow = row;
+  const glm::dvec3 attributes[2] = {{t.uv[0].x, t.uv[1].x, t.uv[2].x},
+                                    {t.uv[0].y, t.uv[1].y, t.uv[2].y}};
+  glm::dvec2 slopes[2];
+  const ScreenBox box{column - 0.5, column + kTileW + 0.5, row - 0.5, row + kTileH + 0.5};
+  if (!t.plane.slopeBounds(attributes, box, slopes)) {
+    return t.packetMagnified = false;
+  }
+  const scenes::Image& level0 = texture.levels[0];
+  const double high = level0.width * std::max(slopes[0].x, slopes[0].y) +
+                      level0.height * std::max(slopes[1].x, slopes[1].y);
+  return t.packetMagnified =
+             high * (1.0 + 1e-9) < (*f.greatestLevelBelowZero)[textureIndex(f, texture)];
+}
+
 // GL interpolates uv / w and 1 / w in float across the triangle and divides: each carries an
 // error of a few ulps of its largest value over the vertices, which the division magnifies by w
 // at the fragment; the texel coordinate adds a few ulps of its own. Measured on llvmpipe (the
@@ -547,7 +537,12 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
   // the NEAREST boundary test's tolerance.
   const bool mipmapped = texture.sampler.mipmaps && texture.levels.size() > 1;
   const bool nearest = texture.sampler.filter == scenes::Filter::Nearest;
-  if (mipmapped || (full && nearest)) levelsOfDetail(f, t, texture, sx, sy, mipmapped, tex.lambda);
+  // (With magnifiedAcrossPacket, tex.lambda keeps its 0s: the lookup below is the one the
+  // ends levelsOfDetail would compute give.)
+  if ((mipmapped && !(!nearest && magnifiedAcrossPacket(f, t, texture, sx, sy))) ||
+      (!mipmapped && full && nearest)) {
+    levelsOfDetail(f, t, texture, sx, sy, mipmapped, tex.lambda);
+  }
   if (!nearest && (!mipmapped || std::max({tex.lambda[0], tex.lambda[1], tex.lambda[2]}) <= 0.0)) {
     // Level 0 alone at every lambda of the range (no mipmaps, or magnified throughout): its one
     // footprint is the nominal value and both ends, and sets the slack; what the general path
@@ -1384,7 +1379,7 @@ class EdgePlaneCache {
   const Entry& get(const Frame& f, const RayScene& set, int surface, int triangle) {
     return slots_.get(set, surface, triangle, [&](Entry& e) {
       e.tri = triangleOf(f, set, surface, triangle);
-      e.plane = ScreenPlane(f, e.tri);
+      e.plane = screenPlane(f, e.tri);
     });
   }
 
