@@ -112,6 +112,7 @@ struct Frame {
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
   sh::SpotCone spotCones[sh::kMaxSpotLights]{};  // sh::spotCone of each spot of the rig
   double spotCullCosine[sh::kMaxSpotLights]{};   // the cos of its outer cone edge (its model's)
+  SpotBallTest spotBalls[sh::kMaxSpotLights];    // its cone less the cull's margin (spotsNear)
   SpotCandidates allSpots;                       // every spot of the rig
   // For the mask: whether each spot has specular light; the sun's L, whether it has light at
   // all, diffuse or specular.
@@ -657,8 +658,7 @@ void spotsNear(const Frame& f, const glm::dvec3* points, int count, SpotCandidat
   }
   const double radius = std::sqrt(radius2);
   for (int i = 0; i < f.rig.spotCount; ++i) {
-    if (spotMayReachBall(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
-                         f.spotCullCosine[i] - kCullMargin, centre, radius)) {
+    if (f.spotBalls[i].mayReach(centre, radius)) {
       out.index[out.count++] = i;
     }
   }
@@ -1971,6 +1971,8 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
     f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
                               ? sh::direct3DOuterCosine(cone.cosDelta, spot.exponent)
                               : cone.cosDelta;
+    f.spotBalls[i] = SpotBallTest(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
+                                  f.spotCullCosine[i] - kCullMargin);
     f.allSpots.index[f.allSpots.count++] = i;
   }
   const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);

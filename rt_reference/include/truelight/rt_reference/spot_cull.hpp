@@ -4,6 +4,8 @@
 // sums over the spots kept are those over all, bit for bit.
 #pragma once
 
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 namespace truelight::rt {
@@ -26,5 +28,40 @@ inline bool spotMayReach(const glm::dvec3& toLight, const glm::dvec3& axis, doub
 // than a half-space (k < 0), k above 1 - 1e-9 and NaNs: true.
 bool spotMayReachBall(const glm::dvec3& apex, const glm::dvec3& axis, double k,
                       const glm::dvec3& centre, double radius);
+
+// spotMayReachBall for one spot and many balls, its per-spot parts computed once (the same
+// answers, bit for bit). Inline: the reference tests every spot for every packet.
+class SpotBallTest {
+ public:
+  SpotBallTest() = default;
+  SpotBallTest(const glm::dvec3& apex, const glm::dvec3& axis, double k);
+  bool mayReach(const glm::dvec3& centre, double radius) const;
+
+ private:
+  glm::dvec3 apex_{0.0}, axis_{0.0, 0.0, -1.0};
+  double k_ = 0.0, s_ = 1.0;  // cos and sin of the cone's half-angle
+  bool always_ = true;        // k outside [0, 1 - 1e-9] or NaN
+};
+
+// Near k = 1 the point test's rounding moves the cone's edge by about 2^-52 / sin theta of the
+// distance: below 1e-9 of it for sin theta >= 4.5e-5, k <= 1 - 1e-9.
+inline SpotBallTest::SpotBallTest(const glm::dvec3& apex, const glm::dvec3& axis, double k)
+    : apex_(apex), axis_(axis), k_(k), always_(!(k >= 0.0 && k <= 1.0 - 1e-9)) {
+  if (!always_) s_ = std::sqrt(1.0 - k * k);
+}
+
+// From the apex P, along the unit axis D a = (C - P).D and across it rho = |C - P - a D|
+// (computed so, without the cancellation of sqrt(|C - P|^2 - a^2)): in the half-plane of C, the
+// cone's side runs from P along (cos theta, sin theta) = (k, s). Where C projects onto that
+// side ahead of P (a k + rho s >= 0), the distance from C to the cone is rho k - a s (< 0
+// inside it); elsewhere the nearest point is the apex. The two agree where they meet.
+inline bool SpotBallTest::mayReach(const glm::dvec3& centre, double radius) const {
+  if (always_) return true;
+  const glm::dvec3 v = centre - apex_;
+  const double along = glm::dot(v, axis_), across = glm::length(v - along * axis_);
+  const double toApex = glm::length(v);
+  const double distance = along * k_ + across * s_ >= 0.0 ? across * k_ - along * s_ : toApex;
+  return !(distance > radius + 1e-9 * (toApex + radius));  // NaN: true
+}
 
 }  // namespace truelight::rt
