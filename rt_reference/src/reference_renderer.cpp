@@ -1682,6 +1682,16 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
           b |= mask::kEdge;
         }
         if (nearLayerEdge(f, shells, x, y, cache)) b |= mask::kOutline;
+        // The probes add kEdge and kOutline, nothing else; kOutline only where a shell may be met
+        // in the pixel (TileCover: through any point of it). Where they could add nothing, the
+        // pixel is not probed (most of the pixels here are near an edge already).
+        const bool outlinePossible =
+            !f.shells.surfaces().empty() && f.shellTiles->covers(x / kTileW, y / kTileH);
+        if ((b & mask::kEdge) != 0 && ((b & mask::kOutline) != 0 || !outlinePossible)) {
+          const std::size_t i = static_cast<std::size_t>(y) * w + x;
+          maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | b);
+          continue;
+        }
         xs[count] = x;
         bits[count++] = b;
         if (count == kProbedPixels) flush(y);
