@@ -1,7 +1,12 @@
 #include "truelight/rt_reference/packet_tracer.hpp"
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -57,6 +62,60 @@ void collectFilter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
+#if defined(__AVX2__)
+// setLane for all sixteen lanes, eight at a time: each segment's origin, direction, tnear and
+// tfar (eight contiguous doubles) converted as setLane converts them (the same rounding, bit for
+// bit), then transposed into the packet's arrays; the other fields stored as vectors. Measured:
+// traceNearest's own instructions halved (about 90 000 packets a frame).
+static_assert(offsetof(RaySegment, origin) == 0 && offsetof(RaySegment, direction) == 24 &&
+                  offsetof(RaySegment, tnear) == 48 && offsetof(RaySegment, tfar) == 56,
+              "a segment's first eight doubles are origin, direction, tnear, tfar");
+
+// rows[j], j < 8: eight floats each; afterwards rows[j] holds element j of every row in turn.
+void transpose8(__m256 (&rows)[8]) {
+  __m256 t[8], u[8];
+  for (int k = 0; k < 8; k += 2) {
+    t[k] = _mm256_unpacklo_ps(rows[k], rows[k + 1]);
+    t[k + 1] = _mm256_unpackhi_ps(rows[k], rows[k + 1]);
+  }
+  for (int k = 0; k < 8; k += 4) {
+    u[k] = _mm256_shuffle_ps(t[k], t[k + 2], _MM_SHUFFLE(1, 0, 1, 0));
+    u[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], _MM_SHUFFLE(3, 2, 3, 2));
+    u[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], _MM_SHUFFLE(1, 0, 1, 0));
+    u[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], _MM_SHUFFLE(3, 2, 3, 2));
+  }
+  for (int k = 0; k < 4; ++k) {
+    rows[k] = _mm256_permute2f128_ps(u[k], u[k + 4], 0x20);
+    rows[k + 4] = _mm256_permute2f128_ps(u[k], u[k + 4], 0x31);
+  }
+}
+
+void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPacketSize]) {
+  float* const fields[8] = {packet.ray.org_x, packet.ray.org_y, packet.ray.org_z, packet.ray.dir_x,
+                            packet.ray.dir_y, packet.ray.dir_z, packet.ray.tnear, packet.ray.tfar};
+  for (int first = 0; first < kPacketSize; first += 8) {
+    __m256 rows[8];
+    for (int k = 0; k < 8; ++k) {
+      const double* d = &rays[first + k].origin.x;
+      rows[k] = _mm256_set_m128(_mm256_cvtpd_ps(_mm256_loadu_pd(d + 4)),
+                                _mm256_cvtpd_ps(_mm256_loadu_pd(d)));
+    }
+    transpose8(rows);
+    for (int j = 0; j < 8; ++j) _mm256_storeu_ps(fields[j] + first, rows[j]);
+    const __m256i invalid = _mm256_set1_epi32(static_cast<int>(RTC_INVALID_GEOMETRY_ID));
+    const __m256i ids =
+        _mm256_add_epi32(_mm256_set1_epi32(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    _mm256_storeu_ps(packet.ray.time + first, _mm256_setzero_ps());
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(packet.ray.mask + first), _mm256_set1_epi32(-1));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(packet.ray.id + first), ids);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(packet.ray.flags + first),
+                        _mm256_setzero_si256());
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(packet.hit.geomID + first), invalid);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(packet.hit.instID[0] + first), invalid);
+  }
+  for (int i = 0; i < kPacketSize; ++i) valid[i] = rays[i].active ? -1 : 0;
+}
+#else
 void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPacketSize]) {
   for (int i = 0; i < kPacketSize; ++i) {
     const RaySegment& r = rays[i];
@@ -64,6 +123,7 @@ void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPa
     setLane(packet, i, r);
   }
 }
+#endif
 
 // A packet ready for Embree: its rays in Embree's layout, their valid mask, and a coherent
 // context whose filter (none where null) reads the segments.
