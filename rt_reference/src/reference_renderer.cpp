@@ -1087,7 +1087,20 @@ bool stencilLetsShells(const Frame& f, const SurfaceHit& opaque) {
 // triangle meets the box around the windows, widened by 1e-5 of the rays' extent
 // (far above Embree's float rounding of the rays, 6e-8 of it). traceAny could then report only
 // hits on that triangle, which it excludes: its answer is false for every lane.
-bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays) {
+// A box around some packets' windows on one triangle that no other triangle meets
+// (othersNear): a box inside it meets none either.
+struct ClearBox {
+  int surface = -1, triangle = -1;
+  glm::dvec3 low{0.0}, high{0.0};
+};
+
+// The windows' box is first looked up in the worker's last clear box; where it is not inside,
+// othersNear is asked about the box widened by twice its size on every side (kClearBoxReach),
+// which covers the next packets' boxes on the same triangle, and about the box itself only
+// where that wider one is not clear.
+constexpr double kClearBoxReach = 2.0;
+
+bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays, ClearBox& known) {
   int surface = -1, triangle = -1;
   glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
   double scale = 0.0;
@@ -1110,7 +1123,18 @@ bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays) {
   }
   if (surface < 0) return true;  // no window
   const glm::dvec3 margin(1e-5 * scale);
-  return !othersNear(f.opaque, low - margin, high + margin, surface, triangle);
+  const glm::dvec3 boxLow = low - margin, boxHigh = high + margin;
+  if (known.surface == surface && known.triangle == triangle &&
+      glm::all(glm::greaterThanEqual(boxLow, known.low)) &&
+      glm::all(glm::lessThanEqual(boxHigh, known.high))) {
+    return true;
+  }
+  const glm::dvec3 reach = kClearBoxReach * (boxHigh - boxLow);
+  if (!othersNear(f.opaque, boxLow - reach, boxHigh + reach, surface, triangle)) {
+    known = {surface, triangle, boxLow - reach, boxHigh + reach};
+    return true;
+  }
+  return !othersNear(f.opaque, boxLow, boxHigh, surface, triangle);
 }
 
 // A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
@@ -1118,6 +1142,7 @@ bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays) {
 // be initialized again for every packet (each is filled before it is read).
 struct Worker {
   TriangleCache cache;
+  ClearBox clearBox;  // fightWindowsClear's last
   std::array<HitList, kPacketSize> glassHits;
   SegmentPacket rays;
   SegmentPacket fightRays;
@@ -1186,7 +1211,9 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     }
     traceNearest(f.shells, shellRays, shellHits);
   }
-  if (full && !fightWindowsClear(f, fightRays)) traceAny(f.opaque, fightRays, fights);
+  if (full && !fightWindowsClear(f, fightRays, worker.clearBox)) {
+    traceAny(f.opaque, fightRays, fights);
+  }
 
   // The opaque fragments' points, and the spots that may reach them, tested once for all
   // (spotsNear).

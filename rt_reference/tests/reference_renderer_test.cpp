@@ -191,6 +191,33 @@ TEST(ReferenceRenderer, ThinObjectFightsWithItselfAtATinyNearPlane) {
   EXPECT_EQ(depthBits(0.1), 0);
 }
 
+// A square 1e-5 behind a larger one (a decal on the wrong side of a wall): at 10 m a depth step
+// is 6e-5 (near 0.1, far 100), so the depth test may let the decal through wherever it lies
+// behind the wall, and exactly those pixels are flagged. Every pixel shows the wall's lower
+// triangle (its diagonal is off the image): the packets left of the decal are clear and
+// remembered (fightWindowsClear's ClearBox), and a clear box reused beyond what it covers would
+// miss the decal's first columns.
+TEST(ReferenceRenderer, HiddenDecalFightsExactlyWhereItLies) {
+  scenes::Scene scene = emptyScene();  // fovY 90 at the origin
+  const int m = addMaterial(scene, material(glm::vec3(0.5f), glm::vec3(0.0f), glm::vec3(0.0f)));
+  addObject(scene, "wall", addMesh(scene, handBuiltSquare(60.0f)), m,
+            {translate({-40.0, 0.0, -10.0})});
+  addObject(scene, "decal", addMesh(scene, handBuiltSquare(2.0f)), m,
+            {translate({5.0, 0.0, -10.00001})});
+  const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+  // The decal spans x in [3, 7], y in [-2, 2] at depth 10: pixels [41.6, 54.4] x [25.6, 38.4].
+  int flagged = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const bool behindDecal = x + 0.5 > 41.6 && x + 0.5 < 54.4 && y + 0.5 > 25.6 && y + 0.5 < 38.4;
+      const unsigned bits = static_cast<unsigned>(value(image, "mask.bits", x, y));
+      EXPECT_EQ((bits & layers::mask::kDepth) != 0, behindDecal) << x << "," << y;
+      flagged += behindDecal;
+    }
+  }
+  EXPECT_EQ(flagged, 12 * 12);
+}
+
 // A triangle that covers no pixel centre, one edge 0.005 px beside the centre of pixel (32, 32):
 // no ray through a centre meets it, but a rasterizer's vertex snapping may cover that centre, so
 // the pixel is flagged; 0.05 px away, or hidden behind a wall, nothing is. The background is a
