@@ -91,6 +91,12 @@ constexpr std::size_t kTableBudgetBytes = std::size_t{64} << 20;
 // the cull's margin) may meet the ball around a packet's opaque fragments (spotsNear).
 struct SpotCandidates {
   int index[sh::kMaxSpotLights];
+  // What holds for the spot at every one of the points (spotsNear; false where not known): they
+  // all lie inside its cone, kConeTolerance (plus 1e-6 for the cone's float axis) inside it in
+  // cosine (its cull test passes, its cone-edge bit cannot be set); they all lie nearer than
+  // kAttenuationEnd less 0.01 (its shared attenuation is not 0: that takes 10 - 3e-4 or more).
+  bool inside[sh::kMaxSpotLights];
+  bool lit[sh::kMaxSpotLights];
   int count = 0;
 };
 
@@ -110,10 +116,11 @@ struct Frame {
   sh::ShadingConfig config{};
   sh::ShadingConfig unbanded{};
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
-  sh::SpotCone spotCones[sh::kMaxSpotLights]{};  // sh::spotCone of each spot of the rig
-  double spotCullCosine[sh::kMaxSpotLights]{};   // the cos of its outer cone edge (its model's)
-  SpotBallTest spotBalls[sh::kMaxSpotLights];    // its cone less the cull's margin (spotsNear)
-  SpotCandidates allSpots;                       // every spot of the rig
+  sh::SpotCone spotCones[sh::kMaxSpotLights]{};    // sh::spotCone of each spot of the rig
+  double spotCullCosine[sh::kMaxSpotLights]{};     // the cos of its outer cone edge (its model's)
+  SpotBallTest spotBalls[sh::kMaxSpotLights];      // its cone less the cull's margin (spotsNear)
+  SpotBallTest spotInteriors[sh::kMaxSpotLights];  // inside its cone-edge band (SpotCandidates)
+  SpotCandidates allSpots;                         // every spot of the rig
   // For the mask: whether each spot has specular light; the sun's L, whether it has light at
   // all, diffuse or specular.
   bool spotSpecular[sh::kMaxSpotLights]{};
@@ -659,6 +666,10 @@ void spotsNear(const Frame& f, const glm::dvec3* points, int count, SpotCandidat
   const double radius = std::sqrt(radius2);
   for (int i = 0; i < f.rig.spotCount; ++i) {
     if (f.spotBalls[i].mayReach(centre, radius)) {
+      const glm::dvec3& apex = f.rig.spotPositionView[i];
+      out.inside[out.count] = f.spotInteriors[i].containsBall(centre, radius);
+      out.lit[out.count] =
+          glm::length(centre - apex) + radius < static_cast<double>(sh::kAttenuationEnd) - 0.01;
       out.index[out.count++] = i;
     }
   }
@@ -678,7 +689,8 @@ void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Materia
   for (int n = 0; n < candidates.count; ++n) {
     const int i = candidates.index[n];
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
-    if (!spotMayReach(toLight, f.rig.spotDirectionView[i], f.spotCullCosine[i] - kCullMargin)) {
+    if (!candidates.inside[n] &&
+        !spotMayReach(toLight, f.rig.spotDirectionView[i], f.spotCullCosine[i] - kCullMargin)) {
       continue;
     }
     const double d = glm::length(toLight);
@@ -686,11 +698,11 @@ void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Materia
     if (full && d > 0.0) {
       // The shared attenuation at this distance (not under the per-vertex hypothesis: its
       // lighting comes from the vertices, which may lie nearer the spot than the fragment).
-      const bool attenuated = sh::distanceAttenuation(static_cast<float>(d)) == 0.0f &&
-                              hypothesisOf(f) != Hypothesis::NoAttenuation &&
-                              hypothesisOf(f) != Hypothesis::Gouraud;
+      const bool attenuated =
+          !candidates.lit[n] && sh::distanceAttenuation(static_cast<float>(d)) == 0.0f &&
+          hypothesisOf(f) != Hypothesis::NoAttenuation && hypothesisOf(f) != Hypothesis::Gouraud;
       const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
-      if (f.config.spotModel == sh::SPOT_OPENGL &&
+      if (!candidates.inside[n] && f.config.spotModel == sh::SPOT_OPENGL &&
           std::abs(glm::dot(Ld, glm::dvec3(f.spotCones[i].axis)) - f.spotCullCosine[i]) <
               kConeTolerance) {
         bits |= mask::kSpotCone;
@@ -2010,6 +2022,9 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
                               : cone.cosDelta;
     f.spotBalls[i] = SpotBallTest(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
                                   f.spotCullCosine[i] - kCullMargin);
+    f.spotInteriors[i] = SpotBallTest(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
+                                      f.spotCullCosine[i] + kConeTolerance + 1e-6);
+    f.allSpots.inside[f.allSpots.count] = f.allSpots.lit[f.allSpots.count] = false;
     f.allSpots.index[f.allSpots.count++] = i;
   }
   const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);

@@ -328,6 +328,44 @@ TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], 0.4 * scene.lights.globalAmbient[k], kExact);
 }
 
+// A narrow spot (2 degrees) from the eye onto the square: its cone-edge bit is set exactly where
+// cos gamma is within kConeTolerance (1e-4) of cos delta, a ring about 4 px wide through 128 x 128
+// pixels of a 10-degree view; inside the ring and outside it, where the packets lie wholly inside
+// or outside the cone, nothing is set.
+TEST(ReferenceRenderer, SpotConeEdgeBitIsTheRingWhereItsCosineIsNear) {
+  scenes::Scene scene = headOnSquare(glm::vec3(0.4f), glm::vec3(1.0f));
+  scene.lights.sun.reset();
+  scene.cameras[0].fovYDegrees = 10.0;
+  scenes::SpotLight spot;
+  spot.name = "narrow";
+  spot.ambient = glm::vec3(0.1f);
+  spot.diffuse = glm::vec3(1.0f);
+  spot.specular = glm::vec3(0.0f);
+  spot.position = {0.0f, 0.0f, 0.0f};
+  spot.direction = {0.0f, 0.0f, -1.0f};
+  spot.openingAngleDegrees = 2.0f;
+  spot.exponent = 2.0f;
+  scene.lights.spots.push_back(spot);
+  const reports::LayeredImage image = renderReference(scene, 0, 128, 128, {});
+  const double cosDelta = std::cos(glm::radians(2.0f));  // as the shared spotCone rounds it
+  int flagged = 0, inside = 0;
+  for (int y = 0; y < 128; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      ASSERT_GE(value(image, "object.id", x, y), 0.0f);
+      const glm::dvec3 p(value(image, "position.X", x, y), value(image, "position.Y", x, y),
+                         value(image, "position.Z", x, y));
+      const double off = std::abs(-p.z / glm::length(p) - cosDelta);  // axis (0, 0, 1)
+      if (std::abs(off - 1e-4) < 2e-6) continue;  // at the band's edge: the position is a float
+      const unsigned bits = static_cast<unsigned>(value(image, "mask.bits", x, y));
+      EXPECT_EQ((bits & layers::mask::kSpotCone) != 0, off < 1e-4) << x << "," << y;
+      flagged += off < 1e-4;
+      inside += -p.z / glm::length(p) > cosDelta + 1e-4;
+    }
+  }
+  EXPECT_GT(flagged, 300);
+  EXPECT_GT(inside, 1000);
+}
+
 scenes::Texture constantTexture(glm::vec4 value) {
   scenes::Texture texture;
   texture.name = "constant";

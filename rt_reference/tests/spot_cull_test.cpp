@@ -131,6 +131,64 @@ TEST(SpotCull, BallBehindTheApexOrAroundIt) {
   EXPECT_TRUE(spotMayReachBall(apex, axis, k, apex + glm::dvec3(3.0, 0.5, 0.0), 1.001 * fromSide));
 }
 
+// A ball the test says is inside the cone has every point inside it: random cones and balls,
+// each ball said inside probed at random inner points, on its surface and at the surface point
+// nearest the cone's side. Enough of them are said inside for that to mean something, and a
+// ball that reaches out of the cone is never.
+TEST(SpotCull, BallContainedOnlyWhereEveryPointOfItIsInside) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), box(-20.0, 20.0);
+  int contained = 0, straddling = 0;
+  constexpr int kBalls = 3000;
+  for (int n = 0; n < kBalls; ++n) {
+    const glm::dvec3 apex(box(rng), box(rng), box(rng)), axis = randomUnit(rng);
+    const double k = 0.999 * unit(rng);
+    // Centres inside the cone, mostly: along the axis, turned off it by up to the half-angle.
+    const double theta = std::acos(k) * 1.2 * unit(rng), along = 30.0 * unit(rng);
+    const glm::dvec3 centre = apex + along * atAngle(axis, theta, 6.3 * unit(rng));
+    const double radius = std::exp(std::log(0.01) + unit(rng) * std::log(1000.0));  // 0.01 .. 10
+    const SpotBallTest test(apex, axis, k);
+    const glm::dvec3 v = centre - apex;
+    const glm::dvec3 radial = v - glm::dot(v, axis) * axis;
+    const double across = glm::length(radial), s = std::sqrt(1.0 - k * k);
+    // The ball's point nearest the cone's side, outward from the axis (its farthest angle).
+    const glm::dvec3 outward =
+        across > 0.0 ? s * axis * -1.0 + k * (radial / across) : atAngle(axis, 0.5 * 3.14159, 0.0);
+    const glm::dvec3 nearestSide = centre + radius * glm::normalize(outward);
+    if (!test.containsBall(centre, radius)) {
+      straddling += !reaches(apex, axis, k, nearestSide) && reaches(apex, axis, k, centre);
+      continue;
+    }
+    ++contained;
+    ASSERT_TRUE(test.mayReach(centre, radius)) << "ball " << n;
+    ASSERT_TRUE(reaches(apex, axis, k, nearestSide)) << "ball " << n;
+    for (int p = 0; p < 200; ++p) {
+      const double r = radius * (p < 100 ? std::cbrt(unit(rng)) : 1.0);
+      ASSERT_TRUE(reaches(apex, axis, k, centre + r * randomUnit(rng))) << "ball " << n;
+    }
+  }
+  EXPECT_GT(contained, kBalls / 5);
+  EXPECT_GT(straddling, kBalls / 20);
+}
+
+// Balls on the axis, just inside the side and just across it: contained at a gap of 1e-6 of the
+// distances, not at an overlap of as much; narrow cones, wide ones and NaNs never.
+TEST(SpotCull, BallContainedAtTheSideAndNeverWhereUnsure) {
+  const glm::dvec3 apex(0.0, 4.0, 0.0), axis(0.0, -1.0, 0.0);
+  const double k = 0.5, s = std::sqrt(0.75);
+  const SpotBallTest test(apex, axis, k);
+  // 10 along the axis: the side is 10 sin 60 degrees away.
+  const glm::dvec3 onAxis = apex + 10.0 * axis;
+  EXPECT_TRUE(test.containsBall(onAxis, 10.0 * s * (1.0 - 1e-6)));
+  EXPECT_FALSE(test.containsBall(onAxis, 10.0 * s * (1.0 + 1e-6)));
+  EXPECT_FALSE(test.containsBall(apex - 10.0 * axis, 1.0));  // behind the spot
+  EXPECT_FALSE(SpotBallTest(apex, axis, 1.0).containsBall(onAxis, 1e-6));
+  EXPECT_FALSE(SpotBallTest(apex, axis, -0.1).containsBall(onAxis, 1.0));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(test.containsBall(glm::dvec3(nan, 0.0, 0.0), 1.0));
+  EXPECT_FALSE(test.containsBall(onAxis, nan));
+}
+
 TEST(SpotCull, WideConesAndNaNsAreKept) {
   const glm::dvec3 apex(0.0, 4.0, 0.0), axis(0.0, -1.0, 0.0);
   EXPECT_TRUE(spotMayReachBall(apex, axis, -0.1, apex - 10.0 * axis, 1.0));

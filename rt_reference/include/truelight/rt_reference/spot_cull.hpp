@@ -36,6 +36,11 @@ class SpotBallTest {
   SpotBallTest() = default;
   SpotBallTest(const glm::dvec3& apex, const glm::dvec3& axis, double k);
   bool mayReach(const glm::dvec3& centre, double radius) const;
+  // Whether every point of the ball lies inside the cone (spotMayReach holds at each, and with the
+  // cone's cosine up to 1e-9 of the distances larger): the ball's centre inside it, farther from
+  // its side than the radius by that much. False for the cones mayReach always reaches (k outside
+  // [0, 1 - 1e-9], NaNs).
+  bool containsBall(const glm::dvec3& centre, double radius) const;
 
  private:
   glm::dvec3 apex_{0.0}, axis_{0.0, 0.0, -1.0};
@@ -62,6 +67,17 @@ inline bool SpotBallTest::mayReach(const glm::dvec3& centre, double radius) cons
   const double toApex = glm::length(v);
   const double distance = along * k_ + across * s_ >= 0.0 ? across * k_ - along * s_ : toApex;
   return !(distance > radius + 1e-9 * (toApex + radius));  // NaN: true
+}
+
+// Inside the cone (an angle from the axis below the half-angle, k >= 0) the centre projects onto
+// the side ahead of the apex, and the nearest point of the cone's surface is on that side.
+inline bool SpotBallTest::containsBall(const glm::dvec3& centre, double radius) const {
+  if (always_) return false;
+  const glm::dvec3 v = centre - apex_;
+  const double along = glm::dot(v, axis_), across = glm::length(v - along * axis_);
+  const double toApex = glm::length(v);
+  if (!(along * k_ + across * s_ >= 0.0)) return false;
+  return -(across * k_ - along * s_) > radius + 1e-9 * (toApex + radius);  // NaN: false
 }
 
 }  // namespace truelight::rt
