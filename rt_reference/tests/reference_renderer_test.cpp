@@ -39,6 +39,21 @@ scenes::Scene headOnSquare(glm::vec3 ambient, glm::vec3 diffuse) {
   return scene;
 }
 
+// A spot at `position` (world space) shining along `direction`; `colours`: its ambient, diffuse
+// and specular colours, grey.
+scenes::SpotLight spotLight(const char* name, glm::vec3 position, glm::vec3 direction,
+                            float openingAngleDegrees, glm::vec3 colours) {
+  scenes::SpotLight spot;
+  spot.name = name;
+  spot.ambient = glm::vec3(colours[0]);
+  spot.diffuse = glm::vec3(colours[1]);
+  spot.specular = glm::vec3(colours[2]);
+  spot.position = position;
+  spot.direction = direction;
+  spot.openingAngleDegrees = openingAngleDegrees;
+  return spot;
+}
+
 TEST(ReferenceRenderer, PlaneLitHeadOnBySunHasItsExactColour) {
   const glm::vec3 ka(0.3f, 0.5f, 0.7f), kd(0.9f, 0.6f, 0.2f);
   const scenes::Scene scene = headOnSquare(ka, kd);
@@ -133,15 +148,8 @@ TEST(ReferenceRenderer, SpotBeyondItsAttenuationSetsNoTerminatorBit) {
     scene.lights.sun.reset();
     scene.materials[0].specular = glm::vec3(1.0f);
     scene.materials[0].shininess = 2.0f;
-    scenes::SpotLight spot;
-    spot.name = "grazing";
-    spot.ambient = glm::vec3(0.1f);
-    spot.diffuse = glm::vec3(0.5f);
-    spot.specular = glm::vec3(1.0f);
-    spot.position = {spotX, 0.0f, -5.0f};
-    spot.direction = {1.0f, 0.0f, 0.0f};
-    spot.openingAngleDegrees = 80.0f;
-    scene.lights.spots.push_back(spot);
+    scene.lights.spots.push_back(
+        spotLight("grazing", {spotX, 0.0f, -5.0f}, {1.0f, 0.0f, 0.0f}, 80.0f, {0.1f, 0.5f, 1.0f}));
     ReferenceSettings settings;
     settings.celLevels = 0;
     return renderReference(scene, 0, 33, 33, settings);
@@ -313,14 +321,8 @@ TEST(ReferenceRenderer, ThinWedgeIsFlaggedAlsoWhereClippedAtTheNearPlane) {
 TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {
   scenes::Scene scene = headOnSquare(glm::vec3(0.4f), glm::vec3(1.0f));
   scene.lights.sun.reset();
-  scenes::SpotLight spot;
-  spot.name = "away";
-  spot.ambient = glm::vec3(0.5f);
-  spot.diffuse = glm::vec3(1.0f);
-  spot.specular = glm::vec3(1.0f);
-  spot.position = {0.0f, 0.0f, -1.0f};
-  spot.direction = {0.0f, 1.0f, 0.0f};  // up, away from the square
-  spot.openingAngleDegrees = 30.0f;
+  scenes::SpotLight spot = spotLight("away", {0.0f, 0.0f, -1.0f}, {0.0f, 1.0f, 0.0f}, 30.0f,
+                                     {0.5f, 1.0f, 1.0f});  // up, away from the square
   spot.exponent = 2.0f;
   scene.lights.spots.push_back(spot);
   const reports::LayeredImage image = renderReference(scene, 0, 17, 17, {});
@@ -336,14 +338,8 @@ TEST(ReferenceRenderer, SpotConeEdgeBitIsTheRingWhereItsCosineIsNear) {
   scenes::Scene scene = headOnSquare(glm::vec3(0.4f), glm::vec3(1.0f));
   scene.lights.sun.reset();
   scene.cameras[0].fovYDegrees = 10.0;
-  scenes::SpotLight spot;
-  spot.name = "narrow";
-  spot.ambient = glm::vec3(0.1f);
-  spot.diffuse = glm::vec3(1.0f);
-  spot.specular = glm::vec3(0.0f);
-  spot.position = {0.0f, 0.0f, 0.0f};
-  spot.direction = {0.0f, 0.0f, -1.0f};
-  spot.openingAngleDegrees = 2.0f;
+  scenes::SpotLight spot =
+      spotLight("narrow", glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, 2.0f, {0.1f, 1.0f, 0.0f});
   spot.exponent = 2.0f;
   scene.lights.spots.push_back(spot);
   const reports::LayeredImage image = renderReference(scene, 0, 128, 128, {});
