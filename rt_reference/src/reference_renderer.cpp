@@ -545,8 +545,8 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
   // the NEAREST boundary test's tolerance.
   const bool mipmapped = texture.sampler.mipmaps && texture.levels.size() > 1;
   const bool nearest = texture.sampler.filter == scenes::Filter::Nearest;
-  // (With magnifiedAcrossPacket, tex.lambda keeps its 0s: the lookup below is the one the
-  // ends levelsOfDetail would compute give.)
+  // Where magnifiedAcrossPacket holds, tex.lambda keeps its 0s: the lookup below is then the one
+  // that the ends levelsOfDetail would compute give.
   if ((mipmapped && !(!nearest && magnifiedAcrossPacket(f, t, texture, sx, sy))) ||
       (!mipmapped && full && nearest)) {
     levelsOfDetail(f, t, texture, sx, sy, mipmapped, tex.lambda);
@@ -1094,11 +1094,6 @@ bool stencilLetsShells(const Frame& f, const SurfaceHit& opaque) {
   return opaque.surface < 0 || !f.opaque.surfaces()[opaque.surface].outlined;
 }
 
-// Whether a packet's depth-fight windows can be seen to meet nothing but their own triangle
-// without tracing them: all on one triangle (95% of the street's packets), and no other
-// triangle meets the box around the windows, widened by 1e-5 of the rays' extent
-// (far above Embree's float rounding of the rays, 6e-8 of it). traceAny could then report only
-// hits on that triangle, which it excludes: its answer is false for every lane.
 // A box around some packets' windows on one triangle that no other triangle meets
 // (othersNear): a box inside it meets none either.
 struct ClearBox {
@@ -1112,6 +1107,11 @@ struct ClearBox {
 // where that wider one is not clear.
 constexpr double kClearBoxReach = 2.0;
 
+// Whether a packet's depth-fight windows can be seen to meet nothing but their own triangle
+// without tracing them: all on one triangle (95% of the street's packets), and no other
+// triangle meets the box around the windows, widened by 1e-5 of the rays' extent
+// (far above Embree's float rounding of the rays, 6e-8 of it). traceAny could then report only
+// hits on that triangle, which it excludes: its answer is false for every lane.
 bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays, ClearBox& known) {
   int surface = -1, triangle = -1;
   glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
@@ -1723,7 +1723,7 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
         if (nearLayerEdge(f, shells, x, y, cache)) b |= mask::kOutline;
         // The probes add kEdge and kOutline, nothing else; kOutline only where a shell may be met
         // in the pixel (TileCover: through any point of it). Where they could add nothing, the
-        // pixel is not probed (most of the pixels here are near an edge already).
+        // pixel is not probed.
         const bool outlinePossible =
             !f.shells.surfaces().empty() && f.shellTiles->covers(x / kTileW, y / kTileH);
         if ((b & mask::kEdge) != 0 && ((b & mask::kOutline) != 0 || !outlinePossible)) {

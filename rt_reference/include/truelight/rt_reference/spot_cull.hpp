@@ -36,10 +36,9 @@ class SpotBallTest {
   SpotBallTest() = default;
   SpotBallTest(const glm::dvec3& apex, const glm::dvec3& axis, double k);
   bool mayReach(const glm::dvec3& centre, double radius) const;
-  // Whether every point of the ball lies inside the cone (spotMayReach holds at each, and with the
-  // cone's cosine up to 1e-9 of the distances larger): the ball's centre inside it, farther from
-  // its side than the radius by that much. False for the cones mayReach always reaches (k outside
-  // [0, 1 - 1e-9], NaNs).
+  // Whether every point of the ball lies inside the cone (spotMayReach holds at each): the ball's
+  // centre inside it and farther from its side than the radius, by 1e-9 of the distances. False
+  // for the cones mayReach always reaches (k outside [0, 1 - 1e-9], NaNs).
   bool containsBall(const glm::dvec3& centre, double radius) const;
 
  private:
