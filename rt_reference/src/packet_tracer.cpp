@@ -90,7 +90,9 @@ void transpose8(__m256 (&rows)[8]) {
   }
 }
 
-void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPacketSize]) {
+}  // namespace
+
+void setLanes(const SegmentPacket& rays, RTCRayHit16& packet) {
   float* const fields[8] = {packet.ray.org_x, packet.ray.org_y, packet.ray.org_z, packet.ray.dir_x,
                             packet.ray.dir_y, packet.ray.dir_z, packet.ray.tnear, packet.ray.tfar};
   for (int first = 0; first < kPacketSize; first += 8) {
@@ -113,17 +115,21 @@ void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPa
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(packet.hit.geomID + first), invalid);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(packet.hit.instID[0] + first), invalid);
   }
-  for (int i = 0; i < kPacketSize; ++i) valid[i] = rays[i].active ? -1 : 0;
 }
 #else
-void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPacketSize]) {
-  for (int i = 0; i < kPacketSize; ++i) {
-    const RaySegment& r = rays[i];
-    valid[i] = r.active ? -1 : 0;
-    setLane(packet, i, r);
-  }
+}  // namespace
+
+void setLanes(const SegmentPacket& rays, RTCRayHit16& packet) {
+  for (int i = 0; i < kPacketSize; ++i) setLane(packet, i, rays[i]);
 }
 #endif
+
+namespace {
+
+void fillPacket(const SegmentPacket& rays, RTCRayHit16& packet, int (&valid)[kPacketSize]) {
+  setLanes(rays, packet);
+  for (int i = 0; i < kPacketSize; ++i) valid[i] = rays[i].active ? -1 : 0;
+}
 
 // A packet ready for Embree: its rays in Embree's layout, their valid mask, and a coherent
 // context whose filter (none where null) reads the segments.

@@ -118,7 +118,7 @@ struct Frame {
   bool bandsMatter = true;  // cel bands on and a sun with diffuse or specular light
   sh::SpotCone spotCones[sh::kMaxSpotLights]{};    // sh::spotCone of each spot of the rig
   double spotCullCosine[sh::kMaxSpotLights]{};     // the cos of its outer cone edge (its model's)
-  SpotBallTest spotBalls[sh::kMaxSpotLights];      // its cone less the cull's margin (spotsNear)
+  SpotBallTest spotBalls[sh::kMaxSpotLights];      // its cone less the cull's margin (the cull)
   SpotBallTest spotInteriors[sh::kMaxSpotLights];  // inside its cone-edge band (SpotCandidates)
   SpotCandidates allSpots;                         // every spot of the rig
   // For the mask: whether each spot has specular light; the sun's L, whether it has light at
@@ -368,13 +368,18 @@ double levelUnlessMagnified(const scenes::Texture& texture, double rho) {
   return levelOfDetail(texture, rho);
 }
 
+// The scale factor below which the texture's LOD ranges end at or below 0 (greatestLevel).
+double levelZeroBelow(const Frame& f, const scenes::Texture& texture) {
+  return (*f.greatestLevelBelowZero)[textureIndex(f, texture)];
+}
+
 // levelOfDetail(rho) + kLodSlack, the greatest end of a LOD range, where it may be above 0; 0
 // where rho shows without the logarithm that it is not: below the texture's
 // greatestLevelBelowZero, 2^-(kLodSlack + bias) less a relative 2^-20 (far beyond log2's error, an
 // ulp or two). A range whose every end is <= 0 reads level 0 alone, whatever their values
 // (lookUpTexture, nearNearestBoundary). 75% of the night overview's mipmapped fragments.
 double greatestLevel(const Frame& f, const scenes::Texture& texture, double rho) {
-  if (rho < (*f.greatestLevelBelowZero)[textureIndex(f, texture)]) return 0.0;
+  if (rho < levelZeroBelow(f, texture)) return 0.0;
   return levelOfDetail(texture, rho) + kLodSlack;
 }
 
@@ -469,8 +474,7 @@ bool magnifiedAcrossPacket(const Frame& f, TriangleData& t, const scenes::Textur
   const scenes::Image& level0 = texture.levels[0];
   const double high = level0.width * std::max(slopes[0].x, slopes[0].y) +
                       level0.height * std::max(slopes[1].x, slopes[1].y);
-  return t.packetMagnified =
-             high * (1.0 + 1e-9) < (*f.greatestLevelBelowZero)[textureIndex(f, texture)];
+  return t.packetMagnified = high * (1.0 + 1e-9) < levelZeroBelow(f, texture);
 }
 
 // GL interpolates uv / w and 1 / w in float across the triangle and divides: each carries an
@@ -689,10 +693,7 @@ void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Materia
   for (int n = 0; n < candidates.count; ++n) {
     const int i = candidates.index[n];
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
-    if (!candidates.inside[n] &&
-        !spotMayReach(toLight, f.rig.spotDirectionView[i], f.spotCullCosine[i] - kCullMargin)) {
-      continue;
-    }
+    if (!candidates.inside[n] && !f.spotBalls[i].reachesAt(toLight)) continue;
     const double d = glm::length(toLight);
     out.terminator[out.count] = false;
     if (full && d > 0.0) {
@@ -1689,6 +1690,11 @@ void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTr
   }
 }
 
+// ORs bits into a value of the mask plane (bits as a float).
+void addBits(float& mask, unsigned bits) {
+  mask = static_cast<float>(static_cast<unsigned>(mask) | bits);
+}
+
 void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
   const int w = f.camera.width(), h = f.camera.height();
   const IdPlane opaque{&pixels, &EdgeIds::opaqueSurface, &EdgeIds::opaqueTriangle, &f.opaque};
@@ -1705,7 +1711,7 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
       for (int p = 0; p < count; ++p) {
         const std::size_t i = static_cast<std::size_t>(y) * w + xs[p];
         if (bits[p] != 0) {
-          maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | bits[p]);
+          addBits(maskPlane[i], bits[p]);
         }
       }
       count = 0;
@@ -1727,8 +1733,7 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
         const bool outlinePossible =
             !f.shells.surfaces().empty() && f.shellTiles->covers(x / kTileW, y / kTileH);
         if ((b & mask::kEdge) != 0 && ((b & mask::kOutline) != 0 || !outlinePossible)) {
-          const std::size_t i = static_cast<std::size_t>(y) * w + x;
-          maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | b);
+          addBits(maskPlane[static_cast<std::size_t>(y) * w + x], b);
           continue;
         }
         xs[count] = x;
@@ -1767,7 +1772,7 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
                     });
   for (const auto& list : misses) {
     for (const auto& [i, bit] : list) {
-      maskPlane[i] = static_cast<float>(static_cast<unsigned>(maskPlane[i]) | bit);
+      addBits(maskPlane[i], bit);
     }
   }
 }

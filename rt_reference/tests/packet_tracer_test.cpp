@@ -1,6 +1,8 @@
 #include "truelight/rt_reference/packet_tracer.hpp"
 
+#include <cstring>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -8,6 +10,38 @@
 
 namespace truelight::rt {
 namespace {
+
+// setLanes gives the bytes setLane gives lane by lane (in an x86-64-v3 build its AVX2 transposes
+// against the scalar code): random segments, some inactive, some with tiny, huge and non-finite
+// values.
+TEST(PacketTracer, SetLanesIsSetLaneOnEveryLane) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> value(-1e3, 1e3);
+  const double odd[] = {1e-40,
+                        -3e38,
+                        5e39,
+                        std::numeric_limits<double>::infinity(),
+                        std::numeric_limits<double>::quiet_NaN(),
+                        0.1};
+  for (int round = 0; round < 20; ++round) {
+    SegmentPacket rays;
+    for (int i = 0; i < kPacketSize; ++i) {
+      RaySegment& r = rays[i];
+      r.origin = {value(rng), value(rng), value(rng)};
+      r.direction = {value(rng), value(rng), value(rng)};
+      r.tnear = value(rng);
+      r.tfar = round % 4 == 0 ? odd[i % 6] : value(rng);
+      r.active = (i + round) % 3 != 0;
+      if (round % 5 == 1) r.origin[i % 3] = odd[(i + round) % 6];
+    }
+    RTCRayHit16 expected, got;
+    std::memset(&expected, 0, sizeof(expected));
+    std::memset(&got, 0, sizeof(got));
+    for (int i = 0; i < kPacketSize; ++i) setLane(expected, i, rays[i]);
+    setLanes(rays, got);
+    ASSERT_EQ(std::memcmp(&expected, &got, sizeof(got)), 0) << "round " << round;
+  }
+}
 
 // `copies` squares of side 2 in the plane z = 0 (testing::handBuiltSquare): triangle 0 below
 // the diagonal from (-1, -1) to (1, 1) (y < x), triangle 1 above.

@@ -70,6 +70,10 @@ inline void setLane(RTCRayHit16& packet, int i, const RaySegment& ray) {
   packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
 }
 
+// setLane of every lane i with rays[i], the same bytes (eight lanes at a time with AVX2 where the
+// module is built for it: the packets' traces run it for every packet).
+void setLanes(const SegmentPacket& rays, RTCRayHit16& packet);
+
 // A camera ray (CameraModel::rayThrough) as an active segment between its near and far ends.
 inline RaySegment segmentOf(const Ray& ray) {
   RaySegment s;

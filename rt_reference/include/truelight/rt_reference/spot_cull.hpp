@@ -40,8 +40,20 @@ class SpotBallTest {
   // centre inside it and farther from its side than the radius, by 1e-9 of the distances. False
   // for the cones mayReach always reaches (k outside [0, 1 - 1e-9], NaNs).
   bool containsBall(const glm::dvec3& centre, double radius) const;
+  // spotMayReach at a point toLight away from the spot, with this cone.
+  bool reachesAt(const glm::dvec3& toLight) const { return spotMayReach(toLight, axis_, k_); }
 
  private:
+  // A point C from the apex P: along the axis, across it, and |C - P|.
+  struct Placement {
+    double along, across, toApex;
+  };
+  Placement place(const glm::dvec3& centre) const {
+    const glm::dvec3 v = centre - apex_;
+    const double along = glm::dot(v, axis_);
+    return {along, glm::length(v - along * axis_), glm::length(v)};
+  }
+
   glm::dvec3 apex_{0.0}, axis_{0.0, 0.0, -1.0};
   double k_ = 0.0, s_ = 1.0;  // cos and sin of the cone's half-angle
   bool always_ = true;        // k outside [0, 1 - 1e-9] or NaN
@@ -61,9 +73,7 @@ inline SpotBallTest::SpotBallTest(const glm::dvec3& apex, const glm::dvec3& axis
 // inside it); elsewhere the nearest point is the apex. The two agree where they meet.
 inline bool SpotBallTest::mayReach(const glm::dvec3& centre, double radius) const {
   if (always_) return true;
-  const glm::dvec3 v = centre - apex_;
-  const double along = glm::dot(v, axis_), across = glm::length(v - along * axis_);
-  const double toApex = glm::length(v);
+  const auto [along, across, toApex] = place(centre);
   const double distance = along * k_ + across * s_ >= 0.0 ? across * k_ - along * s_ : toApex;
   return !(distance > radius + 1e-9 * (toApex + radius));  // NaN: true
 }
@@ -72,9 +82,7 @@ inline bool SpotBallTest::mayReach(const glm::dvec3& centre, double radius) cons
 // the side ahead of the apex, and the nearest point of the cone's surface is on that side.
 inline bool SpotBallTest::containsBall(const glm::dvec3& centre, double radius) const {
   if (always_) return false;
-  const glm::dvec3 v = centre - apex_;
-  const double along = glm::dot(v, axis_), across = glm::length(v - along * axis_);
-  const double toApex = glm::length(v);
+  const auto [along, across, toApex] = place(centre);
   if (!(along * k_ + across * s_ >= 0.0)) return false;
   return -(across * k_ - along * s_) > radius + 1e-9 * (toApex + radius);  // NaN: false
 }
