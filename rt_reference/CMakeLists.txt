@@ -11,7 +11,8 @@ add_library(rt_reference STATIC
   src/screen_plane.cpp
   src/spot_cull.cpp
   src/texture_sampler.cpp
-  src/tile_cover.cpp)
+  src/tile_cover.cpp
+  src/uniform_neighbourhoods.cpp)
 target_include_directories(rt_reference PUBLIC include)
 # -O3 here only (the project is -O2, see the top CMakeLists.txt): measured on the shaded frame,
 # 1 thread, interleaved, 371 -> 314 ms, output identical bit for bit on the 25 check views (no

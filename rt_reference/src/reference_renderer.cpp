@@ -1531,15 +1531,6 @@ void probeAround(const Frame& f, const EdgeIdPlane& pixels, int y, std::span<con
   }
 }
 
-bool sameIds(const EdgeIds& a, const EdgeIds& b) {
-  static_assert(sizeof(EdgeIds) == 6 * sizeof(std::int32_t), "EdgeIds compares as bytes");
-  return std::memcmp(&a, &b, sizeof(EdgeIds)) == 0;  // three 8-byte compares, no branches
-}
-
-struct SameIds {
-  bool operator()(const EdgeIds& a, const EdgeIds& b) const { return sameIds(a, b); }
-};
-
 // A triangle that passes within kEdgeDistancePixels of a pixel centre without covering any centre
 // of that pixel's 3x3 neighbourhood (a sub-pixel triangle, a sliver between rows of centres) shows
 // in no id the passes above compare: a rasterizer's vertex snapping may still cover the centre.
@@ -1716,12 +1707,11 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
       }
       count = 0;
     };
-    UniformNeighbourhoods<EdgeIds, SameIds> neighbourhoods(pixels.data(), w, h, rows.begin());
+    UniformNeighbourhoods<EdgeIds> neighbourhoods(pixels.data(), w, h, rows.begin());
     EdgePlaneCache cache;
     for (int y = rows.begin(); y != rows.end(); ++y) {
       if (y != rows.begin()) neighbourhoods.nextRow();
-      for (int x = 0; x < w; ++x) {
-        if (neighbourhoods.uniform(x)) continue;
+      neighbourhoods.forEachMixed([&](int x) {
         unsigned b = 0;
         if (nearLayerEdge(f, opaque, x, y, cache) || nearLayerEdge(f, glass, x, y, cache)) {
           b |= mask::kEdge;
@@ -1734,12 +1724,12 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
             !f.shells.surfaces().empty() && f.shellTiles->covers(x / kTileW, y / kTileH);
         if ((b & mask::kEdge) != 0 && ((b & mask::kOutline) != 0 || !outlinePossible)) {
           addBits(maskPlane[static_cast<std::size_t>(y) * w + x], b);
-          continue;
+          return;
         }
         xs[count] = x;
         bits[count++] = b;
         if (count == kProbedPixels) flush(y);
-      }
+      });
       if (count > 0) flush(y);
     }
   });
