@@ -527,6 +527,16 @@ glm::dvec4 linearMove(const Frame& f, const scenes::Texture& texture, int level,
   return bound;
 }
 
+// Whether linearMove on `level` is at most `moved` in every channel (so that the greatest of
+// the two is `moved`), known without it: it is at most the texel count times the level's range.
+bool withinMoved(const Frame& f, const scenes::Texture& texture, int level, glm::dvec2 error,
+                 const glm::dvec4& moved) {
+  const scenes::Image& image = texture.levels[level];
+  const double texels = error.x * image.width + error.y * image.height;
+  const glm::dvec4 bound = texels * (*f.texelBounds)[textureIndex(f, texture)][level].range;
+  return glm::all(glm::lessThanEqual(bound, moved));
+}
+
 // GL implementations keep filtering weights to a few bits (8 on common GPUs and llvmpipe): with
 // each weight off by up to 2^-9, a bilinear lookup moves by up to 2^-8 of its texels' spread, and
 // the blend between levels by 2^-9 of theirs. The range's ends widened by that (spread: the
@@ -594,7 +604,9 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
     for (int level = first; level <= final; ++level) {
       const TextureAt::Level& l = at.level(level);
       spread = glm::max(spread, l.spread);
-      if (full) moved = glm::max(moved, linearMove(f, texture, level, l, st, error));
+      if (full && !withinMoved(f, texture, level, error, moved)) {
+        moved = glm::max(moved, linearMove(f, texture, level, l, st, error));
+      }
     }
     widen(spread, moved, tex);
   }
