@@ -1886,10 +1886,11 @@ class StripWriter {
 
   void flush(int x0, int y0) {
     const int columns = std::min(kStripWidth, width_ - x0), rows = std::min(kTileH, height_ - y0);
-    for (int k = 0; k < kPlaneCount; ++k) {
-      for (int y = 0; y < rows; ++y) {
+    for (int y = 0; y < rows; ++y) {
+      const std::size_t offset = static_cast<std::size_t>(y0 + y) * width_ + x0;
+      for (int k = 0; k < kPlaneCount; ++k) {
         const float* from = strip_[k][y];
-        float* to = planes_.channel[k] + static_cast<std::size_t>(y0 + y) * width_ + x0;
+        float* to = planes_.channel[k] + offset;
         if (columns == kStripWidth && reinterpret_cast<std::uintptr_t>(to) % 64 == 0) {
           for (int i = 0; i < kStripWidth; i += 4) _mm_stream_ps(to + i, _mm_load_ps(from + i));
         } else {
@@ -2068,10 +2069,10 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
         const int x0 = tx * kTileW;
         renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
         strip.collect(x0, y0, results);
-        for (int i = 0; i < kPacketSize; ++i) {
-          const int x = x0 + i % kTileW, y = y0 + i / kTileW;
-          if (x >= width || y >= height) continue;
-          pixels[static_cast<std::size_t>(y) * width + x] = results[i].ids;
+        const int columns = std::min(kTileW, width - x0), rows = std::min(kTileH, height - y0);
+        for (int y = 0; y < rows; ++y) {
+          EdgeIds* to = &pixels[static_cast<std::size_t>(y0 + y) * width + x0];
+          for (int x = 0; x < columns; ++x) to[x] = results[y * kTileW + x].ids;
         }
         if (!supersampled) continue;
         sum.fill(glm::dvec4(0.0));
