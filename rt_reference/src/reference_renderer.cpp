@@ -1256,6 +1256,9 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
   }
 
   std::array<double, kPacketSize> depth{};
+  // The last opaque triangle's entry: neighbouring fragments mostly share it (and nothing else
+  // asks the cache for an entry in this loop, so it stays in place).
+  TriangleData* last = nullptr;
   for (int i = 0; i < kPacketSize; ++i) {
     if (!rays[i].active) continue;
     PixelResult& r = out[i];
@@ -1264,8 +1267,12 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     bool drawn = false;
     if (opaqueHits[i].surface >= 0) {
       const SurfaceLook& look = f.opaqueLooks[opaqueHits[i].surface];
-      shade(f, look, cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look),
-            exact[i].b, opaquePoint[i], sx, sy, full, spots, r);  // r.mask is 0 (reset)
+      if (!last || last->surface != opaqueHits[i].surface ||
+          last->triangle != opaqueHits[i].triangle) {
+        last = &cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look);
+      }
+      shade(f, look, *last, exact[i].b, opaquePoint[i], sx, sy, full, spots,
+            r);  // r.mask is 0 (reset)
       r.object = opaqueTri[i].surface->object;
       r.ids.opaqueSurface = opaqueHits[i].surface;
       r.ids.opaqueTriangle = opaqueHits[i].triangle;
