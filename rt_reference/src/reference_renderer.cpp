@@ -254,6 +254,24 @@ double depthStep(const CameraModel& camera, double d) {
   return 0x1p-24 * (fa - n) * d * d / (fa * n);
 }
 
+// A table's neighbourhood spread at the last footprint asked for, kept.
+class NeighbourhoodAt {
+ public:
+  glm::dvec4 at(const NeighbourhoodSpreadTable& table, glm::ivec2 origin) {
+    if (&table != table_ || origin != origin_) {
+      spread_ = table.atFootprint(origin);
+      table_ = &table;
+      origin_ = origin;
+    }
+    return spread_;
+  }
+
+ private:
+  const NeighbourhoodSpreadTable* table_ = nullptr;  // none kept yet
+  glm::ivec2 origin_{0};
+  glm::dvec4 spread_{0.0};
+};
+
 // ---- Per-triangle data ----------------------------------------------------------------------
 
 // What shading needs of one triangle, whatever the pixel: its screen plane, its vertices'
@@ -284,6 +302,10 @@ struct TriangleData {
   // level 0 alone (magnifiedAcrossPacket); -1: not known yet.
   int packetColumn = -1, packetRow = -1;
   bool packetMagnified = false;
+  // Level 0's last LINEAR footprint and its neighbourhood spread: where the texture is magnified,
+  // the next fragment mostly falls in the same footprint.
+  LinearFootprintCache footprints;
+  NeighbourhoodAt neighbourhood;
 };
 
 glm::dvec2 uvAt(const TriangleData& t, const glm::dvec3& b) {
@@ -514,15 +536,20 @@ bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, glm::dve
 // around its footprint (it may reach into the next one, so not just this one's spread); bounded
 // first by the level's whole range, which is enough where that is already negligible (the 4x4
 // block costs 16 more reads).
-glm::dvec4 linearMove(const Frame& f, const scenes::Texture& texture, int level,
-                      const TextureAt::Level& l, glm::dvec2 st, glm::dvec2 error) {
+// `kept`, where given, keeps the table's last value. Inlined (Clang kept it out of line with it).
+[[gnu::always_inline]] inline glm::dvec4 linearMove(const Frame& f, const scenes::Texture& texture,
+                                                    int level, const TextureAt::Level& l,
+                                                    glm::dvec2 st, glm::dvec2 error,
+                                                    NeighbourhoodAt* kept = nullptr) {
   const scenes::Image& image = texture.levels[level];
   const double texels = error.x * image.width + error.y * image.height;
   const TexelBounds& b = (*f.texelBounds)[textureIndex(f, texture)][level];
   const glm::dvec4 bound = texels * b.range;
   if (texels < 1.0 && std::max({bound.r, bound.g, bound.b, bound.a}) > kNegligibleMove) {
-    return texels * (b.neighbourhood ? b.neighbourhood->atFootprint(l.footprint)
-                                     : linearNeighbourhoodSpread(image, texture.sampler.wrap, st));
+    if (!b.neighbourhood)
+      return texels * linearNeighbourhoodSpread(image, texture.sampler.wrap, st);
+    return texels * (kept ? kept->at(*b.neighbourhood, l.footprint)
+                          : b.neighbourhood->atFootprint(l.footprint));
   }
   return bound;
 }
@@ -569,11 +596,12 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
     // Level 0 alone at every lambda of the range (no mipmaps, or magnified throughout): its one
     // footprint is the nominal value and both ends, and sets the slack; what the general path
     // below computes for such a range, bit for bit.
-    const TextureAt::Level l = linearLevel(texture.levels[0], texture.sampler.wrap, st);
+    const TextureAt::Level l = t.footprints.level(texture.levels[0], texture.sampler.wrap, st);
     tex.color[0] = tex.color[1] = tex.color[2] = l.value;
     const glm::dvec4 none(0.0);
     widen(glm::max(none, l.spread),
-          full ? glm::max(none, linearMove(f, texture, 0, l, st, error)) : none, tex);
+          full ? glm::max(none, linearMove(f, texture, 0, l, st, error, &t.neighbourhood)) : none,
+          tex);
     return tex;
   }
   const TextureAt at(texture, st);

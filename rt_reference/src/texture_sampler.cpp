@@ -38,41 +38,62 @@ int floorIndex(double u) {
   return static_cast<int>(f);
 }
 
-// The four texels a LINEAR lookup at (s, t) reads and its weights along s and t.
-struct LinearFootprint {
-  glm::dvec4 t00, t10, t01, t11;
-  double a = 0.0, b = 0.0;
+// Where a LINEAR lookup at (s, t) falls: its footprint's first texel (before wrapping) and its
+// weights along s and t.
+struct FootprintPosition {
   glm::ivec2 origin{0};  // (i0, j0) before wrapping
+  double a = 0.0, b = 0.0;
 };
+
+[[gnu::always_inline]] inline FootprintPosition footprintPosition(const scenes::Image& image,
+                                                                  scenes::Wrap wrap,
+                                                                  glm::dvec2 st) {
+  const double u = prepare(st.x, wrap) * image.width;
+  const double v = prepare(st.y, wrap) * image.height;
+  FootprintPosition q;
+  q.origin = {floorIndex(u - 0.5), floorIndex(v - 0.5)};
+  q.a = (u - 0.5) - std::floor(u - 0.5);
+  q.b = (v - 0.5) - std::floor(v - 0.5);
+  return q;
+}
+
+// The four texels of the footprint whose first texel is `origin`.
+[[gnu::always_inline]] inline void footprintTexels(const scenes::Image& image, scenes::Wrap wrap,
+                                                   glm::ivec2 origin, LinearFootprintTexels& p) {
+  const int x0 = wrapIndex(origin.x, image.width, wrap);
+  const int x1 = wrapIndex(origin.x + 1, image.width, wrap);
+  const int y0 = wrapIndex(origin.y, image.height, wrap);
+  const int y1 = wrapIndex(origin.y + 1, image.height, wrap);
+  p.t00 = texel(image, x0, y0);
+  p.t10 = texel(image, x1, y0);
+  p.t01 = texel(image, x0, y1);
+  p.t11 = texel(image, x1, y1);
+}
+
+// The four texels a LINEAR lookup at (s, t) reads and its weights along s and t.
+struct LinearFootprint : LinearFootprintTexels, FootprintPosition {};
 
 // Inlined into its callers: returned through memory (four texels, 144 bytes), it cost linearLevel
 // 7% more instructions and the cubemap's lookup 3%.
 [[gnu::always_inline]] inline LinearFootprint linearFootprint(const scenes::Image& image,
                                                               scenes::Wrap wrap, glm::dvec2 st) {
-  const double u = prepare(st.x, wrap) * image.width;
-  const double v = prepare(st.y, wrap) * image.height;
-  const int i0 = floorIndex(u - 0.5), j0 = floorIndex(v - 0.5);
   LinearFootprint p;
-  p.origin = {i0, j0};
-  p.a = (u - 0.5) - std::floor(u - 0.5);
-  p.b = (v - 0.5) - std::floor(v - 0.5);
-  const int x0 = wrapIndex(i0, image.width, wrap), x1 = wrapIndex(i0 + 1, image.width, wrap);
-  const int y0 = wrapIndex(j0, image.height, wrap), y1 = wrapIndex(j0 + 1, image.height, wrap);
-  p.t00 = texel(image, x0, y0);
-  p.t10 = texel(image, x1, y0);
-  p.t01 = texel(image, x0, y1);
-  p.t11 = texel(image, x1, y1);
+  static_cast<FootprintPosition&>(p) = footprintPosition(image, wrap, st);
+  footprintTexels(image, wrap, p.origin, p);
   return p;
 }
 
-glm::dvec4 filtered(const LinearFootprint& p) {
-  const double a = p.a, b = p.b;
+glm::dvec4 filtered(const LinearFootprintTexels& p, double a, double b) {
   return (1.0 - a) * (1.0 - b) * p.t00 + a * (1.0 - b) * p.t10 + (1.0 - a) * b * p.t01 +
          a * b * p.t11;
 }
 
+glm::dvec4 filtered(const LinearFootprint& p) {
+  return filtered(p, p.a, p.b);
+}
+
 // Inlined: a LINEAR level lookup computes it on every call (GCC kept it out of line).
-[[gnu::always_inline]] inline glm::dvec4 spreadOf(const LinearFootprint& p) {
+[[gnu::always_inline]] inline glm::dvec4 spreadOf(const LinearFootprintTexels& p) {
   return glm::max(glm::max(p.t00, p.t10), glm::max(p.t01, p.t11)) -
          glm::min(glm::min(p.t00, p.t10), glm::min(p.t01, p.t11));
 }
@@ -215,6 +236,23 @@ TextureAt::Level linearLevel(const scenes::Image& image, scenes::Wrap wrap, glm:
   out.value = filtered(p);
   out.spread = spreadOf(p);
   out.footprint = p.origin;
+  return out;
+}
+
+TextureAt::Level LinearFootprintCache::level(const scenes::Image& image, scenes::Wrap wrap,
+                                             glm::dvec2 st) {
+  const FootprintPosition q = footprintPosition(image, wrap, st);
+  if (&image != image_ || wrap != wrap_ || q.origin != origin_) {
+    footprintTexels(image, wrap, q.origin, texels_);
+    spread_ = spreadOf(texels_);
+    image_ = &image;
+    wrap_ = wrap;
+    origin_ = q.origin;
+  }
+  TextureAt::Level out;
+  out.value = filtered(texels_, q.a, q.b);
+  out.spread = spread_;
+  out.footprint = q.origin;
   return out;
 }
 

@@ -165,6 +165,44 @@ TEST(TextureSampler, LinearLevelIsTheLookupItsSpreadAndTextureAtsLevel) {
   }
 }
 
+// LinearFootprintCache gives linearLevel bit for bit: along a walk across an 8x8 image (and over
+// its borders, where the wrap modes read different texels) under one image and wrap mode (each
+// footprint met for a few steps), then each lookup of the walk asked for twice (the second in the
+// kept footprint) under each image and wrap mode in turn (the same origin, another key).
+TEST(TextureSampler, LinearFootprintCacheIsLinearLevel) {
+  const scenes::Image first = image(8, 8, pseudoRandom);
+  scenes::Image second = first;
+  for (float& v : second.texels) v = 1.0f - v;
+  const std::pair<const scenes::Image*, scenes::Wrap> keys[] = {
+      {&first, scenes::Wrap::Repeat},
+      {&first, scenes::Wrap::ClampToEdge},
+      {&second, scenes::Wrap::ClampToEdge},
+      {&second, scenes::Wrap::Repeat}};
+  LinearFootprintCache cache;
+  // Steps of 0.1 texel along s, 0.3 along t.
+  const auto walk = [](int i) { return glm::dvec2(-0.1 + i * 0.1 / 8, 1.1 - i * 0.3 / 8); };
+  for (int i = 0; i < 120; ++i) {
+    const TextureAt::Level want = linearLevel(first, scenes::Wrap::Repeat, walk(i));
+    const TextureAt::Level got = cache.level(first, scenes::Wrap::Repeat, walk(i));
+    for (int c = 0; c < 4; ++c) ASSERT_EQ(got.value[c], want.value[c]) << "step " << i;
+    ASSERT_EQ(got.footprint, want.footprint) << "step " << i;
+  }
+  for (int i = 0; i < 120; ++i) {
+    const glm::dvec2 st = walk(i);
+    for (const auto& [img, wrap] : keys) {
+      const TextureAt::Level want = linearLevel(*img, wrap, st);
+      for (int again = 0; again < 2; ++again) {
+        const TextureAt::Level got = cache.level(*img, wrap, st);
+        for (int c = 0; c < 4; ++c) {
+          ASSERT_EQ(got.value[c], want.value[c]) << "lookup " << i;
+          ASSERT_EQ(got.spread[c], want.spread[c]) << "lookup " << i;
+        }
+        ASSERT_EQ(got.footprint, want.footprint) << "lookup " << i;
+      }
+    }
+  }
+}
+
 // TextureAt's levels: each the level's own lookup, the same when read again from its cache, the
 // levels past the cache's 16 computed on each read; a level that does not exist is refused.
 TEST(TextureSampler, TextureAtLevelsAreTheLevelsLookupsCachedOrNot) {

@@ -149,6 +149,27 @@ inline glm::dvec4 TextureAt::sample(double lambda) const {
 // One LINEAR level at (s, t): TextureAt::level of a LINEAR texture's level `image`.
 TextureAt::Level linearLevel(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
 
+// The four texels a LINEAR lookup reads (its footprint), as doubles.
+struct LinearFootprintTexels {
+  glm::dvec4 t00, t10, t01, t11;
+};
+
+// linearLevel with the last footprint's texels and their spread kept: a lookup in the same
+// footprint of the same image (with the same wrap) reads no texel. Magnified lookups of one
+// triangle mostly fall in the last one's footprint (70% of the night overview's).
+class LinearFootprintCache {
+ public:
+  // linearLevel(image, wrap, st), bit for bit. `image` must not change while it is kept here.
+  TextureAt::Level level(const scenes::Image& image, scenes::Wrap wrap, glm::dvec2 st);
+
+ private:
+  const scenes::Image* image_ = nullptr;  // none kept yet
+  scenes::Wrap wrap_ = scenes::Wrap::Repeat;
+  glm::ivec2 origin_{0};
+  LinearFootprintTexels texels_;
+  glm::dvec4 spread_{0.0};
+};
+
 // The texture at (s, t) with level of detail lambda: magnification for lambda <= 0 (the
 // magnification filter), minification otherwise (the level 0 filter without mipmaps, between
 // the two nearest levels with them).
