@@ -1480,6 +1480,20 @@ class EdgePlaneCache {
 bool nearLayerEdge(const Frame& f, const IdPlane& plane, int x, int y, EdgePlaneCache& cache) {
   const int w = f.camera.width(), hgt = f.camera.height();
   const EdgeIds& p = (*plane.pixels)[static_cast<std::size_t>(y) * w + x];
+  if (x > 0 && y > 0 && x + 1 < w && y + 1 < hgt) {
+    // Away from the border, a layer that shows the same triangle (or nothing) at all nine pixels
+    // has no edge here: the loop below would skip every neighbour. Tested branch-free first (at
+    // a pixel whose neighbourhood differs in another layer, mostly so).
+    bool same = true;
+    for (int dy = -1; dy <= 1; ++dy) {
+      const EdgeIds* row = &p + static_cast<std::ptrdiff_t>(dy) * w;
+      for (int dx = -1; dx <= 1; ++dx) {
+        same &= (row[dx].*plane.surface == p.*plane.surface) &
+                (row[dx].*plane.triangle == p.*plane.triangle);
+      }
+    }
+    if (same) return false;
+  }
   const double cx = x + 0.5, cy = y + 0.5;
   // A copy: the cache may replace its entry while the neighbours are looked at.
   std::optional<EdgePlaneCache::Entry> own;
