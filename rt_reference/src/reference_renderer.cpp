@@ -949,11 +949,10 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
   out.normalView = normalView;
   out.uv = uvAt(t, b);
 
-  TextureLookup tex;
   const scenes::Texture* texture = h == Hypothesis::NoTexture ? nullptr : look.texture;
-  if (texture) {
-    tex = lookUpTexture(f, t, *texture, out.uv, -positionView.z, sx, sy, full, out.mask);
-  }
+  const TextureLookup tex =
+      texture ? lookUpTexture(f, t, *texture, out.uv, -positionView.z, sx, sy, full, out.mask)
+              : TextureLookup{};
 
   sh::LightTerms terms, unbanded;
   TermsRange range;

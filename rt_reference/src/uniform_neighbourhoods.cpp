@@ -48,9 +48,11 @@ void equalRecordBits(const void* a, const void* b, std::size_t recordBytes, int 
             _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_cmpeq_epi64(x, y))));
         lanes |= m << (4 * v);
       }
+      // Mostly all four are (an image's regions are wide): its bits at once.
       const unsigned all = lanes & (lanes >> 1) & (lanes >> 2);  // bit 3r: record r
       const unsigned records =
-          (all & 1u) | ((all >> 2) & 2u) | ((all >> 4) & 4u) | ((all >> 6) & 8u);
+          lanes == 0xfffu ? 0xfu
+                          : (all & 1u) | ((all >> 2) & 2u) | ((all >> 4) & 4u) | ((all >> 6) & 8u);
       bits[i / 64] |= static_cast<std::uint64_t>(records) << (i % 64);  // i % 4 == 0: one word
     }
   }
