@@ -1212,8 +1212,8 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     sampleY[i] = y + offset.y;
     rays[i] = segmentOf(f.camera.rayThrough(sampleX[i], sampleY[i]));
     rays[i].active = x < camera.width() && y < camera.height();
-    reset(out[i]);
   }
+  for (PixelResult& r : out) reset(r);
 
   std::array<SurfaceHit, kPacketSize> opaqueHits, shellHits;
   std::array<bool, kPacketSize> fights{};
