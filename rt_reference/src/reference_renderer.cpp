@@ -1895,10 +1895,13 @@ void auxiliaryValues(const PixelResult& r, const Put& put) {
 }
 
 // The packets' values, gathered strip by strip (kStripPackets packets side by side: each plane's
-// row of a strip is one 64-byte cache line) and written from there straight into the planes. A
-// whole aligned line goes with streaming stores (the planes are not read back by the frame, and
-// an ordinary store would read each line before writing it); the caller fences. Other lines (a
-// plane not 64-byte aligned, the image's right-hand edge) take ordinary stores.
+// row of a strip is four 64-byte cache lines) and written from there straight into the planes.
+// A whole aligned strip row goes with streaming stores (the planes are not read back by the
+// frame, and an ordinary store would read each line before writing it); the caller fences. Other
+// rows (a plane not 64-byte aligned, the image's right-hand edge) take ordinary stores. Four
+// lines a row rather than one: the 116 rows of a flush are written as runs of 256 bytes, which
+// the streaming stores reach memory faster with (2 threads: the frame 2 to 3.5% faster; 8 lines
+// were slower again, their 59 KB strip beyond the first-level cache).
 class StripWriter {
  public:
   StripWriter(const Planes& planes, int width, int height)
@@ -1928,9 +1931,9 @@ class StripWriter {
   }
 
  private:
-  static constexpr int kStripPackets = 4;
+  static constexpr int kStripPackets = 16;
   static constexpr int kStripWidth = kStripPackets * kTileW;
-  static_assert(kStripWidth * sizeof(float) == 64, "a strip's row is one cache line");
+  static_assert(kStripWidth * sizeof(float) % 64 == 0, "a strip's row is whole cache lines");
 
   void flush(int x0, int y0) {
     const int columns = std::min(kStripWidth, width_ - x0), rows = std::min(kTileH, height_ - y0);
