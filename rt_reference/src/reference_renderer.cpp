@@ -674,11 +674,17 @@ bool nearBand(double x, int levels, double tolerance) {
 // material's specular colours, may exceed kPowerTolerance; never below s = 419 for colours <= 1.
 constexpr double kPowerTolerance = 1e-4;
 
+// The move of x^s, per unit of the factor, times the colours: no highlight of this light on this
+// material can be ill-conditioned where it is not above kPowerTolerance.
+double powerBound(const sh::Material& mat, const glm::vec3& lightSpecular) {
+  const glm::vec3 colour = lightSpecular * mat.specular;
+  return mat.shininess * 0x1p-22 * std::max({colour.r, colour.g, colour.b});
+}
+
 bool powerIllConditioned(const Frame& f, const sh::Material& mat, const glm::vec3& lightSpecular,
                          const glm::vec3& N, const glm::vec3& L, const glm::vec3& O) {
-  const glm::vec3 colour = lightSpecular * mat.specular;
-  const double bound = mat.shininess * 0x1p-22 * std::max({colour.r, colour.g, colour.b});
-  if (!(bound > kPowerTolerance)) return false;  // no highlight of this light can be
+  const double bound = powerBound(mat, lightSpecular);
+  if (!(bound > kPowerTolerance)) return false;
   return bound * sh::specularFactor(f.config.specularModel, N, L, O, mat.shininess) >
          kPowerTolerance;
 }
@@ -734,38 +740,54 @@ void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Materia
     const int i = candidates.index[n];
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
     if (!candidates.inside[n] && !f.spotBalls[i].reachesAt(toLight)) continue;
-    const double d = glm::length(toLight);
+    // The distance d = glm::length(toLight) is the square root of d2, bit for bit; d > 0 exactly
+    // where d2 > 0. It and the unit L are computed only where a test needs them (their square
+    // root and division were a long wait for every spot of every fragment).
+    const double d2 = glm::dot(toLight, toLight);
     out.terminator[out.count] = false;
-    if (full && d > 0.0) {
+    if (full && d2 > 0.0) {
       // The shared attenuation at this distance (not under the per-vertex hypothesis: its
       // lighting comes from the vertices, which may lie nearer the spot than the fragment).
-      const bool attenuated =
-          !candidates.lit[n] && sh::distanceAttenuation(static_cast<float>(d)) == 0.0f &&
-          hypothesisOf(f) != Hypothesis::NoAttenuation && hypothesisOf(f) != Hypothesis::Gouraud;
-      const glm::dvec3 Ld = toLight * (1.0 / d);  // glm::normalize, bit for bit
-      if (!candidates.inside[n] && f.config.spotModel == sh::SPOT_OPENGL &&
-          std::abs(glm::dot(Ld, glm::dvec3(f.spotCones[i].axis)) - f.spotCullCosine[i]) <
-              kConeTolerance) {
-        bits |= mask::kSpotCone;
-      }
+      const bool attenuated = !candidates.lit[n] &&
+                              sh::distanceAttenuation(static_cast<float>(std::sqrt(d2))) == 0.0f &&
+                              hypothesisOf(f) != Hypothesis::NoAttenuation &&
+                              hypothesisOf(f) != Hypothesis::Gouraud;
+      const bool coneEdge = !candidates.inside[n] && f.config.spotModel == sh::SPOT_OPENGL;
       const bool specular = f.spotSpecular[i] && !attenuated;
-      if (specular && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
-        bits |= mask::kTerminator;
-        out.terminator[out.count] = true;
-      }
-      if (specular && powerIllConditioned(f, mat, f.rig.spots[i].specular, N, toFloat(Ld), O)) {
-        bits |= mask::kSpecularPower;
+      const bool power = specular && powerBound(mat, f.rig.spots[i].specular) > kPowerTolerance;
+      // Where N.toLight is clearly away from 0 (its square above tolerance^2 d2 with a relative
+      // 1e-9 to spare, far more than either side's rounding), N.L fails the terminator test.
+      const double towards = glm::dot(glm::dvec3(N), toLight);
+      const bool nearTerminator =
+          specular &&
+          towards * towards <= kTerminatorTolerance * kTerminatorTolerance * d2 * (1.0 + 1e-9);
+      if (coneEdge || nearTerminator || power) {
+        const glm::dvec3 Ld = toLight * (1.0 / std::sqrt(d2));  // glm::normalize, bit for bit
+        if (coneEdge && std::abs(glm::dot(Ld, glm::dvec3(f.spotCones[i].axis)) -
+                                 f.spotCullCosine[i]) < kConeTolerance) {
+          bits |= mask::kSpotCone;
+        }
+        if (nearTerminator && std::abs(glm::dot(glm::dvec3(N), Ld)) < kTerminatorTolerance) {
+          bits |= mask::kTerminator;
+          out.terminator[out.count] = true;
+        }
+        if (power && powerIllConditioned(f, mat, f.rig.spots[i].specular, N, toFloat(Ld), O)) {
+          bits |= mask::kSpecularPower;
+        }
       }
     }
     out.index[out.count] = i;
     out.spots[out.count] = &f.rig.spots[i];
     // no-attenuation: a spot farther than the attenuation start moved along L to distance 1:
     // the same L, cone, Lambert and specular factors, attenuation 1.
-    if (hypothesisOf(f) == Hypothesis::NoAttenuation && d > sh::kAttenuationStart) {
-      sh::SpotLight& moved = out.moved[out.count];
-      moved = f.rig.spots[i];
-      moved.position = toFloat(positionView + toLight / d);
-      out.spots[out.count] = &moved;
+    if (hypothesisOf(f) == Hypothesis::NoAttenuation) {
+      const double d = std::sqrt(d2);
+      if (d > sh::kAttenuationStart) {
+        sh::SpotLight& moved = out.moved[out.count];
+        moved = f.rig.spots[i];
+        moved.position = toFloat(positionView + toLight / d);
+        out.spots[out.count] = &moved;
+      }
     }
     ++out.count;
   }
