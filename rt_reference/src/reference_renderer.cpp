@@ -1,5 +1,8 @@
 #include "truelight/rt_reference/reference_renderer.hpp"
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 #include <pmmintrin.h>
 #include <xmmintrin.h>
 
@@ -1965,7 +1968,13 @@ class StripWriter {
         const float* from = strip_[k][y];
         float* to = planes_.channel[k] + offset;
         if (columns == kStripWidth && reinterpret_cast<std::uintptr_t>(to) % 64 == 0) {
+#if defined(__AVX__)
+          for (int i = 0; i < kStripWidth; i += 8) {
+            _mm256_stream_ps(to + i, _mm256_load_ps(from + i));
+          }
+#else
           for (int i = 0; i < kStripWidth; i += 4) _mm_stream_ps(to + i, _mm_load_ps(from + i));
+#endif
         } else {
           std::copy_n(from, columns, to);
         }
