@@ -1323,8 +1323,8 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
           last->triangle != opaqueHits[i].triangle) {
         last = &cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look);
       }
-      shade(f, look, *last, exact[i].b, opaquePoint[i], sx, sy, full, spots,
-            r);  // r.mask is 0 (reset)
+      // r.mask is 0 (reset).
+      shade(f, look, *last, exact[i].b, opaquePoint[i], sx, sy, full, spots, r);
       r.object = opaqueTri[i].surface->object;
       r.ids.opaqueSurface = opaqueHits[i].surface;
       r.ids.opaqueTriangle = opaqueHits[i].triangle;

@@ -55,9 +55,6 @@ class UniformNeighbourhoods {
 
   // Of the current row.
   bool uniform(int x) const { return (uniform_[x / 64] >> (x % 64)) & 1u; }
-  // Pixels 64 k .. 64 k + 63 of the current row, bit by bit as uniform(); 0 beyond the row.
-  std::uint64_t uniformWord(int k) const { return uniform_[k]; }
-  int words() const { return words_; }
 
   void nextRow() {
     ++y_;
