@@ -534,37 +534,31 @@ bool nearNearestBoundary(const scenes::Texture& texture, glm::dvec2 st, glm::dve
   return false;
 }
 
-// How far a LINEAR lookup on `level` (its footprint `l`) may move with GL's coordinates off by
-// `error`: a lookup moved by d < 1 texels changes by at most d times the range of the 4x4 texels
-// around its footprint (it may reach into the next one, so not just this one's spread); bounded
-// first by the level's whole range, which is enough where that is already negligible (the 4x4
-// block costs 16 more reads).
-// `kept`, where given, keeps the table's last value. Inlined (Clang kept it out of line with it).
-[[gnu::always_inline]] inline glm::dvec4 linearMove(const Frame& f, const scenes::Texture& texture,
-                                                    int level, const TextureAt::Level& l,
-                                                    glm::dvec2 st, glm::dvec2 error,
-                                                    NeighbourhoodAt* kept = nullptr) {
+// The greater, channel by channel, of `moved` and how far a LINEAR lookup on `level` (its
+// footprint `l`) may move with GL's coordinates off by `error`: a lookup moved by d < 1 texels
+// changes by at most d times the range of the 4x4 texels around its footprint (it may reach into
+// the next one, so not just this one's spread); bounded first by the level's whole range, which
+// is enough where that is already negligible or within `moved` (the 4x4 block costs 16 more
+// reads, or a table read). `kept`, where given, keeps the table's last value. Inlined (Clang kept
+// it out of line).
+[[gnu::always_inline]] inline glm::dvec4 widerMove(const Frame& f, const scenes::Texture& texture,
+                                                   int level, const TextureAt::Level& l,
+                                                   glm::dvec2 st, glm::dvec2 error,
+                                                   const glm::dvec4& moved,
+                                                   NeighbourhoodAt* kept = nullptr) {
   const scenes::Image& image = texture.levels[level];
   const double texels = error.x * image.width + error.y * image.height;
   const TexelBounds& b = (*f.texelBounds)[textureIndex(f, texture)][level];
   const glm::dvec4 bound = texels * b.range;
+  if (glm::all(glm::lessThanEqual(bound, moved))) return moved;
   if (texels < 1.0 && std::max({bound.r, bound.g, bound.b, bound.a}) > kNegligibleMove) {
-    if (!b.neighbourhood)
-      return texels * linearNeighbourhoodSpread(image, texture.sampler.wrap, st);
-    return texels * (kept ? kept->at(*b.neighbourhood, l.footprint)
-                          : b.neighbourhood->atFootprint(l.footprint));
+    if (!b.neighbourhood) {
+      return glm::max(moved, texels * linearNeighbourhoodSpread(image, texture.sampler.wrap, st));
+    }
+    return glm::max(moved, texels * (kept ? kept->at(*b.neighbourhood, l.footprint)
+                                          : b.neighbourhood->atFootprint(l.footprint)));
   }
-  return bound;
-}
-
-// Whether linearMove on `level` is at most `moved` in every channel (so that the greatest of
-// the two is `moved`), known without it: it is at most the texel count times the level's range.
-bool withinMoved(const Frame& f, const scenes::Texture& texture, int level, glm::dvec2 error,
-                 const glm::dvec4& moved) {
-  const scenes::Image& image = texture.levels[level];
-  const double texels = error.x * image.width + error.y * image.height;
-  const glm::dvec4 bound = texels * (*f.texelBounds)[textureIndex(f, texture)][level].range;
-  return glm::all(glm::lessThanEqual(bound, moved));
+  return glm::max(moved, bound);
 }
 
 // GL implementations keep filtering weights to a few bits (8 on common GPUs and llvmpipe): with
@@ -603,8 +597,7 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
     tex.color[0] = tex.color[1] = tex.color[2] = l.value;
     const glm::dvec4 none(0.0);
     widen(glm::max(none, l.spread),
-          full ? glm::max(none, linearMove(f, texture, 0, l, st, error, &t.neighbourhood)) : none,
-          tex);
+          full ? widerMove(f, texture, 0, l, st, error, none, &t.neighbourhood) : none, tex);
     return tex;
   }
   const TextureAt at(texture, st);
@@ -635,9 +628,7 @@ TextureLookup lookUpTexture(const Frame& f, TriangleData& t, const scenes::Textu
     for (int level = first; level <= final; ++level) {
       const TextureAt::Level& l = at.level(level);
       spread = glm::max(spread, l.spread);
-      if (full && !withinMoved(f, texture, level, error, moved)) {
-        moved = glm::max(moved, linearMove(f, texture, level, l, st, error));
-      }
+      if (full) moved = widerMove(f, texture, level, l, st, error, moved);
     }
     widen(spread, moved, tex);
   }
@@ -684,10 +675,9 @@ double powerBound(const sh::Material& mat, const glm::vec3& lightSpecular) {
   return mat.shininess * 0x1p-22 * std::max({colour.r, colour.g, colour.b});
 }
 
-bool powerIllConditioned(const Frame& f, const sh::Material& mat, const glm::vec3& lightSpecular,
-                         const glm::vec3& N, const glm::vec3& L, const glm::vec3& O) {
-  const double bound = powerBound(mat, lightSpecular);
-  if (!(bound > kPowerTolerance)) return false;
+// `bound`: powerBound of the light and the material, above kPowerTolerance.
+bool powerIllConditioned(const Frame& f, const sh::Material& mat, double bound, const glm::vec3& N,
+                         const glm::vec3& L, const glm::vec3& O) {
   return bound * sh::specularFactor(f.config.specularModel, N, L, O, mat.shininess) >
          kPowerTolerance;
 }
@@ -757,7 +747,8 @@ void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Materia
                               hypothesisOf(f) != Hypothesis::Gouraud;
       const bool coneEdge = !candidates.inside[n] && f.config.spotModel == sh::SPOT_OPENGL;
       const bool specular = f.spotSpecular[i] && !attenuated;
-      const bool power = specular && powerBound(mat, f.rig.spots[i].specular) > kPowerTolerance;
+      const double bound = specular ? powerBound(mat, f.rig.spots[i].specular) : 0.0;
+      const bool power = bound > kPowerTolerance;
       // Where N.toLight is clearly away from 0 (its square above tolerance^2 d2 with a relative
       // 1e-9 to spare, far more than either side's rounding), N.L fails the terminator test.
       const double towards = glm::dot(glm::dvec3(N), toLight);
@@ -774,7 +765,7 @@ void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Materia
           bits |= mask::kTerminator;
           out.terminator[out.count] = true;
         }
-        if (power && powerIllConditioned(f, mat, f.rig.spots[i].specular, N, toFloat(Ld), O)) {
+        if (power && powerIllConditioned(f, mat, bound, N, toFloat(Ld), O)) {
           bits |= mask::kSpecularPower;
         }
       }
@@ -811,7 +802,8 @@ unsigned sunMask(const Frame& f, const sh::Material& mat, const glm::vec3& N, co
     }
   }
   if (f.sunSpecular && std::abs(glm::dot(N, L)) < kTerminatorTolerance) bits |= mask::kTerminator;
-  if (f.sunSpecular && powerIllConditioned(f, mat, f.rig.sun.specular, N, L, O)) {
+  const double bound = f.sunSpecular ? powerBound(mat, f.rig.sun.specular) : 0.0;
+  if (bound > kPowerTolerance && powerIllConditioned(f, mat, bound, N, L, O)) {
     bits |= mask::kSpecularPower;
   }
   return bits;
@@ -1987,6 +1979,17 @@ class StripWriter {
   alignas(64) float strip_[kPlaneCount][kTileH][kStripWidth];
 };
 
+// Calls put(i, index) for each sample i of the packet at (x0, y0) that lies in the image, with
+// the index of its pixel in a row-major plane `width` wide: row by row, no test per pixel.
+template <class Put>
+void forEachPixelOf(int x0, int y0, int width, int height, const Put& put) {
+  const int columns = std::min(kTileW, width - x0), rows = std::min(kTileH, height - y0);
+  for (int y = 0; y < rows; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y0 + y) * width + x0;
+    for (int x = 0; x < columns; ++x) put(y * kTileW + x, row + x);
+  }
+}
+
 // Per texture, per level: the greatest minus the least texel, channel by channel, and under
 // LINEAR filtering the neighbourhood spread table of the levels small enough.
 std::vector<std::vector<TexelBounds>> texelBoundsOf(const scenes::Scene& scene) {
@@ -2151,11 +2154,8 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
         const int x0 = tx * kTileW;
         renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
         strip.collect(x0, y0, results);
-        const int columns = std::min(kTileW, width - x0), rows = std::min(kTileH, height - y0);
-        for (int y = 0; y < rows; ++y) {
-          EdgeIds* to = &pixels[static_cast<std::size_t>(y0 + y) * width + x0];
-          for (int x = 0; x < columns; ++x) to[x] = results[y * kTileW + x].ids;
-        }
+        forEachPixelOf(x0, y0, width, height,
+                       [&](int i, std::size_t index) { pixels[index] = results[i].ids; });
         if (!supersampled) continue;
         sum.fill(glm::dvec4(0.0));
         for (int sy = 0; sy < n; ++sy) {
@@ -2164,14 +2164,11 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
             for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
           }
         }
-        for (int i = 0; i < kPacketSize; ++i) {
-          const int x = x0 + i % kTileW, y = y0 + i / kTileW;
-          if (x >= width || y >= height) continue;
-          const std::size_t index = static_cast<std::size_t>(y) * width + x;
+        forEachPixelOf(x0, y0, width, height, [&](int i, std::size_t index) {
           for (int c = 0; c < 4; ++c) {
             planes.supersampled[c][index] = static_cast<float>(sum[i][c] / (n * n));
           }
-        }
+        });
       }
     }
     _mm_sfence();  // the strips' streaming stores are visible before the task ends

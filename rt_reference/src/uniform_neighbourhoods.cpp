@@ -10,15 +10,15 @@ namespace truelight::rt {
 
 namespace {
 
-// Records i0 .. n - 1 one by one; kBytes > 0: the size known here, so that memcmp is a few
-// compares.
+// Records i0 .. n - 1 one by one; kBytes > 0: the size known at compile time, so that memcmp is
+// a few compares.
 template <std::size_t kBytes>
 void equalOneByOne(const unsigned char* a, const unsigned char* b, std::size_t recordBytes, int i0,
                    int n, std::uint64_t* bits) {
   const std::size_t size = kBytes > 0 ? kBytes : recordBytes;
   for (int i = i0; i < n; ++i) {
     const std::size_t offset = size * static_cast<std::size_t>(i);
-    if (std::memcmp(a + offset, b + offset, kBytes > 0 ? kBytes : size) == 0) {
+    if (std::memcmp(a + offset, b + offset, size) == 0) {
       bits[i / 64] |= std::uint64_t{1} << (i % 64);
     }
   }
