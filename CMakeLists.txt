@@ -23,10 +23,12 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TruelightWarnings)
 include(TruelightDependencies)
 include(TruelightTesting)
+include(TruelightLayering)
 
 enable_testing()
 
 add_subdirectory(shared_shading)
+add_subdirectory(images)
 add_subdirectory(scenes)
 add_subdirectory(scenes/tools)
 add_subdirectory(raster_gl)
@@ -36,6 +38,8 @@ add_subdirectory(sweeps)
 add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+truelight_check_layering()
 
 # Every C++ and GLSL file follows .clang-format.
 add_test(NAME format.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)

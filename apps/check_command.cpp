@@ -94,8 +94,8 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
   request.camera = camera;
   request.width = settings.width;
   request.height = settings.height;
-  const reports::LayeredImage raster = renderWithGl(request, settings.gl);
-  const reports::LayeredImage reference = renderWithReference(request, RtRenderSettings{});
+  const images::LayeredImage raster = renderWithGl(request, settings.gl);
+  const images::LayeredImage reference = renderWithReference(request, RtRenderSettings{});
 
   reports::ViewResult view;
   view.scene = scene.name;

@@ -22,7 +22,7 @@ int runCompare(const CompareOptions& o) {
   const reports::Thresholds thresholds = reports::loadThresholds(
       o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
                            : std::filesystem::path(o.thresholds));
-  const auto [raster, reference] = reports::readImages(o.raster, o.reference);
+  const auto [raster, reference] = images::readImages(o.raster, o.reference);
   reports::ViewResult view;
   // No scene here: the view is named after the two files.
   view.scene = "compare";
@@ -32,7 +32,7 @@ int runCompare(const CompareOptions& o) {
   try {
     view.comparison = reports::compareViews(raster, reference, thresholds);
   } catch (const reports::BadImages& e) {
-    throw reports::ImageIoError(o.raster + " and " + o.reference + ": " + e.what());
+    throw images::ImageIoError(o.raster + " and " + o.reference + ": " + e.what());
   }
   reports::prepareOutputDir(o.out);
   view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

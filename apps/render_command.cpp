@@ -9,8 +9,8 @@
 #include "exit_codes.hpp"
 #include "render_gl.hpp"
 #include "render_rt.hpp"
-#include "truelight/reports/layered_image.hpp"
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/layered_image.hpp"
+#include "truelight/images/render_layers.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 namespace truelight::apps {
@@ -61,9 +61,9 @@ int runRender(const RenderOptions& options) {
                      ")");
     }
   }
-  const reports::LayeredImage image = options.renderer == "gl"
-                                          ? renderWithGl(request, options.gl)
-                                          : renderWithReference(request, options.rt);
+  const images::LayeredImage image = options.renderer == "gl"
+                                         ? renderWithGl(request, options.gl)
+                                         : renderWithReference(request, options.rt);
   // The folder is made only once the render succeeded: bad input leaves nothing behind.
   const std::filesystem::path outDir = options.out;
   if (!std::filesystem::is_directory(outDir)) {
@@ -74,8 +74,8 @@ int runRender(const RenderOptions& options) {
 
   const std::string name = request.scene.name + "-" + request.scene.variant + "-" +
                            request.scene.cameras[request.camera].name + "-" + options.renderer;
-  reports::writeExr(outDir / (name + ".exr"), image);
-  reports::writePngPreview(outDir / (name + ".png"), image, reports::layers::kColor);
+  images::writeExr(outDir / (name + ".exr"), image);
+  images::writePngPreview(outDir / (name + ".png"), image, images::layers::kColor);
   std::cout << (outDir / (name + ".exr")).string() << "\n";
   return kExitSuccess;
 }

@@ -42,7 +42,7 @@ void addGlRenderOptions(CLI::App& render, GlRenderSettings& settings) {
       ->group("");
 }
 
-reports::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSettings& settings) {
+images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSettings& settings) {
   // llvmpipe allocates per frame; glibc handing that memory back to the OS each time is slow.
   mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
   raster_gl::RendererOptions options;

@@ -23,6 +23,6 @@ void addGlRenderOptions(CLI::App& render, GlRenderSettings& settings);
 
 // Renders request with a headless EGL context. Throws BadInput for shaders that are missing, do
 // not compile or link, or cannot hold the scene's data; EnvironmentError without EGL/GL 4.5.
-reports::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSettings& settings);
+images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSettings& settings);
 
 }  // namespace truelight::apps

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 #include "truelight/scenes/scene.hpp"
 
 namespace truelight::apps {

@@ -29,8 +29,8 @@ void addRtRenderOptions(CLI::App& render, RtRenderSettings& settings) {
       ->capture_default_str();
 }
 
-reports::LayeredImage renderWithReference(const RenderRequest& request,
-                                          const RtRenderSettings& settings) {
+images::LayeredImage renderWithReference(const RenderRequest& request,
+                                         const RtRenderSettings& settings) {
   try {
     rt::ReferenceSettings reference;
     reference.samplesPerAxis = settings.samplesPerAxis;

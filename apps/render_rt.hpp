@@ -19,7 +19,7 @@ struct RtRenderSettings {
 void addRtRenderOptions(CLI::App& render, RtRenderSettings& settings);
 // Throws BadInput for a setting, size or camera the reference refuses, and for a scene state it
 // does not model (nothing is written then).
-reports::LayeredImage renderWithReference(const RenderRequest& request,
-                                          const RtRenderSettings& settings);
+images::LayeredImage renderWithReference(const RenderRequest& request,
+                                         const RtRenderSettings& settings);
 
 }  // namespace truelight::apps

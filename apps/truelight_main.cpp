@@ -16,8 +16,8 @@
 #include "render_request.hpp"
 #include "scene_commands.hpp"
 #include "sweep_command.hpp"
+#include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
-#include "truelight/reports/layered_image.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 #include "view_command.hpp"
 
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   } catch (const truelight::apps::BadInput& e) {
     std::cerr << "truelight: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const truelight::reports::ImageIoError& e) {
+  } catch (const truelight::images::ImageIoError& e) {
     std::cerr << "truelight: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -17,9 +17,9 @@
 #include <unistd.h>
 
 #include "bench_support.hpp"
+#include "truelight/images/layered_image.hpp"
+#include "truelight/images/render_layers.hpp"
 #include "truelight/reports/compare.hpp"
-#include "truelight/reports/layered_image.hpp"
-#include "truelight/reports/render_layers.hpp"
 #include "truelight/reports/report.hpp"
 #include "truelight/rt_reference/reference_renderer.hpp"
 #include "truelight/scenes/scene_loader.hpp"
@@ -49,23 +49,23 @@ const Pair& pair() {
     const scenes::Scene& scene = bench::streetScene("night");
     const int camera = scene.findCamera("close");
     rt::ReferenceSettings settings;
-    const reports::LayeredImage reference = rt::renderReference(scene, camera, 1280, 720, settings);
+    const images::LayeredImage reference = rt::renderReference(scene, camera, 1280, 720, settings);
     settings.hypothesis = rt::parseHypothesis("blinn");
-    const reports::LayeredImage blinn = rt::renderReference(scene, camera, 1280, 720, settings);
-    reports::LayeredImage raster = reports::layers::makeRenderImage(1280, 720);
+    const images::LayeredImage blinn = rt::renderReference(scene, camera, 1280, 720, settings);
+    images::LayeredImage raster = images::layers::makeRenderImage(1280, 720);
     for (const std::string& name : raster.channelNames())
       raster.channel(name) = blinn.channel(name);
     out.raster = out.dir / "raster.exr";
     out.reference = out.dir / "reference.exr";
-    reports::writeExr(out.raster, raster);
-    reports::writeExr(out.reference, reference);
+    images::writeExr(out.raster, raster);
+    images::writeExr(out.reference, reference);
     return out;
   }();
   return p;
 }
 
 // Compares the pair and writes the error EXR, the previews and the report into `out`.
-void compareAndWrite(const reports::LayeredImage& raster, const reports::LayeredImage& reference,
+void compareAndWrite(const images::LayeredImage& raster, const images::LayeredImage& reference,
                      const fs::path& out) {
   reports::ViewResult view;
   view.scene = "street";
@@ -99,7 +99,7 @@ void threeRuns(benchmark::internal::Benchmark* b) {
 void BM_TruelightCompare(benchmark::State& state) {
   const Pair& p = pair();
   for (auto _ : state) {
-    const auto [raster, reference] = reports::readImages(p.raster, p.reference);
+    const auto [raster, reference] = images::readImages(p.raster, p.reference);
     compareAndWrite(raster, reference, p.dir / "ours");
   }
 }
@@ -109,16 +109,16 @@ BENCHMARK(BM_TruelightCompare)->Apply(medianOfTens);
 // read), compared, and the error EXR, the previews and the report written.
 void BM_CompareAndWriteInMemory(benchmark::State& state) {
   const Pair& p = pair();
-  const reports::LayeredImage raster = reports::readImage(p.raster);
-  const reports::LayeredImage reference = reports::readImage(p.reference);
+  const images::LayeredImage raster = images::readImage(p.raster);
+  const images::LayeredImage reference = images::readImage(p.reference);
   for (auto _ : state) compareAndWrite(raster, reference, p.dir / "in-memory");
 }
 BENCHMARK(BM_CompareAndWriteInMemory)->Apply(medianOfTens);
 
 void BM_CompareOnly(benchmark::State& state) {
   const Pair& p = pair();
-  const reports::LayeredImage raster = reports::readImage(p.raster);
-  const reports::LayeredImage reference = reports::readImage(p.reference);
+  const images::LayeredImage raster = images::readImage(p.raster);
+  const images::LayeredImage reference = images::readImage(p.reference);
   // The argument: TBB's threads (0: as many as it chooses).
   std::optional<tbb::global_control> limit;
   if (state.range(0) > 0) {
@@ -136,8 +136,8 @@ void BM_WriteFilesOnly(benchmark::State& state) {
   const Pair& p = pair();
   reports::ViewResult view;
   view.name = "street-night-close";
-  view.comparison = reports::compareViews(reports::readImage(p.raster),
-                                          reports::readImage(p.reference), reports::Thresholds{});
+  view.comparison = reports::compareViews(images::readImage(p.raster),
+                                          images::readImage(p.reference), reports::Thresholds{});
   for (auto _ : state) {
     reports::writeViewFiles(p.dir, view);
     reports::writeReport(p.dir, {view}, reports::Thresholds{}, "bench");
@@ -148,7 +148,7 @@ BENCHMARK(BM_WriteFilesOnly)->Apply(fiveRuns);
 void BM_ReadPairOnly(benchmark::State& state) {
   const Pair& p = pair();
   for (auto _ : state) {
-    const auto [raster, reference] = reports::readImages(p.raster, p.reference);
+    const auto [raster, reference] = images::readImages(p.raster, p.reference);
     benchmark::DoNotOptimize(raster.width() + reference.width());
   }
 }
@@ -156,25 +156,25 @@ BENCHMARK(BM_ReadPairOnly)->Apply(fiveRuns);
 
 // The lossless codecs on the two kinds of EXR the tool writes: a view's error layers (24
 // channels) and a reference render (29 channels), written, then read back.
-const reports::ExrCompression kCodecs[] = {
-    reports::ExrCompression::kPiz, reports::ExrCompression::kZip, reports::ExrCompression::kZips,
-    reports::ExrCompression::kRle, reports::ExrCompression::kNone};
+const images::ExrCompression kCodecs[] = {
+    images::ExrCompression::kPiz, images::ExrCompression::kZip, images::ExrCompression::kZips,
+    images::ExrCompression::kRle, images::ExrCompression::kNone};
 const char* const kCodecNames[] = {"piz", "zip", "zips", "rle", "none"};
 
-const reports::LayeredImage& codecImage(int which) {
-  static const reports::LayeredImage errors =
-      reports::compareViews(reports::readImage(pair().raster), reports::readImage(pair().reference),
+const images::LayeredImage& codecImage(int which) {
+  static const images::LayeredImage errors =
+      reports::compareViews(images::readImage(pair().raster), images::readImage(pair().reference),
                             reports::Thresholds{})
           .layers;
-  static const reports::LayeredImage reference = reports::readImage(pair().reference);
+  static const images::LayeredImage reference = images::readImage(pair().reference);
   return which == 0 ? errors : reference;
 }
 
 void BM_WriteExr(benchmark::State& state) {
   const auto codec = kCodecs[state.range(0)];
-  const reports::LayeredImage& image = codecImage(static_cast<int>(state.range(1)));
+  const images::LayeredImage& image = codecImage(static_cast<int>(state.range(1)));
   const fs::path file = pair().dir / (std::string("codec-") + kCodecNames[state.range(0)] + ".exr");
-  for (auto _ : state) reports::writeExr(file, image, codec);
+  for (auto _ : state) images::writeExr(file, image, codec);
   state.SetLabel(std::string(kCodecNames[state.range(0)]) +
                  (state.range(1) == 0 ? " error layers " : " reference render ") +
                  std::to_string(fs::file_size(file) / 1000000) + " MB");
@@ -183,16 +183,16 @@ BENCHMARK(BM_WriteExr)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Apply(threeRuns)
 
 void BM_ReadExr(benchmark::State& state) {
   const fs::path file = pair().dir / (std::string("codec-") + kCodecNames[state.range(0)] + ".exr");
-  reports::writeExr(file, codecImage(static_cast<int>(state.range(1))), kCodecs[state.range(0)]);
-  for (auto _ : state) benchmark::DoNotOptimize(reports::readImage(file).width());
+  images::writeExr(file, codecImage(static_cast<int>(state.range(1))), kCodecs[state.range(0)]);
+  for (auto _ : state) benchmark::DoNotOptimize(images::readImage(file).width());
   state.SetLabel(std::string(kCodecNames[state.range(0)]) +
                  (state.range(1) == 0 ? " error layers" : " reference render"));
 }
 BENCHMARK(BM_ReadExr)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Apply(threeRuns);
 
 void BM_WritePng(benchmark::State& state) {
-  const reports::LayeredImage& image = codecImage(0);
-  for (auto _ : state) reports::writePngPreview(pair().dir / "preview.png", image, "raster");
+  const images::LayeredImage& image = codecImage(0);
+  for (auto _ : state) images::writePngPreview(pair().dir / "preview.png", image, "raster");
   state.SetLabel(std::to_string(fs::file_size(pair().dir / "preview.png") / 1000) + " kB");
 }
 BENCHMARK(BM_WritePng)->Apply(fiveRuns);
@@ -200,18 +200,18 @@ BENCHMARK(BM_WritePng)->Apply(fiveRuns);
 // The previous I/O path, for a ratio in the same run: OpenImageIO reading every channel
 // interleaved, then copied into planes; planes copied into one interleaved buffer, then written
 // by OpenImageIO with PIZ.
-reports::LayeredImage readThroughOiio(const fs::path& file) {
+images::LayeredImage readThroughOiio(const fs::path& file) {
   auto in = OIIO::ImageInput::open(file.string());
   const OIIO::ImageSpec& spec = in->spec();
   const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
   std::vector<float> interleaved(pixels * spec.nchannels);
   in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, interleaved.data());
-  reports::LayeredImage image(spec.width, spec.height);
+  images::LayeredImage image(spec.width, spec.height);
   for (int c = 0; c < spec.nchannels; ++c) {
     const std::string& name = spec.channelnames[c];
     const auto dot = name.rfind('.');
     image.addLayer(name.substr(0, dot), {name.substr(dot + 1)});
-    reports::Plane& plane = image.channel(name);
+    images::Plane& plane = image.channel(name);
     for (std::size_t p = 0; p < pixels; ++p) plane[p] = interleaved[p * spec.nchannels + c];
   }
   return image;
@@ -227,13 +227,13 @@ void BM_ReadPairThroughOiio(benchmark::State& state) {
 BENCHMARK(BM_ReadPairThroughOiio)->Apply(fiveRuns);
 
 void BM_WriteExrThroughOiio(benchmark::State& state) {
-  const reports::LayeredImage& image = codecImage(0);
+  const images::LayeredImage& image = codecImage(0);
   const std::size_t pixels = static_cast<std::size_t>(image.width()) * image.height();
   const std::size_t channels = image.channelNames().size();
   for (auto _ : state) {
     std::vector<float> interleaved(pixels * channels);
     for (std::size_t c = 0; c < channels; ++c) {
-      const reports::Plane& plane = image.channel(image.channelNames()[c]);
+      const images::Plane& plane = image.channel(image.channelNames()[c]);
       for (std::size_t q = 0; q < pixels; ++q) interleaved[q * channels + c] = plane[q];
     }
     OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(channels),

@@ -9,16 +9,16 @@
 #include <cstdlib>
 #include <string>
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr, "usage: rt_layer_diff RASTER.exr REFERENCE.exr [THRESHOLD]\n");
     return 2;
   }
-  using truelight::reports::LayeredImage;
-  const LayeredImage raster = truelight::reports::readImage(argv[1]);
-  const LayeredImage reference = truelight::reports::readImage(argv[2]);
+  using truelight::images::LayeredImage;
+  const LayeredImage raster = truelight::images::readImage(argv[1]);
+  const LayeredImage reference = truelight::images::readImage(argv[2]);
   if (argc == 6 && std::string(argv[3]) == "--at") {
     const std::size_t i = static_cast<std::size_t>(std::atoi(argv[5])) * raster.width() +
                           static_cast<std::size_t>(std::atoi(argv[4]));

@@ -43,7 +43,7 @@ void BM_ReferenceFrameReused(benchmark::State& state) {
   const scenes::Scene& scene = streetScene();
   const int camera = scene.findCamera("overview");
   const rt::ReferenceRenderer renderer(scene, {});
-  reports::LayeredImage image(1, 1);
+  images::LayeredImage image(1, 1);
   renderer.render(camera, 1280, 720, image);
   for (auto _ : state) {
     renderer.render(camera, 1280, 720, image);

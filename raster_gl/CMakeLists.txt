@@ -16,7 +16,7 @@ add_library(raster_gl STATIC
   src/viewer.cpp)
 target_include_directories(raster_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # GLFW and Dear ImGui are for the window (viewer.cpp) only; the headless path never calls them.
-target_link_libraries(raster_gl PUBLIC PkgConfig::EGL PkgConfig::EPOXY shared_shading scenes reports
+target_link_libraries(raster_gl PUBLIC PkgConfig::EGL PkgConfig::EPOXY shared_shading scenes images
                                 PRIVATE PkgConfig::GLFW PkgConfig::IMGUI truelight_warnings)
 target_compile_definitions(raster_gl
                            PRIVATE TRUELIGHT_RASTER_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
@@ -54,6 +54,6 @@ set_tests_properties(raster_gl.render_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 
 truelight_add_test(raster_gl_cpu_test LABEL cpu SOURCES tests/fault_test.cpp LIBS raster_gl)
 
 # The window under Xvfb (needs the truelight command).
-truelight_add_test(raster_gl_view_test LABEL gl SOURCES tests/view_test.cpp LIBS reports)
+truelight_add_test(raster_gl_view_test LABEL gl SOURCES tests/view_test.cpp LIBS images)
 target_compile_definitions(raster_gl_view_test PRIVATE TRUELIGHT_BINARY="$<TARGET_FILE:truelight>")
 add_dependencies(raster_gl_view_test truelight)

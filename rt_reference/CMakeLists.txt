@@ -73,7 +73,7 @@ else()
   set(TRUELIGHT_RT_ISA_USED "baseline" CACHE INTERNAL "rt_reference's instruction set")
 endif()
 message(STATUS "rt_reference's instruction set: ${TRUELIGHT_RT_ISA_USED}")
-target_link_libraries(rt_reference PUBLIC scenes reports shared_shading embree TBB::tbb glm::glm
+target_link_libraries(rt_reference PUBLIC scenes images shared_shading embree TBB::tbb glm::glm
                                    PRIVATE truelight_warnings)
 
 truelight_add_test(rt_reference_test LABEL cpu

@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "truelight/images/render_layers.hpp"
 #include "truelight/raster_gl/cubemap.hpp"
 #include "truelight/raster_gl/fault.hpp"
 #include "truelight/raster_gl/gl_error.hpp"
@@ -16,7 +17,6 @@
 #include "truelight/raster_gl/shader_program.hpp"
 #include "truelight/raster_gl/texture_2d.hpp"
 #include "truelight/raster_gl/uniform_buffer.hpp"
-#include "truelight/reports/render_layers.hpp"
 #include "truelight/scenes/meshes.hpp"
 #include "truelight/scenes/shading_material.hpp"
 #include "truelight/shading/lighting.hpp"
@@ -579,27 +579,27 @@ FrameStats SceneRenderer::draw(const Framebuffer& target, const CameraPose& came
   return f.stats;
 }
 
-reports::LayeredImage readRenderLayers(const Framebuffer& target) {
-  reports::LayeredImage image = reports::layers::makeRenderImage(target.width(), target.height());
+images::LayeredImage readRenderLayers(const Framebuffer& target) {
+  images::LayeredImage image = images::layers::makeRenderImage(target.width(), target.height());
   const auto copy = [&image, &target](Attachment attachment, const std::string& layer,
                                       std::initializer_list<const char*> channels) {
     const int n = static_cast<int>(channels.size());
     const std::vector<float> pixels = target.read(attachment, n);
     int c = 0;
     for (const char* channel : channels) {
-      reports::Plane& plane = image.channel(layer + "." + channel);
+      images::Plane& plane = image.channel(layer + "." + channel);
       for (std::size_t p = 0; p < plane.size(); ++p) plane[p] = pixels[p * n + c];
       ++c;
     }
   };
-  copy(kColorTarget, reports::layers::kColor, {"R", "G", "B", "A"});
-  copy(kPositionTarget, reports::layers::kPosition, {"X", "Y", "Z"});
-  copy(kNormalTarget, reports::layers::kNormal, {"X", "Y", "Z"});
-  copy(kUvTarget, reports::layers::kUv, {"U", "V"});
-  copy(kLightingTarget, reports::layers::kLighting, {"R", "G", "B"});
+  copy(kColorTarget, images::layers::kColor, {"R", "G", "B", "A"});
+  copy(kPositionTarget, images::layers::kPosition, {"X", "Y", "Z"});
+  copy(kNormalTarget, images::layers::kNormal, {"X", "Y", "Z"});
+  copy(kUvTarget, images::layers::kUv, {"U", "V"});
+  copy(kLightingTarget, images::layers::kLighting, {"R", "G", "B"});
   // The target holds index + 1, so that the clear value 0 reads as -1 (nothing).
   const std::vector<float> ids = target.read(kObjectTarget, 1);
-  reports::Plane& plane = image.channel(std::string(reports::layers::kObject) + ".id");
+  images::Plane& plane = image.channel(std::string(images::layers::kObject) + ".id");
   for (std::size_t p = 0; p < plane.size(); ++p) plane[p] = std::round(ids[p]) - 1.0f;
   return image;
 }

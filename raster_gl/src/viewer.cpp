@@ -14,10 +14,10 @@
 #include <memory>
 #include <optional>
 
+#include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/raster_gl/gl_error.hpp"
-#include "truelight/reports/layered_image.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 namespace truelight::raster_gl {
@@ -83,11 +83,11 @@ void saveWindow(const std::filesystem::path& file, int width, int height) {
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
   checkGlErrors("reading the window");
-  reports::LayeredImage image(width, height);
+  images::LayeredImage image(width, height);
   image.addLayer("color", {"R", "G", "B", "A"});
   const char* names[] = {"color.R", "color.G", "color.B", "color.A"};
   for (int c = 0; c < 4; ++c) {
-    reports::Plane& plane = image.channel(names[c]);
+    images::Plane& plane = image.channel(names[c]);
     for (int y = 0; y < height; ++y) {
       for (int x = 0; x < width; ++x) {
         // GL rows go up; the image's go down. The window is opaque whatever its alpha says.
@@ -96,7 +96,7 @@ void saveWindow(const std::filesystem::path& file, int width, int height) {
       }
     }
   }
-  reports::writePngPreview(file, image, "color");
+  images::writePngPreview(file, image, "color");
   std::cout << file.string() << "\n";
 }
 

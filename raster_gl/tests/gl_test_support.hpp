@@ -13,11 +13,11 @@
 
 #include <glm/glm.hpp>
 
+#include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/egl_context.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/raster_gl/gl_error.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
-#include "truelight/reports/layered_image.hpp"
 #include "truelight/scenes/meshes.hpp"
 #include "truelight/scenes/scene.hpp"
 #include "truelight/scenes/scene_loader.hpp"
@@ -47,14 +47,14 @@ class GlTest : public ::testing::Test {
     if (HasFailure() && image_) {
       const std::string name =
           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".exr";
-      reports::writeExr(name, *image_);
+      images::writeExr(name, *image_);
       std::cerr << "the image this test got: " << std::filesystem::absolute(name) << "\n";
     }
   }
 
   // Renders `scene` from camera 0 at width x height and keeps the layers for TearDown.
-  const reports::LayeredImage& render(const scenes::Scene& scene, int width, int height,
-                                      RendererOptions options = {}, FrameStats* stats = nullptr) {
+  const images::LayeredImage& render(const scenes::Scene& scene, int width, int height,
+                                     RendererOptions options = {}, FrameStats* stats = nullptr) {
     SceneRenderer renderer(scene, std::move(options));
     Framebuffer target(width, height, false, "test target");
     const FrameStats frame = renderer.draw(target, CameraPose::from(scene.cameras.at(0)));
@@ -67,10 +67,10 @@ class GlTest : public ::testing::Test {
   // Set by the tests that feed the driver a broken shader on purpose: its compile error is then
   // reported through KHR_debug too.
   bool expectDriverErrors_ = false;
-  std::optional<reports::LayeredImage> image_;
+  std::optional<images::LayeredImage> image_;
 };
 
-inline glm::vec4 pixel(const reports::LayeredImage& image, const std::string& layer, int x, int y,
+inline glm::vec4 pixel(const images::LayeredImage& image, const std::string& layer, int x, int y,
                        int channels = 4) {
   static const char* kNames[] = {"R", "G", "B", "A"};
   static const char* kXyz[] = {"X", "Y", "Z"};
@@ -84,7 +84,7 @@ inline glm::vec4 pixel(const reports::LayeredImage& image, const std::string& la
   return value;
 }
 
-inline float objectId(const reports::LayeredImage& image, int x, int y) {
+inline float objectId(const images::LayeredImage& image, int x, int y) {
   return image.channel("object.id")[static_cast<std::size_t>(y) * image.width() + x];
 }
 

@@ -103,8 +103,8 @@ TEST_F(ScenesTest, EveryFaultChangesTheImage) {
     if (name == "none" || name == "glass-unsorted") continue;
     const bool cel = name.rfind("cel", 0) == 0 || name == "no-cel";
     const scenes::Scene& scene = cel ? day : street;
-    const reports::Plane good = colours(scene, "");
-    const reports::Plane bad = colours(scene, name);
+    const images::Plane good = colours(scene, "");
+    const images::Plane bad = colours(scene, name);
     int changed = 0;
     for (std::size_t p = 0; p < good.size(); ++p) changed += good[p] != bad[p];
     EXPECT_GT(changed, 0) << "fault " << name << " changes nothing";

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 
 namespace {
 
@@ -25,7 +25,7 @@ TEST(ViewTest, ScreenshotShowsSkyAboveAndGroundBelow) {
   ASSERT_TRUE(WIFEXITED(status)) << command;
   if (WEXITSTATUS(status) == 3) GTEST_SKIP() << "no OpenGL 4.5 window here (see view_test.log)";
   ASSERT_EQ(WEXITSTATUS(status), 0) << command << " (see view_test.log)";
-  const truelight::reports::LayeredImage image = truelight::reports::readImage(shot);
+  const truelight::images::LayeredImage image = truelight::images::readImage(shot);
   ASSERT_EQ(image.width(), 320);
   ASSERT_EQ(image.height(), 180);
   // A PNG's plain R, G, B channels are read into the layer "image".

@@ -5,7 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/render_layers.hpp"
 
 namespace truelight::reports {
 
@@ -39,16 +39,16 @@ std::string channelOf(const char* layer, const std::string& c) {
 // The reference's accepted colour interval per pixel and channel: its colour, widened to the
 // LOD range layers where it has them (a GL implementation may sample anywhere in between).
 struct Intervals {
-  std::array<Plane, 3> lo, hi;
+  std::array<images::Plane, 3> lo, hi;
 };
 
-Intervals referenceIntervals(const LayeredImage& reference) {
+Intervals referenceIntervals(const images::LayeredImage& reference) {
   Intervals out;
-  const bool lod = reference.hasChannel(channelOf(layers::kColorLodMin, "R")) &&
-                   reference.hasChannel(channelOf(layers::kColorLodMax, "R"));
+  const bool lod = reference.hasChannel(channelOf(images::layers::kColorLodMin, "R")) &&
+                   reference.hasChannel(channelOf(images::layers::kColorLodMax, "R"));
   const int w = reference.width();
   for (int c = 0; c < 3; ++c) {
-    const auto& ref = reference.channel(channelOf(layers::kColor, kRgb[c]));
+    const auto& ref = reference.channel(channelOf(images::layers::kColor, kRgb[c]));
     if (!lod) {
       out.lo[c] = ref;
       out.hi[c] = ref;
@@ -56,8 +56,8 @@ Intervals referenceIntervals(const LayeredImage& reference) {
     }
     out.lo[c].resize(ref.size());
     out.hi[c].resize(ref.size());
-    const auto& a = reference.channel(channelOf(layers::kColorLodMin, kRgb[c]));
-    const auto& b = reference.channel(channelOf(layers::kColorLodMax, kRgb[c]));
+    const auto& a = reference.channel(channelOf(images::layers::kColorLodMin, kRgb[c]));
+    const auto& b = reference.channel(channelOf(images::layers::kColorLodMax, kRgb[c]));
     forEachRowBlock(reference.height(), [&](int, int y0, int y1) {
       for (std::size_t i = std::size_t(y0) * w; i < std::size_t(y1) * w; ++i) {
         out.lo[c][i] = std::min({ref[i], a[i], b[i]});
@@ -71,8 +71,9 @@ Intervals referenceIntervals(const LayeredImage& reference) {
 // The colour of the image at pixel i as three pointers into its planes.
 struct Rgb {
   const float* c[3];
-  Rgb(const LayeredImage& image) {
-    for (int k = 0; k < 3; ++k) c[k] = image.channel(channelOf(layers::kColor, kRgb[k])).data();
+  Rgb(const images::LayeredImage& image) {
+    for (int k = 0; k < 3; ++k)
+      c[k] = image.channel(channelOf(images::layers::kColor, kRgb[k])).data();
   }
 };
 
@@ -102,7 +103,7 @@ float neighbourhoodDistance(const Rgb& raster, int x, int y, int w, int h, const
   return best;
 }
 
-void checkComparable(const LayeredImage& raster, const LayeredImage& reference) {
+void checkComparable(const images::LayeredImage& raster, const images::LayeredImage& reference) {
   if (raster.width() != reference.width() || raster.height() != reference.height()) {
     throw BadImages("the images differ in size: " + std::to_string(raster.width()) + "x" +
                     std::to_string(raster.height()) + " against " +
@@ -163,15 +164,15 @@ struct Accumulator {
   }
 };
 
-void addErrorLayers(ViewComparison& out, const LayeredImage& raster, const LayeredImage& reference,
-                    const float* mask) {
-  LayeredImage& L = out.layers;
+void addErrorLayers(ViewComparison& out, const images::LayeredImage& raster,
+                    const images::LayeredImage& reference, const float* mask) {
+  images::LayeredImage& L = out.layers;
   const std::size_t n = static_cast<std::size_t>(out.width) * out.height;
   L.addLayer("raster", {"R", "G", "B", "A"});
   L.addLayer("reference", {"R", "G", "B", "A"});
   for (const std::string c : {"R", "G", "B", "A"}) {
-    L.channel("raster." + c) = raster.channel(channelOf(layers::kColor, c));
-    L.channel("reference." + c) = reference.channel(channelOf(layers::kColor, c));
+    L.channel("raster." + c) = raster.channel(channelOf(images::layers::kColor, c));
+    L.channel("reference." + c) = reference.channel(channelOf(images::layers::kColor, c));
   }
   L.addLayer("diff", {"R", "G", "B"});
   L.addLayer("absdiff", {"R", "G", "B"});
@@ -205,46 +206,53 @@ void addErrorLayers(ViewComparison& out, const LayeredImage& raster, const Layer
   });
 }
 
-bool hasAll(const LayeredImage& image, const char* layer, std::initializer_list<const char*> cs) {
+bool hasAll(const images::LayeredImage& image, const char* layer,
+            std::initializer_list<const char*> cs) {
   for (const char* c : cs) {
     if (!image.hasChannel(std::string(layer) + "." + c)) return false;
   }
   return true;
 }
 
-void addAuxLayers(ViewComparison& out, const LayeredImage& raster, const LayeredImage& reference) {
-  const std::string id = channelOf(layers::kObject, "id");
+void addAuxLayers(ViewComparison& out, const images::LayeredImage& raster,
+                  const images::LayeredImage& reference) {
+  const std::string id = channelOf(images::layers::kObject, "id");
   if (!raster.hasChannel(id) || !reference.hasChannel(id) ||
-      !hasAll(raster, layers::kNormal, {"X", "Y", "Z"}) ||
-      !hasAll(reference, layers::kNormal, {"X", "Y", "Z"}) ||
-      !hasAll(raster, layers::kPosition, {"X", "Y", "Z"}) ||
-      !hasAll(reference, layers::kPosition, {"X", "Y", "Z"}) ||
-      !hasAll(raster, layers::kUv, {"U", "V"}) || !hasAll(reference, layers::kUv, {"U", "V"})) {
+      !hasAll(raster, images::layers::kNormal, {"X", "Y", "Z"}) ||
+      !hasAll(reference, images::layers::kNormal, {"X", "Y", "Z"}) ||
+      !hasAll(raster, images::layers::kPosition, {"X", "Y", "Z"}) ||
+      !hasAll(reference, images::layers::kPosition, {"X", "Y", "Z"}) ||
+      !hasAll(raster, images::layers::kUv, {"U", "V"}) ||
+      !hasAll(reference, images::layers::kUv, {"U", "V"})) {
     return;
   }
   AuxStats& s = out.aux;
   s.present = true;
-  LayeredImage& L = out.layers;
+  images::LayeredImage& L = out.layers;
   L.addLayer("normalAngle", {"deg"});
   L.addLayer("positionError", {"Y"});
   L.addLayer("uvError", {"Y"});
   L.addLayer("objectMismatch", {"Y"});
   const auto& ra = raster.channel(id);
   const auto& fa = reference.channel(id);
-  auto ch = [](const LayeredImage& im, const char* layer, const char* c) {
+  auto ch = [](const images::LayeredImage& im, const char* layer, const char* c) {
     return im.channel(std::string(layer) + "." + c).data();
   };
-  const float* rn[3] = {ch(raster, layers::kNormal, "X"), ch(raster, layers::kNormal, "Y"),
-                        ch(raster, layers::kNormal, "Z")};
-  const float* fn[3] = {ch(reference, layers::kNormal, "X"), ch(reference, layers::kNormal, "Y"),
-                        ch(reference, layers::kNormal, "Z")};
-  const float* rp[3] = {ch(raster, layers::kPosition, "X"), ch(raster, layers::kPosition, "Y"),
-                        ch(raster, layers::kPosition, "Z")};
-  const float* fp[3] = {ch(reference, layers::kPosition, "X"),
-                        ch(reference, layers::kPosition, "Y"),
-                        ch(reference, layers::kPosition, "Z")};
-  const float* ru[2] = {ch(raster, layers::kUv, "U"), ch(raster, layers::kUv, "V")};
-  const float* fu[2] = {ch(reference, layers::kUv, "U"), ch(reference, layers::kUv, "V")};
+  const float* rn[3] = {ch(raster, images::layers::kNormal, "X"),
+                        ch(raster, images::layers::kNormal, "Y"),
+                        ch(raster, images::layers::kNormal, "Z")};
+  const float* fn[3] = {ch(reference, images::layers::kNormal, "X"),
+                        ch(reference, images::layers::kNormal, "Y"),
+                        ch(reference, images::layers::kNormal, "Z")};
+  const float* rp[3] = {ch(raster, images::layers::kPosition, "X"),
+                        ch(raster, images::layers::kPosition, "Y"),
+                        ch(raster, images::layers::kPosition, "Z")};
+  const float* fp[3] = {ch(reference, images::layers::kPosition, "X"),
+                        ch(reference, images::layers::kPosition, "Y"),
+                        ch(reference, images::layers::kPosition, "Z")};
+  const float* ru[2] = {ch(raster, images::layers::kUv, "U"), ch(raster, images::layers::kUv, "V")};
+  const float* fu[2] = {ch(reference, images::layers::kUv, "U"),
+                        ch(reference, images::layers::kUv, "V")};
   auto& angle = L.channel("normalAngle.deg");
   auto& pos = L.channel("positionError.Y");
   auto& uv = L.channel("uvError.Y");
@@ -319,12 +327,12 @@ void addAuxLayers(ViewComparison& out, const LayeredImage& raster, const Layered
 // eight street views at 640x360, day and night: 1.13 million stable pixels with a LOD range,
 // 110 000 to 199 000 per view), the rasterizer lies at most 7.5e-7 outside the range, 1 300x
 // under the strict threshold.
-std::vector<char> supplementaryUnstable(const LayeredImage& reference, const float* mask,
+std::vector<char> supplementaryUnstable(const images::LayeredImage& reference, const float* mask,
                                         bool edgeRule, const Intervals& iv, ViewComparison& out) {
   const int w = reference.width(), h = reference.height();
   const std::size_t n = static_cast<std::size_t>(w) * h;
   std::vector<char> extra(n, 0);
-  const std::string idName = channelOf(layers::kObject, "id");
+  const std::string idName = channelOf(images::layers::kObject, "id");
   const float* id = reference.hasChannel(idName) ? reference.channel(idName).data() : nullptr;
   const Rgb f(reference);
   const auto black = [&](std::size_t q) {
@@ -391,7 +399,8 @@ std::array<float, 3> heatColor(float error) {
   return c;
 }
 
-std::vector<float> neighbourhoodError(const LayeredImage& raster, const LayeredImage& candidate) {
+std::vector<float> neighbourhoodError(const images::LayeredImage& raster,
+                                      const images::LayeredImage& candidate) {
   checkComparable(raster, candidate);
   const int w = raster.width(), h = raster.height();
   const Intervals iv = referenceIntervals(candidate);
@@ -406,21 +415,21 @@ std::vector<float> neighbourhoodError(const LayeredImage& raster, const LayeredI
   return out;
 }
 
-ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& reference,
-                            const Thresholds& thresholds) {
+ViewComparison compareViews(const images::LayeredImage& raster,
+                            const images::LayeredImage& reference, const Thresholds& thresholds) {
   checkComparable(raster, reference);
   ViewComparison out;
   out.width = raster.width();
   out.height = raster.height();
-  out.layers = LayeredImage(out.width, out.height);
+  out.layers = images::LayeredImage(out.width, out.height);
   const int w = out.width, h = out.height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
 
   // The reference's mask and ids where it has them (all stable, all sky where it has not).
-  const std::string maskName = channelOf(layers::kMask, "bits");
+  const std::string maskName = channelOf(images::layers::kMask, "bits");
   const std::vector<float> noMask(reference.hasChannel(maskName) ? 0 : n, 0.0f);
   const float* mask = noMask.empty() ? reference.channel(maskName).data() : noMask.data();
-  const std::string idName = channelOf(layers::kObject, "id");
+  const std::string idName = channelOf(images::layers::kObject, "id");
   const std::vector<float> noIds(reference.hasChannel(idName) ? 0 : n, -1.0f);
   const float* ids = noIds.empty() ? reference.channel(idName).data() : noIds.data();
 

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/render_layers.hpp"
 
 namespace truelight::reports {
 
@@ -34,7 +34,7 @@ std::string sci(double v) {
   return s.str();
 }
 
-bool isBlack(const LayeredImage& image, std::size_t i) {
+bool isBlack(const images::LayeredImage& image, std::size_t i) {
   for (const char* c : {"color.R", "color.G", "color.B"}) {
     if (std::abs(image.channel(c)[i]) > 1e-6f) return false;
   }
@@ -43,20 +43,20 @@ bool isBlack(const LayeredImage& image, std::size_t i) {
 
 // Region causes that no hypothesis of the reference models: glass order (E5) and outlines
 // (E6-E9). Each is a candidate when most failing pixels lie in its region.
-void addRegionCauses(const LayeredImage& raster, const LayeredImage& reference,
+void addRegionCauses(const images::LayeredImage& raster, const images::LayeredImage& reference,
                      const ViewComparison& comparison, const std::vector<float>& base,
                      std::vector<Candidate>& out) {
   const std::size_t n = comparison.error.size();
-  const std::string maskName = std::string(layers::kMask) + ".bits";
+  const std::string maskName = std::string(images::layers::kMask) + ".bits";
   if (!reference.hasChannel(maskName)) return;
   const auto& mask = reference.channel(maskName);
   std::vector<char> glass(n, 0), outline(n, 0);
   long long failing = 0, inGlass = 0, inOutline = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const unsigned bits = static_cast<unsigned>(mask[i]);
-    glass[i] = (bits & layers::mask::kGlass) != 0;
+    glass[i] = (bits & images::layers::mask::kGlass) != 0;
     outline[i] =
-        (bits & layers::mask::kOutline) != 0 || isBlack(raster, i) != isBlack(reference, i);
+        (bits & images::layers::mask::kOutline) != 0 || isBlack(raster, i) != isBlack(reference, i);
     if (base[i] <= 1e-3f) continue;
     ++failing;
     inGlass += glass[i];
@@ -94,8 +94,8 @@ std::string criterionOf(const std::string& h) {
   return "unknown";
 }
 
-std::string specularModelOf(const LayeredImage& raster, const LayeredImage& phong,
-                            const LayeredImage& blinn) {
+std::string specularModelOf(const images::LayeredImage& raster, const images::LayeredImage& phong,
+                            const images::LayeredImage& blinn) {
   long long nearPhong = 0, nearBlinn = 0;
   const std::size_t n = static_cast<std::size_t>(raster.width()) * raster.height();
   for (std::size_t i = 0; i < n; ++i) {
@@ -115,7 +115,7 @@ std::string specularModelOf(const LayeredImage& raster, const LayeredImage& phon
   return nearPhong >= nearBlinn ? "Phong" : "Blinn";
 }
 
-Diagnosis diagnose(const LayeredImage& raster, const LayeredImage& reference,
+Diagnosis diagnose(const images::LayeredImage& raster, const images::LayeredImage& reference,
                    const ViewComparison& comparison, const std::vector<std::string>& hypotheses,
                    const HypothesisRenderer& render, const Thresholds& thresholds) {
   Diagnosis d;
@@ -125,7 +125,7 @@ Diagnosis diagnose(const LayeredImage& raster, const LayeredImage& reference,
   std::vector<std::pair<Candidate, std::vector<float>>> singles;
   std::vector<std::string> passing;
   for (const std::string& h : hypotheses) {
-    const LayeredImage image = render(h);
+    const images::LayeredImage image = render(h);
     if (h == "blinn") d.specularModel = specularModelOf(raster, reference, image);
     std::vector<float> e = neighbourhoodError(raster, image);
     // A hypothesis whose render the raster passes against explains it, however small the

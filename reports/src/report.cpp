@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 
 namespace truelight::reports {
 
@@ -30,14 +30,14 @@ void writeTextFile(const fs::path& file, const std::string& text) {
     if (!out) {
       std::error_code ignored;
       fs::remove(temp, ignored);
-      throw ImageIoError(file.string() + ": cannot write");
+      throw images::ImageIoError(file.string() + ": cannot write");
     }
   }
   std::error_code ec;
   fs::rename(temp, file, ec);
   if (ec) {
     fs::remove(temp, ec);
-    throw ImageIoError(file.string() + ": cannot rename into place: " + ec.message());
+    throw images::ImageIoError(file.string() + ": cannot rename into place: " + ec.message());
   }
 }
 
@@ -295,13 +295,13 @@ void prepareOutputDir(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
-    throw ImageIoError(dir.string() + ": cannot create the output folder" +
-                       (ec ? ": " + ec.message() : std::string()));
+    throw images::ImageIoError(dir.string() + ": cannot create the output folder" +
+                               (ec ? ": " + ec.message() : std::string()));
   }
   const fs::path probe = dir / ".truelight-write-probe";
   {
     std::ofstream out(probe);
-    if (!out) throw ImageIoError(dir.string() + ": the output folder cannot be written");
+    if (!out) throw images::ImageIoError(dir.string() + ": the output folder cannot be written");
   }
   fs::remove(probe, ec);
 }
@@ -311,7 +311,7 @@ void writeViewFiles(const fs::path& dir, ViewResult& view) {
   view.rasterPng = view.name + "-raster.png";
   view.referencePng = view.name + "-reference.png";
   view.heatPng = view.name + "-heat.png";
-  const LayeredImage& L = view.comparison.layers;
+  const images::LayeredImage& L = view.comparison.layers;
   // The four files are independent: the previews are written while the EXR is compressed (on
   // OpenEXR's threads). RLE: measured on a 1280x720 view's 24 error layers, 164 ms for 30 MB,
   // where ZIP took 390 ms (level 1) to 900 ms (level 6) for 11 MB and PIZ 1.2 s for 21 MB.
@@ -319,12 +319,13 @@ void writeViewFiles(const fs::path& dir, ViewResult& view) {
       {&view.rasterPng, "raster"}, {&view.referencePng, "reference"}, {&view.heatPng, "heat"}};
   std::vector<std::future<void>> previews;
   for (const auto& png : pngs) {
-    previews.push_back(std::async(
-        std::launch::async, [&dir, &L, png] { writePngPreview(dir / *png.first, L, png.second); }));
+    previews.push_back(std::async(std::launch::async, [&dir, &L, png] {
+      images::writePngPreview(dir / *png.first, L, png.second);
+    }));
   }
   std::exception_ptr failure;
   try {
-    writeExr(dir / view.exrFile, L, ExrCompression::kRle);
+    images::writeExr(dir / view.exrFile, L, images::ExrCompression::kRle);
   } catch (...) {
     failure = std::current_exception();
   }

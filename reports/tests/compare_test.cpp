@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "truelight/images/render_layers.hpp"
 #include "truelight/reports/compare.hpp"
 #include "truelight/reports/diagnosis.hpp"
-#include "truelight/reports/render_layers.hpp"
 #include "truelight/reports/report.hpp"
 #include "truelight/reports/suite.hpp"
 #include "truelight/reports/thresholds.hpp"
@@ -24,9 +24,9 @@ namespace fs = std::filesystem;
 constexpr int kW = 8, kH = 6;
 
 // A grey render, every pixel object 0, with the reference's layers (mask all stable).
-LayeredImage grey(float value, bool reference) {
-  LayeredImage image =
-      reference ? layers::makeReferenceImage(kW, kH, false) : layers::makeRenderImage(kW, kH);
+images::LayeredImage grey(float value, bool reference) {
+  images::LayeredImage image = reference ? images::layers::makeReferenceImage(kW, kH, false)
+                                         : images::layers::makeRenderImage(kW, kH);
   for (const char* c : {"color.R", "color.G", "color.B"})
     std::fill(image.channel(c).begin(), image.channel(c).end(), value);
   std::fill(image.channel("color.A").begin(), image.channel("color.A").end(), 1.0f);
@@ -62,7 +62,7 @@ TEST(Compare, IdenticalImagesPassWithZeroError) {
 }
 
 TEST(Compare, OneStablePixelOffFailsAndIsLocated) {
-  LayeredImage raster = grey(0.5f, false);
+  images::LayeredImage raster = grey(0.5f, false);
   raster.channel("color.G")[at(3, 2)] = 0.51f;
   const ViewComparison c = compareViews(raster, grey(0.5f, true), Thresholds{});
   EXPECT_FALSE(c.pass);
@@ -77,8 +77,8 @@ TEST(Compare, OneStablePixelOffFailsAndIsLocated) {
 }
 
 TEST(Compare, UnstablePixelPassesWhenANeighbourMatches) {
-  LayeredImage raster = grey(0.5f, false);
-  LayeredImage reference = grey(0.5f, true);
+  images::LayeredImage raster = grey(0.5f, false);
+  images::LayeredImage reference = grey(0.5f, true);
   // An edge: the reference is white from x = 4 on, the raster from x = 3 (one pixel off).
   for (int y = 0; y < kH; ++y) {
     for (int x = 3; x < kW; ++x) {
@@ -91,7 +91,7 @@ TEST(Compare, UnstablePixelPassesWhenANeighbourMatches) {
         }
       }
     }
-    reference.channel("mask.bits")[at(3, y)] = float(layers::mask::kEdge);
+    reference.channel("mask.bits")[at(3, y)] = float(images::layers::mask::kEdge);
   }
   const ViewComparison c = compareViews(raster, reference, Thresholds{});
   EXPECT_TRUE(c.pass);
@@ -107,7 +107,7 @@ TEST(Compare, UnstablePixelPassesWhenANeighbourMatches) {
 // mask that calls the pixel stable is believed (strict: fails); an image without a mask gets the
 // neighbourhood tolerance at its edges (passes).
 TEST(Compare, EdgesAreLooseOnlyWhereTheReferenceHasNoMask) {
-  const auto edged = [](LayeredImage image, int from) {
+  const auto edged = [](images::LayeredImage image, int from) {
     for (int y = 0; y < kH; ++y) {
       for (int x = from; x < kW; ++x) {
         for (const char* c : {"color.R", "color.G", "color.B"}) image.channel(c)[at(x, y)] = 1.0f;
@@ -116,11 +116,11 @@ TEST(Compare, EdgesAreLooseOnlyWhereTheReferenceHasNoMask) {
     }
     return image;
   };
-  const LayeredImage raster = edged(grey(0.5f, false), 3);
+  const images::LayeredImage raster = edged(grey(0.5f, false), 3);
   const ViewComparison withoutMask = compareViews(raster, edged(grey(0.5f, false), 4), {});
   EXPECT_TRUE(withoutMask.pass);
   EXPECT_EQ(withoutMask.edgeUnstable, 2 * kH);  // columns 3 and 4
-  LayeredImage reference = edged(grey(0.5f, true), 4);
+  images::LayeredImage reference = edged(grey(0.5f, true), 4);
   for (const char* l : {"colorLodMin", "colorLodMax"}) {
     for (const char* c : {".R", ".G", ".B", ".A"}) {
       reference.channel(std::string(l) + c) = reference.channel(std::string("color") + c);
@@ -133,12 +133,12 @@ TEST(Compare, EdgesAreLooseOnlyWhereTheReferenceHasNoMask) {
 }
 
 TEST(Compare, LodRangeAcceptsAnythingBetween) {
-  LayeredImage reference = grey(0.5f, true);
+  images::LayeredImage reference = grey(0.5f, true);
   for (const char* c : {"colorLodMin.R", "colorLodMin.G", "colorLodMin.B"})
     reference.channel(c)[at(1, 1)] = 0.4f;
   for (const char* c : {"colorLodMax.R", "colorLodMax.G", "colorLodMax.B"})
     reference.channel(c)[at(1, 1)] = 0.6f;
-  LayeredImage raster = grey(0.5f, false);
+  images::LayeredImage raster = grey(0.5f, false);
   for (const char* c : {"color.R", "color.G", "color.B"}) raster.channel(c)[at(1, 1)] = 0.58f;
   const ViewComparison c = compareViews(raster, reference, Thresholds{});
   EXPECT_TRUE(c.pass);
@@ -149,12 +149,12 @@ TEST(Compare, LodRangeAcceptsAnythingBetween) {
 
 TEST(Compare, LodRangePixelsAreJudgedStrictly) {
   // 0.02 outside the range: within the neighbourhood tolerance (0.05), over the strict 1e-3.
-  LayeredImage reference = grey(0.5f, true);
+  images::LayeredImage reference = grey(0.5f, true);
   for (const char* c : {"colorLodMin.R", "colorLodMin.G", "colorLodMin.B"})
     reference.channel(c)[at(1, 1)] = 0.4f;
   for (const char* c : {"colorLodMax.R", "colorLodMax.G", "colorLodMax.B"})
     reference.channel(c)[at(1, 1)] = 0.6f;
-  LayeredImage raster = grey(0.5f, false);
+  images::LayeredImage raster = grey(0.5f, false);
   raster.channel("color.G")[at(1, 1)] = 0.62f;
   const ViewComparison c = compareViews(raster, reference, Thresholds{});
   EXPECT_FALSE(c.pass);
@@ -165,7 +165,7 @@ TEST(Compare, LodRangePixelsAreJudgedStrictly) {
 }
 
 TEST(Compare, NonFiniteRasterIsAnError) {
-  LayeredImage raster = grey(0.5f, false);
+  images::LayeredImage raster = grey(0.5f, false);
   raster.channel("color.R")[at(0, 0)] = std::numeric_limits<float>::quiet_NaN();
   const ViewComparison c = compareViews(raster, grey(0.5f, true), Thresholds{});
   EXPECT_FALSE(c.pass);
@@ -173,8 +173,8 @@ TEST(Compare, NonFiniteRasterIsAnError) {
 }
 
 TEST(Compare, DifferentSizesOrMissingChannelsAreRefused) {
-  EXPECT_THROW(compareViews(LayeredImage(3, 3), grey(0.5f, true), Thresholds{}), BadImages);
-  LayeredImage noColor(kW, kH);
+  EXPECT_THROW(compareViews(images::LayeredImage(3, 3), grey(0.5f, true), Thresholds{}), BadImages);
+  images::LayeredImage noColor(kW, kH);
   noColor.addLayer("color", {"R", "G", "B"});
   EXPECT_THROW(compareViews(noColor, grey(0.5f, true), Thresholds{}), BadImages);
 }
@@ -188,8 +188,8 @@ TEST(Heat, BlackAtZeroRedNearOneWhiteAbove) {
 }
 
 TEST(Diagnosis, RanksTheHypothesisThatExplainsTheRaster) {
-  const LayeredImage reference = grey(0.5f, true);
-  const LayeredImage raster = grey(0.7f, false);
+  const images::LayeredImage reference = grey(0.5f, true);
+  const images::LayeredImage raster = grey(0.7f, false);
   const ViewComparison c = compareViews(raster, reference, Thresholds{});
   const auto render = [](const std::string& h) {
     return grey(h == "no-attenuation" ? 0.7f : 0.3f, true);
@@ -203,8 +203,8 @@ TEST(Diagnosis, RanksTheHypothesisThatExplainsTheRaster) {
 }
 
 TEST(Diagnosis, SaysPlainlyWhenNothingExplains) {
-  const LayeredImage reference = grey(0.5f, true);
-  const LayeredImage raster = grey(0.9f, false);
+  const images::LayeredImage reference = grey(0.5f, true);
+  const images::LayeredImage raster = grey(0.9f, false);
   const ViewComparison c = compareViews(raster, reference, Thresholds{});
   const auto render = [](const std::string&) { return grey(0.55f, true); };
   const Diagnosis d = diagnose(raster, reference, c, {"no-cel", "gouraud"}, render, Thresholds{});
@@ -228,7 +228,7 @@ TEST(Report, WritesJsonJunitHtmlAndViewFiles) {
   v.variant = "default";
   v.camera = "main";
   v.name = "plane-default-main";
-  LayeredImage raster = grey(0.5f, false);
+  images::LayeredImage raster = grey(0.5f, false);
   raster.channel("color.R")[0] = 0.9f;
   v.comparison = compareViews(raster, grey(0.5f, true), Thresholds{});
   v.objectNames = {"floor"};
@@ -248,13 +248,13 @@ TEST(Report, WritesJsonJunitHtmlAndViewFiles) {
   const std::string page((std::istreambuf_iterator<char>(html)), {});
   EXPECT_NE(page.find("test &lt;report&gt;"), std::string::npos);
   EXPECT_EQ(page.find("http"), std::string::npos) << "the page must not reach the network";
-  const LayeredImage back = readImage(dir / "plane-default-main.exr");
+  const images::LayeredImage back = images::readImage(dir / "plane-default-main.exr");
   EXPECT_FLOAT_EQ(back.channel("diff.R")[0], 0.4f);
   fs::remove_all(dir);
 }
 
 TEST(Report, UnwritableFolderIsRefused) {
-  EXPECT_THROW(prepareOutputDir("/proc/truelight-cannot-be-here"), ImageIoError);
+  EXPECT_THROW(prepareOutputDir("/proc/truelight-cannot-be-here"), images::ImageIoError);
 }
 
 TEST(Suite, TheProjectSuiteAndThresholdsLoad) {

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "truelight/images/render_layers.hpp"
 #include "truelight/reports/compare.hpp"
-#include "truelight/reports/render_layers.hpp"
 #include "truelight/reports/report.hpp"
 
 namespace truelight::reports {
@@ -21,9 +21,9 @@ namespace fs = std::filesystem;
 constexpr const char* kChromium = "/usr/bin/chromium";
 
 // A 64x48 render with a gradient, so that previews and the screenshot have content.
-LayeredImage gradient(bool reference, float shift) {
-  LayeredImage image =
-      reference ? layers::makeReferenceImage(64, 48, false) : layers::makeRenderImage(64, 48);
+images::LayeredImage gradient(bool reference, float shift) {
+  images::LayeredImage image = reference ? images::layers::makeReferenceImage(64, 48, false)
+                                         : images::layers::makeRenderImage(64, 48);
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 64; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * 64 + x;
@@ -88,7 +88,7 @@ TEST(HtmlReport, OpensFromDiskInHeadlessChromium) {
                                                  " --window-size=1280,900 file://" + page.string())
                             .c_str()),
             0);
-  const LayeredImage png = readImage(shot);
+  const images::LayeredImage png = images::readImage(shot);
   EXPECT_EQ(png.width(), 1280);
   EXPECT_EQ(png.height(), 900);
   // Non-blank: the page background is near-white; the previews and headings are not.
@@ -137,7 +137,7 @@ TEST(HtmlReport, ShowsTheSweepsChartsWithImagesThatLoad) {
     c.png = "sweep/" + c.name + ".png";
     c.svg = "sweep/" + c.name + ".svg";
     if (c.name != "stability-missing") {
-      writePngPreview(report / c.png, gradient(false, 0.0f), "color");
+      images::writePngPreview(report / c.png, gradient(false, 0.0f), "color");
       std::ofstream(report / c.svg) << "<svg xmlns=\"http://www.w3.org/2000/svg\"/>";
     }
     sweep.charts.push_back(c);

@@ -21,8 +21,8 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
-#include "truelight/reports/plane_allocator.hpp"
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/plane_allocator.hpp"
+#include "truelight/images/render_layers.hpp"
 #include "truelight/rt_reference/camera_model.hpp"
 #include "truelight/rt_reference/embree_device.hpp"
 #include "truelight/rt_reference/light_rig.hpp"
@@ -41,8 +41,8 @@ namespace truelight::rt {
 namespace {
 
 namespace sh = shading;
-namespace layers = reports::layers;
-namespace mask = reports::layers::mask;
+namespace layers = images::layers;
+namespace mask = images::layers::mask;
 
 // One 16-wide packet: TILE_W x TILE_H pixels.
 constexpr int kTileW = 4, kTileH = 4;
@@ -1032,7 +1032,7 @@ struct EdgeIds {
   std::int32_t glassSurface = -1, glassTriangle = -1;
 };
 // One per pixel (22 MB at 1280x720): in huge pages where the kernel gives them.
-using EdgeIdPlane = std::vector<EdgeIds, reports::PlaneAllocator<EdgeIds>>;
+using EdgeIdPlane = std::vector<EdgeIds, images::PlaneAllocator<EdgeIds>>;
 
 // The opaque fragment is shaded into the pixel's own Shaded part (a copy of it from a Shaded of
 // its own was a measurable store-to-load stall).
@@ -1855,11 +1855,11 @@ struct Planes {
   float* supersampled[4];
 };
 
-float* plane(reports::LayeredImage& image, const char* layer, const char* channel) {
+float* plane(images::LayeredImage& image, const char* layer, const char* channel) {
   return image.channel(std::string(layer) + "." + channel).data();
 }
 
-Planes planesOf(reports::LayeredImage& image, bool supersampled) {
+Planes planesOf(images::LayeredImage& image, bool supersampled) {
   Planes p{};
   const char* rgba[4] = {"R", "G", "B", "A"};
   const char* xyz[3] = {"X", "Y", "Z"};
@@ -2054,21 +2054,21 @@ ReferenceRenderer::ReferenceRenderer(const scenes::Scene& scene, const Reference
 
 ReferenceRenderer::~ReferenceRenderer() = default;
 
-reports::LayeredImage renderReference(const scenes::Scene& scene, int camera, int width, int height,
-                                      const ReferenceSettings& settings) {
+images::LayeredImage renderReference(const scenes::Scene& scene, int camera, int width, int height,
+                                     const ReferenceSettings& settings) {
   validate(scene, camera, settings);
   const CameraModel checked(scene.cameras[camera], width, height);  // refuse before building
   return ReferenceRenderer(scene, settings).render(camera, width, height);
 }
 
-reports::LayeredImage ReferenceRenderer::render(int camera, int width, int height) const {
-  reports::LayeredImage image(1, 1);
+images::LayeredImage ReferenceRenderer::render(int camera, int width, int height) const {
+  images::LayeredImage image(1, 1);
   render(camera, width, height, image);
   return image;
 }
 
 void ReferenceRenderer::render(int cameraIndex, int width, int height,
-                               reports::LayeredImage& image) const {
+                               images::LayeredImage& image) const {
   const scenes::Scene& scene = *scene_;
   const ReferenceSettings& settings = settings_;
   validate(scene, cameraIndex, settings);

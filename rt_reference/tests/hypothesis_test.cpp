@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "test_scenes.hpp"
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/render_layers.hpp"
 #include "truelight/rt_reference/camera_model.hpp"
 #include "truelight/rt_reference/light_rig.hpp"
 #include "truelight/rt_reference/reference_renderer.hpp"
@@ -19,7 +19,7 @@ namespace {
 
 using testing::pixel;
 using testing::value;
-namespace layers = reports::layers;
+namespace layers = images::layers;
 
 constexpr int kWidth = 160, kHeight = 90;
 
@@ -27,15 +27,15 @@ scenes::Scene load(const std::string& file, const std::string& variant) {
   return scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/" + file, variant);
 }
 
-reports::LayeredImage render(const scenes::Scene& scene, const std::string& hypothesis,
-                             int camera = 0) {
+images::LayeredImage render(const scenes::Scene& scene, const std::string& hypothesis,
+                            int camera = 0) {
   ReferenceSettings settings;
   settings.hypothesis = parseHypothesis(hypothesis);
   return renderReference(scene, camera, kWidth, kHeight, settings);
 }
 
 // Counts the pixels whose colour changed; each changed pixel must satisfy `allowed`.
-int changedPixels(const reports::LayeredImage& nominal, const reports::LayeredImage& changed,
+int changedPixels(const images::LayeredImage& nominal, const images::LayeredImage& changed,
                   const std::function<bool(int, int)>& allowed, const std::string& what) {
   int count = 0;
   for (int y = 0; y < nominal.height(); ++y) {
@@ -50,7 +50,7 @@ int changedPixels(const reports::LayeredImage& nominal, const reports::LayeredIm
   return count;
 }
 
-bool onObject(const reports::LayeredImage& image, int x, int y) {
+bool onObject(const images::LayeredImage& image, int x, int y) {
   return value(image, "object.id", x, y) >= 0.0f;
 }
 
@@ -81,8 +81,8 @@ class EveryHypothesis : public ::testing::TestWithParam<Case> {};
 TEST_P(EveryHypothesis, ChangesObjectsOnly) {
   const Case c = GetParam();
   const scenes::Scene scene = load(c.file, c.variant);
-  const reports::LayeredImage nominal = render(scene, "none");
-  const reports::LayeredImage changed = render(scene, c.hypothesis);
+  const images::LayeredImage nominal = render(scene, "none");
+  const images::LayeredImage changed = render(scene, c.hypothesis);
   const int count = changedPixels(
       nominal, changed, [&](int x, int y) { return onObject(nominal, x, y); }, c.hypothesis);
   EXPECT_GT(count, 0) << c.hypothesis << " changed nothing";
@@ -115,8 +115,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Hypothesis, NoAttenuationChangesOnlyPixelsFartherThanSevenFromASpot) {
   const scenes::Scene scene = load("street/street.json", "night");
-  const reports::LayeredImage nominal = render(scene, "none");
-  const reports::LayeredImage changed = render(scene, "no-attenuation");
+  const images::LayeredImage nominal = render(scene, "none");
+  const images::LayeredImage changed = render(scene, "no-attenuation");
   const CameraModel camera(scene.cameras[0], kWidth, kHeight);
   const LightRig rig = makeLightRig(scene, camera.viewFromWorld(), {});
   const auto far = [&](int x, int y) {
@@ -137,8 +137,8 @@ TEST(Hypothesis, NoAttenuationChangesOnlyPixelsFartherThanSevenFromASpot) {
 
 TEST(Hypothesis, NoTextureChangesOnlyTexturedObjects) {
   const scenes::Scene scene = load("street/street.json", "default");
-  const reports::LayeredImage nominal = render(scene, "none");
-  const reports::LayeredImage changed = render(scene, "no-texture");
+  const images::LayeredImage nominal = render(scene, "none");
+  const images::LayeredImage changed = render(scene, "no-texture");
   const auto textured = [&](int x, int y) {
     const int id = static_cast<int>(value(nominal, "object.id", x, y));
     return id >= 0 && scene.objects[id].texture != scenes::kNoIndex;
@@ -148,8 +148,8 @@ TEST(Hypothesis, NoTextureChangesOnlyTexturedObjects) {
 
 TEST(Hypothesis, StaleMaterialChangesOnlyObjectsWhosePredecessorDiffers) {
   const scenes::Scene scene = load("street/street.json", "default");
-  const reports::LayeredImage nominal = render(scene, "none");
-  const reports::LayeredImage changed = render(scene, "stale-material");
+  const images::LayeredImage nominal = render(scene, "none");
+  const images::LayeredImage changed = render(scene, "stale-material");
   // The previous drawable object in scene order, as the hypothesis defines it.
   std::vector<int> previous(scene.objects.size(), scenes::kNoIndex);
   int last = scenes::kNoIndex;

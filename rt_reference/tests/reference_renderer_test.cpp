@@ -10,7 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "test_scenes.hpp"
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/render_layers.hpp"
 #include "truelight/rt_reference/camera_model.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 #include "truelight/scenes/texture_io.hpp"
@@ -19,7 +19,7 @@ namespace truelight::rt {
 namespace {
 
 using namespace testing;
-namespace layers = reports::layers;
+namespace layers = images::layers;
 
 constexpr double kExact = 2e-6;  // float outputs of order 1
 
@@ -57,7 +57,7 @@ scenes::SpotLight spotLight(const char* name, glm::vec3 position, glm::vec3 dire
 TEST(ReferenceRenderer, PlaneLitHeadOnBySunHasItsExactColour) {
   const glm::vec3 ka(0.3f, 0.5f, 0.7f), kd(0.9f, 0.6f, 0.2f);
   const scenes::Scene scene = headOnSquare(ka, kd);
-  const reports::LayeredImage image = renderReference(scene, 0, 33, 33, {});
+  const images::LayeredImage image = renderReference(scene, 0, 33, 33, {});
   // N.L = 1 lands on the top cel band (floor(4) / 4 = 1): ga ka + sun.ambient ka + sun.diffuse kd.
   const glm::dvec3 expected = glm::dvec3(scene.lights.globalAmbient) * glm::dvec3(ka) +
                               0.2 * glm::dvec3(ka) + 0.7 * glm::dvec3(kd);
@@ -86,7 +86,7 @@ TEST(ReferenceRenderer, VeryShinyHighlightIsMaskedAsIllConditioned) {
     scene.materials[0].specular = glm::vec3(1.0f);
     scene.materials[0].shininess = shininess;
     scene.lights.sun->specular = glm::vec3(1.0f);
-    const reports::LayeredImage image = renderReference(scene, 0, 33, 33, {});
+    const images::LayeredImage image = renderReference(scene, 0, 33, 33, {});
     return static_cast<unsigned>(value(image, "mask.bits", x, y)) & layers::mask::kSpecularPower;
   };
   EXPECT_NE(powerBits(10000.0f, 16, 16), 0u);  // the highlight's centre: x^s near 1
@@ -110,7 +110,7 @@ TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
     settings.celLevels = 0;  // the plain highlight (4 cel bands would round it to 0 here)
     return renderReference(scene, 0, 33, 33, settings);
   };
-  const reports::LayeredImage grazing = render(0.0f), lit = render(5e-5f), dark = render(-5e-5f);
+  const images::LayeredImage grazing = render(0.0f), lit = render(5e-5f), dark = render(-5e-5f);
   int flagged = 0;
   double widest = 0.0;
   for (int y = 0; y < 33; ++y) {
@@ -120,10 +120,10 @@ TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
       ASSERT_NE(bits & layers::mask::kTerminator, 0u) << x << "," << y;
       ++flagged;
       // Each render's range holds both sides' colours (N.L = +-5e-5 is flagged too).
-      for (const reports::LayeredImage* range : {&grazing, &lit, &dark}) {
+      for (const images::LayeredImage* range : {&grazing, &lit, &dark}) {
         const glm::dvec4 low = pixel(*range, layers::kColorLodMin, x, y);
         const glm::dvec4 high = pixel(*range, layers::kColorLodMax, x, y);
-        for (const reports::LayeredImage* side : {&lit, &dark}) {
+        for (const images::LayeredImage* side : {&lit, &dark}) {
           const glm::dvec4 c = pixel(*side, layers::kColor, x, y);
           for (int k = 0; k < 3; ++k) {
             EXPECT_LE(low[k], c[k] + 1e-6) << x << "," << y;
@@ -155,7 +155,7 @@ TEST(ReferenceRenderer, SpotBeyondItsAttenuationSetsNoTerminatorBit) {
     return renderReference(scene, 0, 33, 33, settings);
   };
   // The square spans x and y in [-2, 2]: the spot 3 to 7.3 units from it, then 11 to 15.1.
-  const reports::LayeredImage nearSpot = render(-5.0f), farSpot = render(-13.0f);
+  const images::LayeredImage nearSpot = render(-5.0f), farSpot = render(-13.0f);
   int covered = 0, nearFlagged = 0;
   for (int y = 0; y < 33; ++y) {
     for (int x = 0; x < 33; ++x) {
@@ -184,7 +184,7 @@ TEST(ReferenceRenderer, ThinObjectFightsWithItselfAtATinyNearPlane) {
     const int box = addMesh(scene, scenes::makeBox({60.0f, 60.0f, 0.02f}));
     addObject(scene, "slab", box, 0, {translate({0.0, 0.0, -50.0})});
     scene.cameras[0].near = near;
-    const reports::LayeredImage image = renderReference(scene, 0, 17, 17, {});
+    const images::LayeredImage image = renderReference(scene, 0, 17, 17, {});
     int flagged = 0;
     for (int y = 6; y <= 10; ++y) {
       for (int x = 6; x <= 10; ++x) {
@@ -212,7 +212,7 @@ TEST(ReferenceRenderer, HiddenDecalFightsExactlyWhereItLies) {
             {translate({-40.0, 0.0, -10.0})});
   addObject(scene, "decal", addMesh(scene, handBuiltSquare(2.0f)), m,
             {translate({5.0, 0.0, -10.00001})});
-  const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+  const images::LayeredImage image = renderReference(scene, 0, 64, 64, {});
   // The decal spans x in [3, 7], y in [-2, 2] at depth 10: pixels [41.6, 54.4] x [25.6, 38.4].
   int flagged = 0;
   for (int y = 0; y < 64; ++y) {
@@ -255,7 +255,7 @@ int sliverEdgePixels(double gap, bool hidden) {
   }
   wall.indices = {0, 1, 2, 0, 2, 3};
   addObject(scene, "wall", addMesh(scene, wall), m, {});
-  const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+  const images::LayeredImage image = renderReference(scene, 0, 64, 64, {});
   int sliverPixels = 0, flagged = 0;
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
@@ -299,7 +299,7 @@ int wedgeFlags(bool throughNearPlane) {
   }
   wedge.indices = {0, 1, 2};
   addObject(scene, "wedge", addMesh(scene, wedge), m, {});
-  const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+  const images::LayeredImage image = renderReference(scene, 0, 64, 64, {});
   int flagged = 0;
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
@@ -325,7 +325,7 @@ TEST(ReferenceRenderer, PixelOutsideEveryConeIsAmbientOnly) {
                                      {0.5f, 1.0f, 1.0f});  // up, away from the square
   spot.exponent = 2.0f;
   scene.lights.spots.push_back(spot);
-  const reports::LayeredImage image = renderReference(scene, 0, 17, 17, {});
+  const images::LayeredImage image = renderReference(scene, 0, 17, 17, {});
   const glm::dvec4 c = pixel(image, layers::kColor, 8, 8);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], 0.4 * scene.lights.globalAmbient[k], kExact);
 }
@@ -342,7 +342,7 @@ TEST(ReferenceRenderer, SpotConeEdgeBitIsTheRingWhereItsCosineIsNear) {
       spotLight("narrow", glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, 2.0f, {0.1f, 1.0f, 0.0f});
   spot.exponent = 2.0f;
   scene.lights.spots.push_back(spot);
-  const reports::LayeredImage image = renderReference(scene, 0, 128, 128, {});
+  const images::LayeredImage image = renderReference(scene, 0, 128, 128, {});
   const double cosDelta = std::cos(glm::radians(2.0f));  // as the shared spotCone rounds it
   int flagged = 0, inside = 0;
   for (int y = 0; y < 128; ++y) {
@@ -398,7 +398,7 @@ glm::dvec4 blendOver(glm::dvec4 src, glm::dvec4 dst) {
 
 TEST(ReferenceRenderer, GlassPixelIsTheBlendFormulaOverWhatLiesBehind) {
   const scenes::Scene scene = glassScene();
-  const reports::LayeredImage image = renderReference(scene, 0, 17, 17, {});
+  const images::LayeredImage image = renderReference(scene, 0, 17, 17, {});
   const glm::dvec4 behind(0.2, 0.4, 0.6, 1.0);
   const glm::dvec4 far(0.1, 0.1, 0.9, 0.5), near(0.9, 0.1, 0.1, 0.25);
   const glm::dvec4 expected = blendOver(near, blendOver(far, behind));
@@ -424,7 +424,7 @@ TEST(ReferenceRenderer, GlassSortedByObjectCentreCanDifferFromPerPixelSorting) {
   // sorted per pixel, the near pane would have been blended under it.
   scene.objects[2].transform = {rotate({1.0, 0.0, 0.0}, 90.0), rotate({1.0, 0.0, 0.0}, 60.0),
                                 translate({0.0, 0.0, -4.0})};
-  const reports::LayeredImage image = renderReference(scene, 0, 33, 33, {});
+  const images::LayeredImage image = renderReference(scene, 0, 33, 33, {});
   int differing = 0;
   for (int y = 0; y < 33; ++y) {
     for (int x = 0; x < 33; ++x) {
@@ -459,7 +459,7 @@ double rayDistance(const CameraModel& camera, int x, int y, glm::dvec3 centre) {
 TEST(ReferenceRenderer, OutlinePixelsAreBlackAndOnlyAroundOutlinedObjects) {
   const scenes::Scene scene = outlineScene();
   const int size = 256;
-  const reports::LayeredImage image = renderReference(scene, 0, size, size, {});
+  const images::LayeredImage image = renderReference(scene, 0, size, size, {});
   const CameraModel camera(scene.cameras[0], size, size);
   int ring = 0;
   for (int y = 0; y < size; ++y) {
@@ -496,7 +496,7 @@ TEST(ReferenceRenderer, SkyPixelsAreTheCubemapTexel) {
   scene.skybox = 0;
   // Looking down -Z the image centre is the -Z face's centre, where its four texels meet; a
   // ray through the centre of the -Z face's texel (0, 0), i.e. s = t = 0.25, reads it alone.
-  const reports::LayeredImage image = renderReference(scene, 0, 2, 2, {});
+  const images::LayeredImage image = renderReference(scene, 0, 2, 2, {});
   // fovY 90, 2x2: pixel (0, 0) looks along (-0.5, 0.5, -1): -Z face, sc = -rx -> s = 0.75,
   // tc = -ry -> t = 0.25: texel (1, 0), read alone.
   const glm::dvec4 c = pixel(image, layers::kColor, 0, 0);
@@ -521,7 +521,7 @@ TEST(ReferenceRenderer, MipmappedPlaneReadsTheLevelItsScaleFactorNames) {
   scene.objects[o].texture = 0;
   // Depth 1: lambda 0, pixel centres on texel centres: the checker itself.
   {
-    const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+    const images::LayeredImage image = renderReference(scene, 0, 64, 64, {});
     for (int y = 0; y < 64; y += 7) {
       for (int x = 0; x < 64; x += 5) {
         EXPECT_NEAR(pixel(image, layers::kColor, x, y).r, (x + y) % 2, 1e-6) << x << "," << y;
@@ -533,14 +533,14 @@ TEST(ReferenceRenderer, MipmappedPlaneReadsTheLevelItsScaleFactorNames) {
   for (double depth : {1.0, 2.0}) {
     scene.objects[o].transform = facingCamera(-depth);
     if (depth == 2.0) scene.textures[0].sampler.lodBias = 0.0f;
-    const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+    const images::LayeredImage image = renderReference(scene, 0, 64, 64, {});
     for (int x = 16; x < 48; x += 3) {
       EXPECT_NEAR(pixel(image, layers::kColor, x, 32).r, 0.5, 1e-6) << x << " depth " << depth;
     }
   }
   // Depth 1.5: lambda = log2(1.5), a blend of the checker and grey; the LOD layers straddle it.
   scene.objects[o].transform = facingCamera(-1.5);
-  const reports::LayeredImage image = renderReference(scene, 0, 64, 64, {});
+  const images::LayeredImage image = renderReference(scene, 0, 64, 64, {});
   const double low = pixel(image, layers::kColorLodMin, 32, 32).r;
   const double high = pixel(image, layers::kColorLodMax, 32, 32).r;
   const double nominal = pixel(image, layers::kColor, 32, 32).r;
@@ -553,7 +553,7 @@ TEST(ReferenceRenderer, EveryHitProjectsBackOntoItsPixelCentre) {
       std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "default");
   const int w = 160, h = 90;
   const int cameraIndex = scene.findCamera("close");
-  const reports::LayeredImage image = renderReference(scene, cameraIndex, w, h, {});
+  const images::LayeredImage image = renderReference(scene, cameraIndex, w, h, {});
   // The rasterizer's projection (GLM, as a TP2 student builds it).
   const scenes::Camera& c = scene.cameras[cameraIndex];
   const glm::dmat4 projection =
@@ -586,7 +586,7 @@ TEST(ReferenceRenderer, IdenticalBytesOnOneAndTwoThreads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     return renderReference(scene, 0, 203, 101, settings);  // not multiples of the tile
   };
-  const reports::LayeredImage one = render(1), two = render(2);
+  const images::LayeredImage one = render(1), two = render(2);
   ASSERT_EQ(one.channelNames(), two.channelNames());
   for (const std::string& name : one.channelNames()) {
     const auto& a = one.channel(name);
@@ -602,8 +602,8 @@ TEST(ReferenceRenderer, RenderingIntoAUsedImageLeavesNothingOfTheLastFrame) {
       scenes::loadScene(std::string(TRUELIGHT_SOURCE_DIR) + "/scenes/street/street.json", "night");
   const ReferenceRenderer renderer(scene, {});
   const int close = scene.findCamera("close"), above = scene.findCamera("above");
-  const reports::LayeredImage fresh = renderer.render(close, 160, 90);
-  reports::LayeredImage reused = renderer.render(above, 160, 90);
+  const images::LayeredImage fresh = renderer.render(close, 160, 90);
+  images::LayeredImage reused = renderer.render(above, 160, 90);
   const float* before = reused.channel("color.R").data();
   renderer.render(close, 160, 90, reused);
   EXPECT_EQ(reused.channel("color.R").data(), before) << "the image's memory was not reused";
@@ -613,7 +613,7 @@ TEST(ReferenceRenderer, RenderingIntoAUsedImageLeavesNothingOfTheLastFrame) {
     const auto& b = reused.channel(name);
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << name;
   }
-  reports::LayeredImage other(4, 4);  // another layout is replaced
+  images::LayeredImage other(4, 4);  // another layout is replaced
   renderer.render(close, 160, 90, other);
   EXPECT_EQ(other.channelNames(), fresh.channelNames());
   EXPECT_EQ(other.channel("mask.bits"), fresh.channel("mask.bits"));
@@ -660,7 +660,7 @@ TEST(ReferenceRenderer, SupersamplingAveragesStratifiedSamples) {
   EXPECT_FALSE(renderReference(scene, 0, 20, 20, {}).hasChannel("colorSupersampled.R"));
   ReferenceSettings settings;
   settings.samplesPerAxis = 4;
-  const reports::LayeredImage image = renderReference(scene, 0, 20, 20, settings);
+  const images::LayeredImage image = renderReference(scene, 0, 20, 20, settings);
   EXPECT_NEAR(testing::value(image, "colorSupersampled.R", 10, 10), 1.0, 1e-6);
   EXPECT_NEAR(testing::value(image, "colorSupersampled.R", 0, 0), 0.0, 1e-6);
   // The square's right edge at x = 2.3 (depth 5, fovY 90, 20 px): ndc 0.46, pixel 14.6.

@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 #include "truelight/scenes/meshes.hpp"
 #include "truelight/scenes/scene.hpp"
 
@@ -108,8 +108,7 @@ inline scenes::Image image(int width, int height, glm::vec4 (*texel)(int, int)) 
   return out;
 }
 
-inline glm::dvec4 pixel(const reports::LayeredImage& image, const std::string& layer, int x,
-                        int y) {
+inline glm::dvec4 pixel(const images::LayeredImage& image, const std::string& layer, int x, int y) {
   const std::size_t i = static_cast<std::size_t>(y) * image.width() + x;
   glm::dvec4 out(0.0);
   const char* names[4] = {"R", "G", "B", "A"};
@@ -120,7 +119,7 @@ inline glm::dvec4 pixel(const reports::LayeredImage& image, const std::string& l
   return out;
 }
 
-inline float value(const reports::LayeredImage& image, const std::string& channel, int x, int y) {
+inline float value(const images::LayeredImage& image, const std::string& channel, int x, int y) {
   return image.channel(channel)[static_cast<std::size_t>(y) * image.width() + x];
 }
 

@@ -5,17 +5,17 @@
 #include <stdexcept>
 #include <vector>
 
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/render_layers.hpp"
 
 namespace truelight::sweeps {
 
-std::string bestColorLayer(const reports::LayeredImage& image) {
-  const std::string supersampled = reports::layers::kColorSupersampled;
-  return image.hasChannel(supersampled + ".R") ? supersampled : reports::layers::kColor;
+std::string bestColorLayer(const images::LayeredImage& image) {
+  const std::string supersampled = images::layers::kColorSupersampled;
+  return image.hasChannel(supersampled + ".R") ? supersampled : images::layers::kColor;
 }
 
-ImageError imageError(const reports::LayeredImage& image, const std::string& layer,
-                      const reports::LayeredImage& reference, const std::string& referenceLayer) {
+ImageError imageError(const images::LayeredImage& image, const std::string& layer,
+                      const images::LayeredImage& reference, const std::string& referenceLayer) {
   if (image.width() != reference.width() || image.height() != reference.height()) {
     throw std::invalid_argument("imageError: images of different sizes");
   }
@@ -30,8 +30,8 @@ ImageError imageError(const reports::LayeredImage& image, const std::string& lay
   std::vector<float> perPixel(n, 0.0f);
   double sumSquares = 0.0;
   for (const char* c : kChannels) {
-    const reports::Plane& a = image.channel(layer + c);
-    const reports::Plane& b = reference.channel(referenceLayer + c);
+    const images::Plane& a = image.channel(layer + c);
+    const images::Plane& b = reference.channel(referenceLayer + c);
     for (std::size_t i = 0; i < n; ++i) {
       const double d = static_cast<double>(a[i]) - b[i];
       sumSquares += d * d;

@@ -18,12 +18,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "truelight/images/render_layers.hpp"
 #include "truelight/raster_gl/egl_context.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
 #include "truelight/reports/compare.hpp"
-#include "truelight/reports/render_layers.hpp"
 #include "truelight/rt_reference/reference_renderer.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 #include "truelight/sweeps/image_error.hpp"
@@ -40,7 +40,7 @@ double millisecondsSince(Clock::time_point start) {
 }
 
 struct Timed {
-  reports::LayeredImage image{1, 1};
+  images::LayeredImage image{1, 1};
   std::vector<double> ms;
 };
 
@@ -162,15 +162,15 @@ std::string utcNow() {
 // The point judged as the gate judges a view (reports::compareViews against the plain
 // reference: its colour, mask and LOD range), with the measured image's best colour in place of
 // its colour (a supersampled reference method is judged by what it would hand in).
-json gateStats(const reports::LayeredImage& measured, const reports::LayeredImage& reference,
+json gateStats(const images::LayeredImage& measured, const images::LayeredImage& reference,
                const reports::Thresholds& thresholds) {
   const std::string layer = bestColorLayer(measured);
-  const reports::LayeredImage* judged = &measured;
-  reports::LayeredImage copy{1, 1};
-  if (layer != reports::layers::kColor) {
+  const images::LayeredImage* judged = &measured;
+  images::LayeredImage copy{1, 1};
+  if (layer != images::layers::kColor) {
     copy = measured;
     for (const char* c : {".R", ".G", ".B", ".A"}) {
-      copy.channel(std::string(reports::layers::kColor) + c) = measured.channel(layer + c);
+      copy.channel(std::string(images::layers::kColor) + c) = measured.channel(layer + c);
     }
     judged = &copy;
   }

@@ -2,14 +2,14 @@
 
 #include <cmath>
 
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/render_layers.hpp"
 #include "truelight/sweeps/image_error.hpp"
 
 namespace truelight::sweeps {
 namespace {
 
-reports::LayeredImage flat(int w, int h, float value) {
-  reports::LayeredImage image(w, h);
+images::LayeredImage flat(int w, int h, float value) {
+  images::LayeredImage image(w, h);
   image.addLayer("color", {"R", "G", "B", "A"});
   for (const char* c : {"color.R", "color.G", "color.B"}) {
     for (float& v : image.channel(c)) v = value;
@@ -27,7 +27,7 @@ TEST(ImageError, IdenticalImagesHaveNoError) {
 
 TEST(ImageError, RmsOverChannelsAndPercentileOverPixels) {
   // 100 pixels; one pixel off by 1 in its red channel only.
-  reports::LayeredImage a = flat(10, 10, 0.0f);
+  images::LayeredImage a = flat(10, 10, 0.0f);
   a.channel("color.R")[7] = 1.0f;
   const ImageError e = imageError(a, "color", flat(10, 10, 0.0f), "color");
   EXPECT_NEAR(e.rms, std::sqrt(1.0 / 300.0), 1e-12);
@@ -38,9 +38,9 @@ TEST(ImageError, RmsOverChannelsAndPercentileOverPixels) {
 }
 
 TEST(ImageError, PrefersTheSupersampledLayerAndRefusesOtherSizes) {
-  reports::LayeredImage a = flat(2, 2, 0.0f);
+  images::LayeredImage a = flat(2, 2, 0.0f);
   EXPECT_EQ(bestColorLayer(a), "color");
-  a.addLayer(reports::layers::kColorSupersampled, {"R", "G", "B", "A"});
+  a.addLayer(images::layers::kColorSupersampled, {"R", "G", "B", "A"});
   EXPECT_EQ(bestColorLayer(a), "colorSupersampled");
   EXPECT_THROW(imageError(a, "color", flat(3, 2, 0.0f), "color"), std::invalid_argument);
   EXPECT_THROW(imageError(a, "normal", flat(2, 2, 0.0f), "color"), std::invalid_argument);

@@ -23,10 +23,10 @@
 
 #include <glm/glm.hpp>
 
+#include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/block_layout.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/raster_gl/state_cache.hpp"
-#include "truelight/reports/layered_image.hpp"
 #include "truelight/scenes/scene.hpp"
 
 namespace truelight::raster_gl {
@@ -89,6 +89,6 @@ class SceneRenderer {
 
 // The render layers (reports/render_layers.hpp) read back from `target` (resolved first), rows
 // from the top; object.id is -1 where nothing was drawn.
-reports::LayeredImage readRenderLayers(const Framebuffer& target);
+images::LayeredImage readRenderLayers(const Framebuffer& target);
 
 }  // namespace truelight::raster_gl

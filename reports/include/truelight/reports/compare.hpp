@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 
 namespace truelight::reports {
 
@@ -71,7 +71,7 @@ struct ViewComparison {
   std::vector<float> error;
   // raster.RGBA, reference.RGBA, diff.RGB, absdiff.RGB, relerr.Y, error.Y, heat.RGB, mask.bits
   // and the auxiliary error layers.
-  LayeredImage layers{1, 1};
+  images::LayeredImage layers{1, 1};
 };
 
 // The colour channel names a render must have to be compared.
@@ -80,17 +80,18 @@ const std::vector<std::string>& colorChannels();
 // Compares a raster render with a reference render of the same size (render_layers.hpp). The
 // reference's mask.bits, colorLodMin/Max and the auxiliary layers are used where present.
 // Throws BadImages for different sizes or missing colour channels.
-ViewComparison compareViews(const LayeredImage& raster, const LayeredImage& reference,
-                            const Thresholds& thresholds);
+ViewComparison compareViews(const images::LayeredImage& raster,
+                            const images::LayeredImage& reference, const Thresholds& thresholds);
 
 // The residual of a candidate explanation: the mean over every pixel of the neighbourhood
 // colour error between `raster` and `candidate` (0: the candidate explains the image).
-std::vector<float> neighbourhoodError(const LayeredImage& raster, const LayeredImage& candidate);
+std::vector<float> neighbourhoodError(const images::LayeredImage& raster,
+                                      const images::LayeredImage& candidate);
 
 // Two images cannot be compared; the message says why.
-class BadImages : public ImageIoError {
+class BadImages : public images::ImageIoError {
  public:
-  using ImageIoError::ImageIoError;
+  using images::ImageIoError::ImageIoError;
 };
 
 // A false colour for an error value: black at 0, then blue, cyan, green, yellow, red on a log

@@ -32,7 +32,7 @@ struct Diagnosis {
 std::string criterionOf(const std::string& hypothesis);
 
 // Renders the reference of the same view with one hypothesis on (throws when it cannot).
-using HypothesisRenderer = std::function<LayeredImage(const std::string& hypothesis)>;
+using HypothesisRenderer = std::function<images::LayeredImage(const std::string& hypothesis)>;
 
 // Ranks `hypotheses` (names rt_reference accepts) against the raster image of a failed view.
 // A candidate explains the failure when its residual is under a quarter of the correct
@@ -40,14 +40,14 @@ using HypothesisRenderer = std::function<LayeredImage(const std::string& hypothe
 // four best are tried (per pixel, the nearer of the two: mistakes acting on different pixels) when
 // no single one explains it; region causes (glass order E5, outlines E6-E9) are looked at from
 // the mask and the colours.
-Diagnosis diagnose(const LayeredImage& raster, const LayeredImage& reference,
+Diagnosis diagnose(const images::LayeredImage& raster, const images::LayeredImage& reference,
                    const ViewComparison& comparison, const std::vector<std::string>& hypotheses,
                    const HypothesisRenderer& render, const Thresholds& thresholds);
 
 // Phong or Blinn, from the pixels where the Phong and Blinn references differ by more than 0.01
 // and one of them is within 0.01 of the raster: the one the raster is nearer on most of them;
 // "undetermined" when no pixel tells them apart.
-std::string specularModelOf(const LayeredImage& raster, const LayeredImage& phong,
-                            const LayeredImage& blinn);
+std::string specularModelOf(const images::LayeredImage& raster, const images::LayeredImage& phong,
+                            const images::LayeredImage& blinn);
 
 }  // namespace truelight::reports

@@ -53,8 +53,8 @@ void writeReport(const std::filesystem::path& dir, const std::vector<ViewResult>
 // unstable fraction over tolerance.
 std::string summaryLine(const ViewResult& view, const Thresholds& thresholds);
 
-// Creates dir if needed and checks it can be written (a probe file); throws ImageIoError naming
-// the folder otherwise.
+// Creates dir if needed and checks it can be written (a probe file); throws images::ImageIoError
+// naming the folder otherwise.
 void prepareOutputDir(const std::filesystem::path& dir);
 
 }  // namespace truelight::reports

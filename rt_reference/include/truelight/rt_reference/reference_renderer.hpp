@@ -25,7 +25,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 #include "truelight/rt_reference/hypothesis.hpp"
 #include "truelight/scenes/scene.hpp"
 
@@ -58,11 +58,11 @@ class ReferenceRenderer {
   ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
 
   // Throws std::invalid_argument for a bad camera index or size (CameraModel's checks).
-  reports::LayeredImage render(int camera, int width, int height) const;
+  images::LayeredImage render(int camera, int width, int height) const;
   // The same frame into `image`, reusing its memory where it already has this frame's size and
   // layers (the frames of a viewer, a benchmark or a sweep); otherwise it is replaced. Every
   // channel of every pixel is written.
-  void render(int camera, int width, int height, reports::LayeredImage& image) const;
+  void render(int camera, int width, int height, images::LayeredImage& image) const;
 
  private:
   struct Geometry;
@@ -75,7 +75,7 @@ class ReferenceRenderer {
 // Renders scene.cameras[camera] at width x height. Throws std::invalid_argument (a bad size,
 // camera or setting) or UnsupportedScene before anything is traced. Deterministic: the same
 // bytes whatever the number of threads TBB is given.
-reports::LayeredImage renderReference(const scenes::Scene& scene, int camera, int width, int height,
-                                      const ReferenceSettings& settings);
+images::LayeredImage renderReference(const scenes::Scene& scene, int camera, int width, int height,
+                                     const ReferenceSettings& settings);
 
 }  // namespace truelight::rt

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 
 namespace truelight::sweeps {
 
@@ -19,11 +19,11 @@ struct ImageError {
 };
 
 // The layer a render's best colour is in: colorSupersampled where present, else color.
-std::string bestColorLayer(const reports::LayeredImage& image);
+std::string bestColorLayer(const images::LayeredImage& image);
 
 // Compares `image`'s layer `layer` with `reference`'s layer `referenceLayer` (same size; throws
 // std::invalid_argument otherwise).
-ImageError imageError(const reports::LayeredImage& image, const std::string& layer,
-                      const reports::LayeredImage& reference, const std::string& referenceLayer);
+ImageError imageError(const images::LayeredImage& image, const std::string& layer,
+                      const images::LayeredImage& reference, const std::string& referenceLayer);
 
 }  // namespace truelight::sweeps

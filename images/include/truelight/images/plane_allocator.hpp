@@ -14,7 +14,7 @@
 #include <new>
 #include <vector>
 
-namespace truelight::reports {
+namespace truelight::images {
 
 namespace detail {
 // A block of `bytes` (>= kLargeBlockBytes), 2 MiB aligned, not necessarily zeroed (a kept
@@ -78,4 +78,4 @@ class PlaneAllocator {
 // One channel of a LayeredImage: width x height floats, row-major.
 using Plane = std::vector<float, PlaneAllocator<float>>;
 
-}  // namespace truelight::reports
+}  // namespace truelight::images

@@ -1,4 +1,4 @@
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,9 +15,9 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/render_layers.hpp"
 
-namespace truelight::reports {
+namespace truelight::images {
 namespace {
 
 class LayeredImageTest : public ::testing::Test {
@@ -311,4 +311,4 @@ TEST(RenderLayers, HoldTheLayersBothRenderersWrite) {
 }
 
 }  // namespace
-}  // namespace truelight::reports
+}  // namespace truelight::images

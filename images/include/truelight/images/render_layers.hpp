@@ -7,9 +7,9 @@
 // normal, uv and lighting are 0.
 #pragma once
 
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 
-namespace truelight::reports::layers {
+namespace truelight::images::layers {
 
 inline constexpr const char* kColor = "color";        // R G B A: the final colour
 inline constexpr const char* kPosition = "position";  // X Y Z: view-space position
@@ -58,4 +58,4 @@ LayeredImage makeRenderImage(int width, int height);
 // colorSupersampled when `supersampled`).
 LayeredImage makeReferenceImage(int width, int height, bool supersampled);
 
-}  // namespace truelight::reports::layers
+}  // namespace truelight::images::layers

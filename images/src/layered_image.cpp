@@ -1,4 +1,4 @@
-#include "truelight/reports/layered_image.hpp"
+#include "truelight/images/layered_image.hpp"
 
 #include <algorithm>
 #include <array>
@@ -22,7 +22,7 @@
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
-namespace truelight::reports {
+namespace truelight::images {
 
 LayeredImage::LayeredImage(int width, int height) : width_(width), height_(height) {
   if (width <= 0 || height <= 0) {
@@ -287,4 +287,4 @@ std::pair<LayeredImage, LayeredImage> readImages(const std::filesystem::path& fi
   return {std::move(*a), other.get()};
 }
 
-}  // namespace truelight::reports
+}  // namespace truelight::images

@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "truelight/reports/plane_allocator.hpp"
+#include "truelight/images/plane_allocator.hpp"
 
-namespace truelight::reports {
+namespace truelight::images {
 
 // Reading or writing an image failed; the message names the file and the reason.
 class ImageIoError : public std::runtime_error {
@@ -66,4 +66,4 @@ LayeredImage readImage(const std::filesystem::path& file);
 std::pair<LayeredImage, LayeredImage> readImages(const std::filesystem::path& first,
                                                  const std::filesystem::path& second);
 
-}  // namespace truelight::reports
+}  // namespace truelight::images

@@ -1,4 +1,4 @@
-#include "truelight/reports/plane_allocator.hpp"
+#include "truelight/images/plane_allocator.hpp"
 
 #include <sys/mman.h>
 
@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-namespace truelight::reports::detail {
+namespace truelight::images::detail {
 
 namespace {
 
@@ -106,4 +106,4 @@ void unmapLargeBlock(void* block, std::size_t bytes) noexcept {
   munmap(block, size);
 }
 
-}  // namespace truelight::reports::detail
+}  // namespace truelight::images::detail

@@ -1,8 +1,8 @@
-#include "truelight/reports/render_layers.hpp"
+#include "truelight/images/render_layers.hpp"
 
 #include <algorithm>
 
-namespace truelight::reports::layers {
+namespace truelight::images::layers {
 
 LayeredImage makeRenderImage(int width, int height) {
   LayeredImage image(width, height);
@@ -27,4 +27,4 @@ LayeredImage makeReferenceImage(int width, int height, bool supersampled) {
   return image;
 }
 
-}  // namespace truelight::reports::layers
+}  // namespace truelight::images::layers
