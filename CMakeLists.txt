@@ -24,6 +24,7 @@ include(TruelightWarnings)
 include(TruelightDependencies)
 include(TruelightTesting)
 include(TruelightLayering)
+include(TruelightFuzzing)
 
 enable_testing()
 

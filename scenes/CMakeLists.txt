@@ -14,12 +14,6 @@ target_include_directories(scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(scenes
   PUBLIC glm::glm shared_shading
   PRIVATE nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO assimp::assimp truelight_warnings)
-if(TRUELIGHT_FUZZ)
-  # Coverage instrumentation for libFuzzer and the sanitizers it runs with; anything that links
-  # this library then links the sanitizer runtimes too.
-  target_compile_options(scenes PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  target_link_options(scenes PUBLIC -fsanitize=address,undefined)
-endif()
 
 add_subdirectory(tests)
 add_subdirectory(fuzz)

@@ -6,7 +6,7 @@
 #      the baseline instruction set, and the reference's output of both compared byte for byte;
 #   3. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
 #      (the release build is Clang's: each compiler builds the project warning-free);
-#   4. a short libFuzzer run (clang) of the scene loader over the project's scenes.
+#   4. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$TRUELIGHT_ROOT"
@@ -38,7 +38,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 -L gl
 
-echo "== libFuzzer run of the scene loader"
-TRUELIGHT_TARGETS=scene_loader_fuzzer truelight_build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+echo "== libFuzzer runs (every target of cmake/TruelightFuzzing.cmake, 20 s each)"
+TRUELIGHT_TARGETS=truelight_fuzzers truelight_build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTRUELIGHT_FUZZ=ON -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
-ctest --test-dir build-fuzz --output-on-failure -R "^scenes\.fuzz_" --timeout 300
+ctest --test-dir build-fuzz --output-on-failure -L fuzz --timeout 300
