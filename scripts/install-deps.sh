@@ -14,7 +14,7 @@ packages=(
   libtbb-dev libassimp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth x11-apps
-  python3-matplotlib
+  python3-matplotlib python3-numpy python3-pil
   chromium fonts-dejavu-core
 )
 

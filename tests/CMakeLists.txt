@@ -5,3 +5,4 @@
 truelight_add_test(shading_parity_test LABEL gl
                    SOURCES shading_parity_test.cpp
                    LIBS raster_gl shared_shading_parity_kernel)
+add_subdirectory(assets)
