@@ -1,16 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
+# The project's default Release flags (-O2), as cache defaults a user can override.
+if(NOT DEFINED CMAKE_USER_MAKE_RULES_OVERRIDE)
+  set(CMAKE_USER_MAKE_RULES_OVERRIDE "${CMAKE_CURRENT_LIST_DIR}/cmake/TruelightFlagOverrides.cmake")
+endif()
 project(truelight VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# Release is -O2: GCC 12's -O3 reports -Wstringop-overflow and -Wrestrict inside libstdc++'s
-# inlined algorithms on correct code (false positives fixed in GCC 13). rt_reference alone is
-# built at -O3 (its CMakeLists.txt: measured, and warning-free); docs/PERFORMANCE.md says which
-# figures were measured how.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
-set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
@@ -25,6 +23,7 @@ include(TruelightDependencies)
 include(TruelightTesting)
 include(TruelightLayering)
 include(TruelightFuzzing)
+include(TruelightCpuFeatures)
 
 enable_testing()
 
