@@ -16,6 +16,10 @@ endif()
 option(TRUELIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRUELIGHT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(TRUELIGHT_WERROR "Treat warnings as errors" OFF)
+# The tests need GoogleTest (libgtest-dev) and glslangValidator, the benchmarks Google Benchmark
+# (libbenchmark-dev); a build of the tool alone: -DBUILD_TESTING=OFF -DTRUELIGHT_BUILD_BENCHMARKS=OFF.
+option(BUILD_TESTING "Build the tests" ON)
+option(TRUELIGHT_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TruelightWarnings)
@@ -25,7 +29,9 @@ include(TruelightLayering)
 include(TruelightFuzzing)
 include(TruelightCpuFeatures)
 
-enable_testing()
+if(BUILD_TESTING)
+  enable_testing()
+endif()
 
 add_subdirectory(shared_shading)
 add_subdirectory(images)
@@ -36,11 +42,21 @@ add_subdirectory(rt_reference)
 add_subdirectory(reports)
 add_subdirectory(sweeps)
 add_subdirectory(apps)
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(TRUELIGHT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 truelight_check_layering()
 
 # Every C++ and GLSL file follows .clang-format.
 add_test(NAME format.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(format.clang_format PROPERTIES LABELS cpu)
+
+# The tool configures without the test and benchmark libraries; the Release flags are the user's.
+add_test(NAME cmake.configure_options
+         COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/tests/configure_options_test.sh
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER})
+set_tests_properties(cmake.configure_options PROPERTIES LABELS cpu TIMEOUT 300)

@@ -1,9 +1,14 @@
 # truelight_add_test(NAME LABEL cpu|gl SOURCES ... LIBS ...)
 # Builds one GoogleTest binary and registers each of its tests with CTest under LABEL.
 # `cpu` tests need no GL; `gl` tests need an EGL context and skip (GTEST_SKIP, with the reason)
-# where none can be made.
-include(GoogleTest)
+# where none can be made. Nothing happens unless BUILD_TESTING is on.
+if(BUILD_TESTING)
+  include(GoogleTest)
+endif()
 function(truelight_add_test name)
+  if(NOT BUILD_TESTING)
+    return()
+  endif()
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_LABEL MATCHES "^(cpu|gl)$")
     message(FATAL_ERROR "truelight_add_test(${name}): LABEL must be cpu or gl")

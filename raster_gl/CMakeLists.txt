@@ -55,5 +55,7 @@ truelight_add_test(raster_gl_cpu_test LABEL cpu SOURCES tests/fault_test.cpp LIB
 
 # The window under Xvfb (needs the truelight command).
 truelight_add_test(raster_gl_view_test LABEL gl SOURCES tests/view_test.cpp LIBS images)
-target_compile_definitions(raster_gl_view_test PRIVATE TRUELIGHT_BINARY="$<TARGET_FILE:truelight>")
-add_dependencies(raster_gl_view_test truelight)
+if(BUILD_TESTING)
+  target_compile_definitions(raster_gl_view_test PRIVATE TRUELIGHT_BINARY="$<TARGET_FILE:truelight>")
+  add_dependencies(raster_gl_view_test truelight)
+endif()

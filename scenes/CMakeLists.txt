@@ -15,5 +15,7 @@ target_link_libraries(scenes
   PUBLIC glm::glm shared_shading
   PRIVATE nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO assimp::assimp truelight_warnings)
 
-add_subdirectory(tests)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
 add_subdirectory(fuzz)
