@@ -28,11 +28,13 @@ include(TruelightTesting)
 include(TruelightLayering)
 include(TruelightFuzzing)
 include(TruelightCpuFeatures)
+include(TruelightData)
 
 if(BUILD_TESTING)
   enable_testing()
 endif()
 
+add_subdirectory(data_dir)
 add_subdirectory(shared_shading)
 add_subdirectory(images)
 add_subdirectory(scenes)

@@ -10,8 +10,8 @@ add_executable(truelight
   scene_commands.cpp
   sweep_command.cpp
   view_command.cpp)
-target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps CLI11::CLI11
-                                        truelight_warnings)
+target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps data_dir
+                                        CLI11::CLI11 truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
 
 add_test(NAME apps.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh

@@ -16,6 +16,7 @@
 #include "render_request.hpp"
 #include "scene_commands.hpp"
 #include "sweep_command.hpp"
+#include "truelight/data_dir/data_dir.hpp"
 #include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
 #include "truelight/scenes/scene_loader.hpp"
@@ -54,6 +55,9 @@ int main(int argc, char** argv) {
     return run ? run() : kExitBadInput;
   } catch (const truelight::EnvironmentError& e) {
     std::cerr << "truelight: cannot render here: " << e.what() << "\n";
+    return kExitEnvironment;
+  } catch (const truelight::data_dir::DataDirError& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
     return kExitEnvironment;
   } catch (const truelight::scenes::SceneError& e) {
     std::cerr << "truelight: " << e.what() << "\n";

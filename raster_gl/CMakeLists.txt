@@ -17,9 +17,7 @@ add_library(raster_gl STATIC
 target_include_directories(raster_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # GLFW and Dear ImGui are for the window (viewer.cpp) only; the headless path never calls them.
 target_link_libraries(raster_gl PUBLIC PkgConfig::EGL PkgConfig::EPOXY shared_shading scenes images
-                                PRIVATE PkgConfig::GLFW PkgConfig::IMGUI truelight_warnings)
-target_compile_definitions(raster_gl
-                           PRIVATE TRUELIGHT_RASTER_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+                                PRIVATE PkgConfig::GLFW PkgConfig::IMGUI data_dir truelight_warnings)
 
 truelight_add_test(raster_gl_test LABEL gl
                    SOURCES tests/frame_test.cpp tests/interface_test.cpp tests/texture_test.cpp

@@ -6,10 +6,8 @@ add_library(reports STATIC
   src/suite.cpp
   src/thresholds.cpp)
 target_include_directories(reports PUBLIC include)
-target_link_libraries(reports PUBLIC images PRIVATE TBB::tbb nlohmann_json::nlohmann_json
+target_link_libraries(reports PUBLIC images PRIVATE TBB::tbb nlohmann_json::nlohmann_json data_dir
                                                    truelight_warnings)
-
-target_compile_definitions(reports PRIVATE TRUELIGHT_SUITE_DIR="${PROJECT_SOURCE_DIR}/tests/suite")
 
 truelight_add_test(reports_compare_test LABEL cpu SOURCES tests/compare_test.cpp
                    LIBS reports nlohmann_json::nlohmann_json)

@@ -5,10 +5,8 @@ add_library(shared_shading STATIC src/glsl_source.cpp)
 # place the GLSL loader reads it (shadingGlslDir()).
 target_include_directories(shared_shading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/glsl)
-target_compile_definitions(shared_shading
-                           PRIVATE TRUELIGHT_SHADING_GLSL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/glsl")
 target_compile_features(shared_shading PUBLIC cxx_std_20)
-target_link_libraries(shared_shading PUBLIC glm::glm PRIVATE truelight_warnings)
+target_link_libraries(shared_shading PUBLIC glm::glm PRIVATE data_dir truelight_warnings)
 
 # Prints a shader flattened by the loader (what the driver receives).
 add_executable(truelight_glsl_flatten tools/glsl_flatten.cpp)

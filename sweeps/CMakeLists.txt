@@ -7,8 +7,7 @@ add_library(sweeps STATIC
   src/runner.cpp)
 target_include_directories(sweeps PUBLIC include)
 target_link_libraries(sweeps PUBLIC nlohmann_json::nlohmann_json reports scenes
-                             PRIVATE raster_gl rt_reference truelight_warnings)
-target_compile_definitions(sweeps PRIVATE TRUELIGHT_SWEEPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+                             PRIVATE raster_gl rt_reference data_dir truelight_warnings)
 
 truelight_add_test(sweeps_test LABEL cpu SOURCES tests/config_test.cpp tests/image_error_test.cpp
                    tests/report_section_test.cpp LIBS sweeps)

@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "truelight/data_dir/data_dir.hpp"
 #include "truelight/images/render_layers.hpp"
 #include "truelight/raster_gl/cubemap.hpp"
 #include "truelight/raster_gl/fault.hpp"
@@ -24,7 +25,7 @@
 namespace truelight::raster_gl {
 
 std::filesystem::path defaultShaderDir() {
-  return TRUELIGHT_RASTER_SHADER_DIR;
+  return data_dir::dataDir() / "raster_gl/shaders";
 }
 
 CameraPose CameraPose::from(const scenes::Camera& camera) {

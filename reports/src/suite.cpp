@@ -5,10 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "truelight/data_dir/data_dir.hpp"
+
 namespace truelight::reports {
 
 std::filesystem::path defaultSuiteFile() {
-  return std::filesystem::path(TRUELIGHT_SUITE_DIR) / "suite.json";
+  return data_dir::dataDir() / "tests/suite/suite.json";
 }
 
 namespace {

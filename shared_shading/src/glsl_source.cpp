@@ -6,6 +6,8 @@
 #include <regex>
 #include <sstream>
 
+#include "truelight/data_dir/data_dir.hpp"
+
 namespace truelight::shading {
 
 namespace {
@@ -257,7 +259,7 @@ GlslSource preprocessGlsl(std::string_view text, const std::filesystem::path& na
 }
 
 std::filesystem::path shadingGlslDir() {
-  return TRUELIGHT_SHADING_GLSL_DIR;
+  return data_dir::dataDir() / "shared_shading/glsl";
 }
 
 }  // namespace truelight::shading

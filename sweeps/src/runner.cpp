@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "truelight/data_dir/data_dir.hpp"
 #include "truelight/images/render_layers.hpp"
 #include "truelight/raster_gl/egl_context.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
@@ -285,7 +286,7 @@ std::string formatValue(double v) {
 }  // namespace
 
 std::filesystem::path sweepsSourceDir() {
-  return TRUELIGHT_SWEEPS_DIR;
+  return data_dir::dataDir() / "sweeps";
 }
 
 void writeJsonAtomically(const std::filesystem::path& file, const json& results) {

@@ -31,7 +31,8 @@
 
 namespace truelight::raster_gl {
 
-// raster_gl/shaders in the source tree: truelight's own TP2 shader set.
+// raster_gl/shaders in the data folder (truelight/data_dir/data_dir.hpp): truelight's own TP2
+// shader set.
 std::filesystem::path defaultShaderDir();
 
 struct RendererOptions {

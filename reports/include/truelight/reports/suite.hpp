@@ -25,7 +25,7 @@ struct Suite {
   std::vector<SuiteEntry> entries;
 };
 
-// The project's own suite, tests/suite/suite.json in the source tree.
+// The project's own suite, tests/suite/suite.json in the data folder (data_dir.hpp).
 std::filesystem::path defaultSuiteFile();
 
 // Throws std::invalid_argument naming the file and the JSON member: unreadable, wrong format, a

@@ -53,7 +53,8 @@ GlslSource loadGlslFile(const std::filesystem::path& file,
 GlslSource preprocessGlsl(std::string_view text, const std::filesystem::path& name,
                           std::span<const std::filesystem::path> includeDirs);
 
-// The directory holding truelight/shading/*.glsl (shared_shading/glsl in the source tree).
+// The directory holding truelight/shading/*.glsl: shared_shading/glsl in the data folder
+// (truelight/data_dir/data_dir.hpp; throws data_dir::DataDirError where there is none).
 std::filesystem::path shadingGlslDir();
 
 }  // namespace truelight::shading

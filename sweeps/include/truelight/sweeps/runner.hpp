@@ -41,7 +41,7 @@ void writeJsonAtomically(const std::filesystem::path& file, const nlohmann::json
 // Returns the script's exit status (0: every chart written).
 int writeCharts(const std::filesystem::path& dir);
 
-// The folder of charts.py (the source tree's sweeps/).
+// The folder of charts.py and configs/: sweeps/ in the data folder (data_dir.hpp).
 std::filesystem::path sweepsSourceDir();
 
 }  // namespace truelight::sweeps
