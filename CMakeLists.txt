@@ -50,6 +50,7 @@ endif()
 if(TRUELIGHT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+include(TruelightPackaging)
 
 truelight_check_layering()
 

@@ -13,6 +13,7 @@ add_executable(truelight
 target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps data_dir
                                         CLI11::CLI11 truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
+install(TARGETS truelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_test(NAME apps.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
                                $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})

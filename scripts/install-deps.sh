@@ -14,6 +14,7 @@ packages=(
   libtbb-dev libassimp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth x11-apps
+  help2man strace
   python3-matplotlib
   chromium fonts-dejavu-core
 )

@@ -2,11 +2,13 @@
 # Builds truelight and runs every test:
 #   1. a release build, all tests (labels cpu and gl; gl tests use a headless EGL context; the
 #      gl tests include the gate on every mutant), then the gate on the project's suite;
-#   2. where the release build's reference is x86-64-v3, the `truelight` command built again for
+#   2. the release build installed into a temporary prefix and packaged as a .deb, and the gate
+#      run from each with the source and build trees hidden (scripts/check-install.sh);
+#   3. where the release build's reference is x86-64-v3, the `truelight` command built again for
 #      the baseline instruction set, and the reference's output of both compared byte for byte;
-#   3. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
+#   4. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
 #      (the release build is Clang's: each compiler builds the project warning-free);
-#   4. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
+#   5. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$TRUELIGHT_ROOT"
@@ -22,6 +24,9 @@ echo "== the gate on the project's suite (our shaders must pass every view)"
 if [ "${TRUELIGHT_QUICK:-0}" = 1 ]; then
   exit 0
 fi
+
+echo "== the installed and the packaged truelight, away from the source and build trees"
+bash scripts/check-install.sh build
 
 echo "== the reference's output on the baseline instruction set"
 bash scripts/check-isa-identity.sh build build-baseline
