@@ -138,6 +138,8 @@ void addCheckCommand(CLI::App& app, std::function<int()>& run) {
       "check",
       "Render one view with the rasterizer and the reference, compare them and diagnose a "
       "failure (exit 0 pass, 1 lighting wrong)");
+  c->footer(
+      exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment}));
   c->add_option("SCENE", o->scene, "The scene file (JSON)")->required();
   c->add_option("--variant", o->variant, "The variant (default, night, ...)")
       ->capture_default_str();

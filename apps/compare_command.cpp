@@ -51,6 +51,8 @@ void addCompareCommand(CLI::App& app, std::function<int()>& run) {
       "compare",
       "Compare two existing renders (raster first, reference second): error EXR, previews and "
       "the report");
+  c->footer(
+      exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment}));
   c->add_option("RASTER", o->raster, "The rasterizer's render (EXR)")->required();
   c->add_option("REFERENCE", o->reference, "The reference render (EXR)")->required();
   c->add_option("--out", o->out, "The folder to write into")->required();

@@ -126,6 +126,8 @@ void addGateCommand(CLI::App& app, std::function<int()>& run) {
       "gate",
       "Check every scene, variant and camera of a suite (exit 0 all pass, 1 lighting wrong, 2 "
       "bad input, 3 cannot render)");
+  c->footer(
+      exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment}));
   c->add_option("--suite", o->suite,
                 "The suite file (default: the project's tests/suite/suite.json)");
   c->add_option("--shard", o->shard, "Run the views i with i mod N == K-1 only")

@@ -88,6 +88,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run) {
       "render",
       "Render one view with the rasterizer (gl) or the reference (rt): a multi-layer "
       "EXR (colour and auxiliary layers) and a PNG preview");
+  render->footer(exitCodesFooter({kExitSuccess, kExitBadInput, kExitEnvironment}));
   render->add_option("SCENE", options->scene, "The scene file (JSON)")->required();
   render
       ->add_option("--renderer", options->renderer,

@@ -86,6 +86,8 @@ int runExportObj(const ExportObjOptions& options) {
 void addSceneCommands(CLI::App& app, std::function<int()>& run) {
   CLI::App* sceneGroup = app.add_subcommand("scene", "Inspect scene files");
   sceneGroup->require_subcommand(1);
+  // Neither renders nor reads truelight's data: 0 or 2 only (inherited by info and export-obj).
+  sceneGroup->footer(exitCodesFooter({kExitSuccess, kExitBadInput}));
 
   auto options = std::make_shared<SceneInfoOptions>();
   CLI::App* info = sceneGroup->add_subcommand(

@@ -61,7 +61,7 @@ int runSweepCommand(const SweepOptions& options) {
     return kExitBadInput;
   }
   std::cout << options.out << "/results.json\n";
-  return summary.interrupted ? 130 : kExitSuccess;
+  return summary.interrupted ? kExitInterrupted : kExitSuccess;
 }
 
 }  // namespace
@@ -73,6 +73,7 @@ void addSweepCommand(CLI::App& app, std::function<int()>& run) {
       "Speed against accuracy and stability sweeps: every method of every chart of CONFIG at "
       "every value of its parameter, timed and compared with the reference; DIR/results.json, "
       "SVG and PNG charts, DIR/index.html");
+  sweep->footer(exitCodesFooter({kExitSuccess, kExitBadInput, kExitEnvironment, kExitInterrupted}));
   sweep->add_option("CONFIG", options->config, "The sweep configuration (sweeps/configs/*.json)")
       ->required();
   sweep->add_option("--out", options->out, "The folder to write into")->required();

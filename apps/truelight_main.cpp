@@ -29,12 +29,12 @@ int main(int argc, char** argv) {
       "right, by rendering the same scene with OpenGL and with an Embree ray caster."};
   app.set_version_flag("--version", TRUELIGHT_VERSION);
   app.require_subcommand(1);
-  app.footer(
-      "Exit codes:\n"
-      "  0  success\n"
-      "  1  the comparison failed: the lighting is wrong\n"
-      "  2  bad input: a malformed scene, a missing file, a bad option\n"
-      "  3  the environment cannot render (no EGL display, no OpenGL 4.5)\n");
+  app.footer(exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment,
+                              kExitInterrupted}) +
+             "\nFiles:\n"
+             "  truelight reads its shaders, scenes, gate suite and sweep configurations from\n"
+             "  ../share/truelight beside its executable, or from the folder named by\n"
+             "  TRUELIGHT_DATA_DIR.\n");
 
   std::function<int()> run;
   addSceneCommands(app, run);

@@ -61,6 +61,7 @@ void addViewCommand(CLI::App& app, std::function<int()>& run) {
       "view",
       "Show a scene in a window with the rasterizer: W/S/A/D/Q/E move, the mouse (left button) "
       "turns, N day/night, C cel shading, O outlines, F12 screenshot");
+  view->footer(exitCodesFooter({kExitSuccess, kExitBadInput, kExitEnvironment}));
   view->add_option("SCENE", options->scene, "The scene file (JSON)")->required();
   view->add_option("--variant", options->variant, "The variant to start with")
       ->capture_default_str();

@@ -35,7 +35,21 @@ run() {
 }
 
 check "help exits 0" run 0 --help
-check "help documents the exit codes" grep -q "3  the environment cannot render" "$tmp/out"
+check "help documents the exit codes" grep -qE "^  3 +the environment cannot run truelight" "$tmp/out"
+check "help says where the data files are" grep -q "TRUELIGHT_DATA_DIR" "$tmp/out"
+# Each subcommand lists the exit codes it can return, and only those.
+exit_codes_of() {  # exit_codes_of SUBCOMMAND...: the codes its help lists, on one line
+  "$truelight" "$@" --help | sed -n '/^Exit codes:/,/^$/p' | grep -oE '^  [0-9]+' | tr -d ' ' |
+    tr '\n' ' '
+}
+check "check's exit codes" test "$(exit_codes_of check)" = "0 1 2 3 "
+check "gate's exit codes" test "$(exit_codes_of gate)" = "0 1 2 3 "
+check "compare's exit codes" test "$(exit_codes_of compare)" = "0 1 2 3 "
+check "render's exit codes" test "$(exit_codes_of render)" = "0 2 3 "
+check "view's exit codes" test "$(exit_codes_of view)" = "0 2 3 "
+check "sweep's exit codes" test "$(exit_codes_of sweep)" = "0 2 3 130 "
+check "scene info's exit codes" test "$(exit_codes_of scene info)" = "0 2 "
+check "scene export-obj's exit codes" test "$(exit_codes_of scene export-obj)" = "0 2 "
 check "help lists scene" grep -q "scene" "$tmp/out"
 check "scene help" run 0 scene info --help
 
