@@ -129,7 +129,7 @@ void addGateCommand(CLI::App& app, std::function<int()>& run) {
   c->footer(
       exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment}));
   c->add_option("--suite", o->suite,
-                "The suite file (default: the project's tests/suite/suite.json)");
+                "The suite file (default: tests/suite/suite.json in truelight's data folder)");
   c->add_option("--shard", o->shard, "Run the views i with i mod N == K-1 only")
       ->capture_default_str();
   c->add_option("--size", o->size, "The image size, WIDTHxHEIGHT (default: the suite's)");

@@ -24,7 +24,11 @@ check() {  # check NAME COMMAND...
   if "$@"; then echo "ok: $name"; else echo "FAIL: $name" >&2; failed=1; fi
 }
 
-cmake --build "$build" >/dev/null # the man page and the completion are built with the binary
+# The man page and the completion are built with the binary.
+cmake --build "$build" >"$work/build.log" 2>&1 || {
+  cat "$work/build.log"
+  exit 1
+}
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 cpack --config "$build/CPackConfig.cmake" -G DEB -B "$work/package" >"$work/cpack.log" 2>&1 || {
   cat "$work/cpack.log"
