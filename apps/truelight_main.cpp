@@ -16,6 +16,7 @@
 #include "render_request.hpp"
 #include "scene_commands.hpp"
 #include "sweep_command.hpp"
+#include "truelight/data_dir/data_dir.hpp"
 #include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
 #include "truelight/scenes/scene_loader.hpp"
@@ -28,12 +29,12 @@ int main(int argc, char** argv) {
       "right, by rendering the same scene with OpenGL and with an Embree ray caster."};
   app.set_version_flag("--version", TRUELIGHT_VERSION);
   app.require_subcommand(1);
-  app.footer(
-      "Exit codes:\n"
-      "  0  success\n"
-      "  1  the comparison failed: the lighting is wrong\n"
-      "  2  bad input: a malformed scene, a missing file, a bad option\n"
-      "  3  the environment cannot render (no EGL display, no OpenGL 4.5)\n");
+  app.footer(exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment,
+                              kExitInterrupted}) +
+             "\nFiles:\n"
+             "  truelight reads its shaders, scenes, gate suite and sweep configurations from\n"
+             "  ../share/truelight beside its executable, or from the folder named by\n"
+             "  TRUELIGHT_DATA_DIR.\n");
 
   std::function<int()> run;
   addSceneCommands(app, run);
@@ -54,6 +55,9 @@ int main(int argc, char** argv) {
     return run ? run() : kExitBadInput;
   } catch (const truelight::EnvironmentError& e) {
     std::cerr << "truelight: cannot render here: " << e.what() << "\n";
+    return kExitEnvironment;
+  } catch (const truelight::data_dir::DataDirError& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
     return kExitEnvironment;
   } catch (const truelight::scenes::SceneError& e) {
     std::cerr << "truelight: " << e.what() << "\n";
