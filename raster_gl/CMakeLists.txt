@@ -3,6 +3,8 @@
 add_library(raster_gl STATIC
   src/egl_context.cpp
   src/gl_error.cpp
+  src/gl_limits.cpp
+  src/fragment_outputs.cpp
   src/texture_2d.cpp
   src/cubemap.cpp
   src/shader_program.cpp

@@ -22,7 +22,7 @@ truelight_add_test(shared_shading_test LABEL cpu
 # Every .glsl must also be valid GLSL: flatten a shader of each stage that includes them all and
 # run glslangValidator (the reference front end) on it.
 set(TRUELIGHT_SHADING_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-foreach(shader glslang_check.frag glslang_check.vert parity_kernel.comp)
+foreach(shader glslang_check.frag glslang_check.vert parity_kernel.vert)
   string(REPLACE "." "_" check_name "shading_glslang_${shader}")
   add_test(NAME ${check_name}
            COMMAND ${CMAKE_COMMAND} -DFLATTEN=$<TARGET_FILE:truelight_glsl_flatten>
@@ -33,7 +33,7 @@ foreach(shader glslang_check.frag glslang_check.vert parity_kernel.comp)
   set_tests_properties(${check_name} PROPERTIES LABELS cpu)
 endforeach()
 
-# The parity test's shared kernel (tests/parity_kernel.glsl, .comp), for tests/shading_parity_test.
+# The parity test's shared kernel (tests/parity_kernel.glsl, .vert), for tests/shading_parity_test.
 add_library(shared_shading_parity_kernel INTERFACE)
 target_include_directories(shared_shading_parity_kernel INTERFACE ${TRUELIGHT_SHADING_TEST_DIR})
 target_compile_definitions(shared_shading_parity_kernel

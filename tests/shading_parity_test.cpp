@@ -1,6 +1,7 @@
-// Parity of the two builds of the shared lighting: the GLSL build (a compute shader on the EGL
-// context, llvmpipe here) and the C++ build (GLM) evaluate the same cases through the same
-// kernel text (shared_shading/tests/parity_kernel.glsl), and every result is compared.
+// Parity of the two builds of the shared lighting: the GLSL build (a vertex shader whose outputs
+// transform feedback captures, on the EGL context: OpenGL 3.3, so llvmpipe and softpipe alike)
+// and the C++ build (GLM) evaluate the same cases through the same kernel text
+// (shared_shading/tests/parity_kernel.glsl), and every result is compared.
 //
 // Tolerance (per result, |glsl - cpp| <= tol):
 //   tol = kAbs + |cpp| * (kRel + sensitivity * kCos) (+ a slope term for smooth spot edges)
@@ -25,8 +26,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -36,6 +39,7 @@
 #include <vector>
 
 #include "truelight/raster_gl/egl_context.hpp"
+#include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/shading/glsl_source.hpp"
 #include "truelight/shading/lighting.hpp"
 // The kernel, compiled as C++ in the namespace of the shared functions.
@@ -51,7 +55,7 @@ namespace {
 namespace fs = std::filesystem;
 using raster_gl::EglContext;
 
-static_assert(sizeof(ParityCase) == 80, "ParityCase must match its std430 layout");
+static_assert(sizeof(ParityCase) == 80, "ParityCase is the vertex stride: five 16-byte members");
 
 constexpr float kAbs = 2e-6f;
 constexpr float kRel = 4e-6f;
@@ -336,9 +340,11 @@ std::optional<EglContext> makeContextOrSkipReason(std::string& reason) {
   }
 }
 
-// Compiles and links a compute program; an empty string on success, else the mapped log.
-std::string buildCompute(const GlslSource& source, GLuint& program) {
-  GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
+// Compiles `source` as a shader of `stage` and links it alone (capturing `captured` by transform
+// feedback, if given); an empty string on success, else the mapped log.
+std::string buildProgram(GLenum stage, const GlslSource& source, GLuint& program,
+                         const char* captured = nullptr) {
+  GLuint shader = glCreateShader(stage);
   const char* text = source.text.c_str();
   glShaderSource(shader, 1, &text, nullptr);
   glCompileShader(shader);
@@ -353,6 +359,9 @@ std::string buildCompute(const GlslSource& source, GLuint& program) {
   }
   program = glCreateProgram();
   glAttachShader(program, shader);
+  if (captured != nullptr) {
+    glTransformFeedbackVaryings(program, 1, &captured, GL_INTERLEAVED_ATTRIBS);
+  }
   glLinkProgram(program);
   glDeleteShader(shader);
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
@@ -363,6 +372,26 @@ std::string buildCompute(const GlslSource& source, GLuint& program) {
   return "";
 }
 
+// Binds the program's blocks to the C++ build's binding indices (GLSL 3.30 names none).
+void bindBlocks(GLuint program) {
+  glUniformBlockBinding(program, glGetUniformBlockIndex(program, "MaterialBlock"),
+                        kMaterialBlockBinding);
+  glUniformBlockBinding(program, glGetUniformBlockIndex(program, "LightingBlock"),
+                        kLightingBlockBinding);
+}
+
+GLuint makeBuffer(GLenum target, GLsizeiptr size, const void* data, GLenum usage) {
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(target, buffer);
+  glBufferData(target, size, data, usage);
+  glBindBuffer(target, 0);
+  return buffer;
+}
+
+// The cases as points, ParityCase's members as attributes 0..4, without rasterization; each
+// vertex's `result` is captured into a buffer and read back. Fails the test unless every case
+// was captured.
 std::vector<vec4> runOnGl(const std::vector<ParityCase>& cases, const TestLighting& lighting,
                           GLuint program) {
   MaterialBlock materialBlock{lighting.material};
@@ -370,29 +399,66 @@ std::vector<vec4> runOnGl(const std::vector<ParityCase>& cases, const TestLighti
   lightingBlock.dirLight = lighting.sun;
   std::copy(std::begin(lighting.spots), std::end(lighting.spots), lightingBlock.spotLights);
 
-  GLuint buffers[4];
-  glCreateBuffers(4, buffers);
-  glNamedBufferStorage(buffers[0], sizeof materialBlock, &materialBlock, 0);
-  glNamedBufferStorage(buffers[1], sizeof lightingBlock, &lightingBlock, 0);
-  glNamedBufferStorage(buffers[2], GLsizeiptr(cases.size() * sizeof(ParityCase)), cases.data(), 0);
-  glNamedBufferStorage(buffers[3], GLsizeiptr(cases.size() * sizeof(vec4)), nullptr,
-                       GL_MAP_READ_BIT);
-  glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialBlockBinding, buffers[0]);
-  glBindBufferBase(GL_UNIFORM_BUFFER, kLightingBlockBinding, buffers[1]);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffers[2]);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffers[3]);
+  const GLuint material =
+      makeBuffer(GL_UNIFORM_BUFFER, sizeof materialBlock, &materialBlock, GL_STATIC_DRAW);
+  const GLuint lights =
+      makeBuffer(GL_UNIFORM_BUFFER, sizeof lightingBlock, &lightingBlock, GL_STATIC_DRAW);
+  const GLuint input = makeBuffer(GL_ARRAY_BUFFER, GLsizeiptr(cases.size() * sizeof(ParityCase)),
+                                  cases.data(), GL_STATIC_DRAW);
+  const GLuint output =
+      makeBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(cases.size() * sizeof(vec4)), nullptr,
+                 GL_STREAM_READ);
+  glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialBlockBinding, material);
+  glBindBufferBase(GL_UNIFORM_BUFFER, kLightingBlockBinding, lights);
+  GLuint vao = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, input);
+  const GLsizei stride = sizeof(ParityCase);
+  const std::size_t members[] = {offsetof(ParityCase, a), offsetof(ParityCase, b),
+                                 offsetof(ParityCase, c), offsetof(ParityCase, d)};
+  for (GLuint i = 0; i < 4; ++i) {
+    glEnableVertexAttribArray(i);
+    glVertexAttribPointer(i, 4, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(members[i]));
+  }
+  glEnableVertexAttribArray(4);
+  glVertexAttribIPointer(4, 4, GL_INT, stride,
+                         reinterpret_cast<const void*>(offsetof(ParityCase, mode)));
   expectNoGlError("buffers");
 
+  // Nothing is rasterized, but a draw needs a complete framebuffer, and a surfaceless context
+  // has none of its own.
+  const raster_gl::Framebuffer target(1, 1, false, "parity (unused)");
+  glBindFramebuffer(GL_FRAMEBUFFER, target.drawId());
   glUseProgram(program);
-  glUniform1i(glGetUniformLocation(program, "caseCount"), GLint(cases.size()));
+  bindBlocks(program);
   glUniform3fv(glGetUniformLocation(program, "globalAmbient"), 1, &lighting.globalAmbient.x);
-  glDispatchCompute(GLuint((cases.size() + 63) / 64), 1, 1);
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  expectNoGlError("dispatch");
+  GLuint written = 0;
+  glGenQueries(1, &written);
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, output);
+  glEnable(GL_RASTERIZER_DISCARD);
+  glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, written);
+  glBeginTransformFeedback(GL_POINTS);
+  glDrawArrays(GL_POINTS, 0, GLsizei(cases.size()));
+  glEndTransformFeedback();
+  glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+  glDisable(GL_RASTERIZER_DISCARD);
+  expectNoGlError("draw");
 
+  GLuint capturedCount = 0;
+  glGetQueryObjectuiv(written, GL_QUERY_RESULT, &capturedCount);
+  EXPECT_EQ(capturedCount, cases.size()) << "transform feedback captured too few cases";
   std::vector<vec4> results(cases.size());
-  glGetNamedBufferSubData(buffers[3], 0, GLsizeiptr(results.size() * sizeof(vec4)), results.data());
+  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, output);
+  glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(results.size() * sizeof(vec4)),
+                     results.data());
   expectNoGlError("read back");
+  glDeleteQueries(1, &written);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(0);
+  glDeleteVertexArrays(1, &vao);
+  const GLuint buffers[] = {material, lights, input, output};
   glDeleteBuffers(4, buffers);
   return results;
 }
@@ -434,6 +500,40 @@ float tolerance(const Case& c, float reference, int component) {
   return tol;
 }
 
+float worstRatioOf(const Case& c, vec4 gpu, vec4 cpu) {
+  float worst = 0.0f;
+  for (int k = 0; k < 4; ++k) {
+    worst = std::max(worst, std::abs(gpu[k] - cpu[k]) / tolerance(c, cpu[k], k));
+  }
+  return worst;
+}
+
+// The case with every denormalized input replaced by a zero of its sign.
+ParityCase flushedDenormals(ParityCase pc) {
+  for (vec4* v : {&pc.a, &pc.b, &pc.c, &pc.d}) {
+    for (int k = 0; k < 4; ++k) {
+      if (std::fpclassify((*v)[k]) == FP_SUBNORMAL) (*v)[k] = std::copysign(0.0f, (*v)[k]);
+    }
+  }
+  return pc;
+}
+
+// The C++ build's result for a case. GLSL lets an implementation flush denormalized inputs to
+// zero (llvmpipe's and softpipe's vertex stages do; llvmpipe's compute stage does not): a case
+// with a denormalized input is judged against the C++ result of its inputs as given or flushed,
+// whichever is nearer the GPU's. `flushed` says which.
+vec4 cppResult(const Case& c, vec4 gpu, const TestLighting& lighting, bool& flushed) {
+  const vec4 asGiven = evaluateParityCase(c.pc, lighting.material, lighting.sun, lighting.spots,
+                                          lighting.globalAmbient);
+  flushed = false;
+  const ParityCase zeroed = flushedDenormals(c.pc);
+  if (std::memcmp(&zeroed, &c.pc, sizeof zeroed) == 0) return asGiven;
+  const vec4 ofFlushed = evaluateParityCase(zeroed, lighting.material, lighting.sun, lighting.spots,
+                                            lighting.globalAmbient);
+  flushed = worstRatioOf(c, gpu, ofFlushed) < worstRatioOf(c, gpu, asGiven);
+  return flushed ? ofFlushed : asGiven;
+}
+
 struct KindStats {
   int count = 0;
   int nearThreshold = 0;
@@ -446,14 +546,14 @@ struct KindStats {
 TEST(ShadingParity, GlslMatchesCppOverTheGrid) {
   std::string reason;
   std::optional<EglContext> context = makeContextOrSkipReason(reason);
-  if (!context) GTEST_SKIP() << "no OpenGL 4.5 context: " << reason;
+  if (!context) GTEST_SKIP() << "no OpenGL 3.3 context: " << reason;
   std::printf("GL: %s (EGL %s)\n", context->description().c_str(), context->platform().c_str());
 
   std::vector<fs::path> includeDirs = {shadingGlslDir()};
   GlslSource source =
-      loadGlslFile(fs::path(TRUELIGHT_PARITY_KERNEL_DIR) / "parity_kernel.comp", includeDirs);
+      loadGlslFile(fs::path(TRUELIGHT_PARITY_KERNEL_DIR) / "parity_kernel.vert", includeDirs);
   GLuint program = 0;
-  std::string buildError = buildCompute(source, program);
+  std::string buildError = buildProgram(GL_VERTEX_SHADER, source, program, "result");
   ASSERT_EQ(buildError, "");
   expectNoGlError("build");
 
@@ -477,10 +577,12 @@ TEST(ShadingParity, GlslMatchesCppOverTheGrid) {
   float worstRatio = 0.0f;
   size_t worstIndex = 0;
   float worstError = 0.0f;
+  int flushedCases = 0;
   for (size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
-    vec4 cpu = evaluateParityCase(c.pc, lighting.material, lighting.sun, lighting.spots,
-                                  lighting.globalAmbient);
+    bool flushed = false;
+    const vec4 cpu = cppResult(c, gpu[i], lighting, flushed);
+    flushedCases += flushed ? 1 : 0;
     KindStats& kind = stats[c.pc.mode.x];
     ++kind.count;
     if (c.nearThreshold) ++kind.nearThreshold;
@@ -521,9 +623,10 @@ TEST(ShadingParity, GlslMatchesCppOverTheGrid) {
         kindName(kind), s.count, double(s.worstError), double(s.worstRatio), s.nearThreshold,
         s.thresholdDisagreements);
   }
+  std::printf("%d case(s) with a denormalized input matched as flushed to zero\n", flushedCases);
   const Case& worst = cases[worstIndex];
-  vec4 worstCpu = evaluateParityCase(worst.pc, lighting.material, lighting.sun, lighting.spots,
-                                     lighting.globalAmbient);
+  bool worstFlushed = false;
+  const vec4 worstCpu = cppResult(worst, gpu[worstIndex], lighting, worstFlushed);
   std::printf(
       "worst error (|glsl-cpp|, relative above 1) %.3g; worst case (error/tolerance %.3f): %s\n  "
       "glsl %s\n  cpp  %s\n",
@@ -538,18 +641,18 @@ TEST(ShadingParity, GlslMatchesCppOverTheGrid) {
 TEST(ShadingParity, DriverErrorsPointIntoIncludedFiles) {
   std::string reason;
   std::optional<EglContext> context = makeContextOrSkipReason(reason);
-  if (!context) GTEST_SKIP() << "no OpenGL 4.5 context: " << reason;
+  if (!context) GTEST_SKIP() << "no OpenGL 3.3 context: " << reason;
 
   fs::path dir = fs::temp_directory_path() / "truelight_parity_lines";
   fs::create_directories(dir);
   std::ofstream(dir / "broken.glsl") << "// 1\n// 2\n// 3\n// 4\nfloat broken() { return x; }\n";
   std::vector<fs::path> includeDirs = {shadingGlslDir(), dir};
   GlslSource source = preprocessGlsl(
-      "#version 450\n#include \"truelight/shading/lighting.glsl\"\n#include \"broken.glsl\"\n"
-      "layout(local_size_x = 1) in;\nvoid main() {}\n",
-      dir / "main.comp", includeDirs);
+      "#version 330 core\n#include \"truelight/shading/lighting.glsl\"\n#include \"broken.glsl\"\n"
+      "void main() {}\n",
+      dir / "main.vert", includeDirs);
   GLuint program = 0;
-  std::string log = buildCompute(source, program);
+  std::string log = buildProgram(GL_VERTEX_SHADER, source, program);
   fs::remove_all(dir);
   std::printf("driver log, mapped: %s", log.c_str());
   EXPECT_NE(log.find((dir / "broken.glsl").string() + ":5"), std::string::npos) << log;

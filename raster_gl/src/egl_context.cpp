@@ -1,5 +1,7 @@
 #include "truelight/raster_gl/egl_context.hpp"
 
+#include "truelight/raster_gl/gl_error.hpp"
+
 #include <epoxy/egl.h>
 
 #include <cstring>
@@ -125,8 +127,33 @@ std::vector<Candidate> candidateDisplays(std::string& problems) {
   return candidates;
 }
 
-// A current 4.5 core context on `display` (initialized here), or EGL_NO_CONTEXT with the reason
-// in `problem` (the display is then terminated again).
+// The OpenGL version the course's TP2 needs, and all truelight asks for.
+constexpr EGLint kMajor = 3;
+constexpr EGLint kMinor = 3;
+
+std::string glString(GLenum name) {
+  const GLubyte* value = glGetString(name);
+  return value != nullptr ? std::string(reinterpret_cast<const char*>(value)) : std::string("?");
+}
+
+// What the display gives a context that asks for no version (the driver's default): its
+// GL_VERSION, for the message when a 3.3 core context cannot be made. Empty if none either.
+std::string offeredVersion(EGLDisplay display, EGLConfig config) {
+  const EGLint attributes[] = {EGL_NONE};
+  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
+  if (context == EGL_NO_CONTEXT) return "";
+  std::string version;
+  if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) == EGL_TRUE) {
+    version = glString(GL_VERSION) + " (" + glString(GL_RENDERER) + ")";
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
+  eglDestroyContext(display, context);
+  return version;
+}
+
+// A current 3.3 core context (or a later core version: drivers may give more) on `display`
+// (initialized here), or EGL_NO_CONTEXT with the reason in `problem` (the display is then
+// terminated again).
 EGLContext makeContext(EGLDisplay display, bool debug, std::string& problem) {
   EGLint major = 0;
   EGLint minor = 0;
@@ -138,6 +165,8 @@ EGLContext makeContext(EGLDisplay display, bool debug, std::string& problem) {
   EGLContext context = EGL_NO_CONTEXT;
   if (!hasExtension(extensions, "EGL_KHR_surfaceless_context")) {
     problem = "no EGL_KHR_surfaceless_context";
+  } else if (!hasExtension(extensions, "EGL_KHR_create_context")) {
+    problem = "no EGL_KHR_create_context (needed to ask for a core profile)";
   } else if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
     problem = failure("eglBindAPI(EGL_OPENGL_API)");
   } else {
@@ -152,24 +181,29 @@ EGLContext makeContext(EGLDisplay display, bool debug, std::string& problem) {
       }
     }
     if (problem.empty()) {
-      const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                          4,
-                                          EGL_CONTEXT_MINOR_VERSION,
-                                          5,
-                                          EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                          EGL_CONTEXT_OPENGL_DEBUG,
-                                          debug ? EGL_TRUE : EGL_FALSE,
+      // EGL_KHR_create_context's attributes, not EGL 1.5's: Mesa's softpipe display is EGL 1.4,
+      // which refuses EGL_CONTEXT_OPENGL_DEBUG (EGL_BAD_ATTRIBUTE).
+      const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION_KHR,
+                                          kMajor,
+                                          EGL_CONTEXT_MINOR_VERSION_KHR,
+                                          kMinor,
+                                          EGL_CONTEXT_OPENGL_PROFILE_MASK_KHR,
+                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT_KHR,
+                                          EGL_CONTEXT_FLAGS_KHR,
+                                          debug ? EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR : 0,
                                           EGL_NONE};
       context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
       if (context == EGL_NO_CONTEXT) {
-        problem = failure("eglCreateContext(OpenGL 4.5 core)");
+        problem = failure("eglCreateContext(OpenGL 3.3 core)");
+        const std::string offered = offeredVersion(display, config);
+        problem += offered.empty() ? "; no OpenGL context of any version either"
+                                   : "; the driver offers OpenGL " + offered;
       } else if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE) {
         problem = failure("eglMakeCurrent(no surface)");
         eglDestroyContext(display, context);
         context = EGL_NO_CONTEXT;
-      } else if (epoxy_gl_version() < 45) {
-        problem = "the context is OpenGL " + std::to_string(epoxy_gl_version()) + ", not 4.5";
+      } else if (epoxy_gl_version() < 10 * kMajor + kMinor) {
+        problem = "asked for OpenGL 3.3 core, the driver made OpenGL " + glString(GL_VERSION);
         eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display, context);
         context = EGL_NO_CONTEXT;
@@ -213,9 +247,10 @@ EglContext::EglContext(const EglContextOptions& options) {
     break;
   }
   if (context_ == nullptr) {
-    throw EnvironmentError("cannot make a headless OpenGL 4.5 core context with EGL" + problems);
+    throw EnvironmentError("cannot make a headless OpenGL 3.3 core context with EGL" + problems);
   }
-  if (options.debugOutput && epoxy_has_gl_extension("GL_KHR_debug")) {
+  // KHR_debug is core from 4.3 only: where the driver lacks it, nothing is recorded.
+  if (options.debugOutput && hasKhrDebug()) {
     debugLog_ = std::make_unique<DebugLog>();
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // messages arrive during the call that caused them
@@ -265,40 +300,13 @@ void EglContext::makeCurrent() const {
 }
 
 std::string EglContext::description() const {
-  auto text = [](GLenum name) {
-    const GLubyte* value = glGetString(name);
-    return value != nullptr ? std::string(reinterpret_cast<const char*>(value)) : std::string("?");
-  };
-  return text(GL_RENDERER) + ", " + text(GL_VERSION);
+  return glString(GL_RENDERER) + ", " + glString(GL_VERSION);
 }
 
 std::vector<GlDebugMessage> EglContext::takeDebugMessages() {
   if (!debugLog_) return {};
   std::lock_guard lock(debugLog_->mutex);
   return std::exchange(debugLog_->messages, {});
-}
-
-const char* glErrorName(GLenum error) {
-  switch (error) {
-    case GL_NO_ERROR:
-      return "GL_NO_ERROR";
-    case GL_INVALID_ENUM:
-      return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE:
-      return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION:
-      return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION:
-      return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY:
-      return "GL_OUT_OF_MEMORY";
-    case GL_STACK_UNDERFLOW:
-      return "GL_STACK_UNDERFLOW";
-    case GL_STACK_OVERFLOW:
-      return "GL_STACK_OVERFLOW";
-    default:
-      return "unknown GL error";
-  }
 }
 
 }  // namespace truelight::raster_gl

@@ -1,10 +1,10 @@
 #include "truelight/raster_gl/framebuffer.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <utility>
 
 #include "truelight/raster_gl/gl_error.hpp"
+#include "truelight/raster_gl/gl_limits.hpp"
 
 namespace truelight::raster_gl {
 
@@ -17,25 +17,36 @@ constexpr GLsizei kMsaaSamples = 4;
 GLuint Framebuffer::makeTargets(bool multisampled,
                                 std::array<GLuint, kAttachmentCount + 1>& buffers,
                                 const std::string& label) {
+  // Bind-to-edit (OpenGL 3.3 has no direct state access); the bindings are left at 0.
   GLuint fbo = 0;
-  glCreateFramebuffers(1, &fbo);
-  glCreateRenderbuffers(kAttachmentCount + 1, buffers.data());
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glGenRenderbuffers(kAttachmentCount + 1, buffers.data());
   const GLsizei samples = multisampled ? kMsaaSamples : 0;
   for (int i = 0; i <= kAttachmentCount; ++i) {
     const bool depth = i == kAttachmentCount;
     // Every colour target is RGBA32F: RGB32F need not be renderable, and one format keeps the
     // read-back uniform.
-    glNamedRenderbufferStorageMultisample(buffers[static_cast<std::size_t>(i)], samples,
-                                          depth ? GL_DEPTH24_STENCIL8 : GL_RGBA32F, width_,
-                                          height_);
-    glNamedFramebufferRenderbuffer(fbo,
-                                   depth ? GL_DEPTH_STENCIL_ATTACHMENT : GL_COLOR_ATTACHMENT0 + i,
-                                   GL_RENDERBUFFER, buffers[static_cast<std::size_t>(i)]);
+    glBindRenderbuffer(GL_RENDERBUFFER, buffers[static_cast<std::size_t>(i)]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples,
+                                     depth ? GL_DEPTH24_STENCIL8 : GL_RGBA32F, width_, height_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER,
+                              depth ? GL_DEPTH_STENCIL_ATTACHMENT : GL_COLOR_ATTACHMENT0 + i,
+                              GL_RENDERBUFFER, buffers[static_cast<std::size_t>(i)]);
   }
-  const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    throw GlError("framebuffer '" + label + "' is incomplete (status 0x" + std::to_string(status) +
-                  ")");
+    // The names first, so that the destructor's release does not see a half-made object.
+    const GLenum error = glGetError();
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteRenderbuffers(kAttachmentCount + 1, buffers.data());
+    buffers.fill(0);
+    throw GlError("framebuffer '" + label + "' (" + std::to_string(width_) + "x" +
+                  std::to_string(height_) + (multisampled ? ", 4x MSAA" : "") +
+                  ") is incomplete: " + framebufferStatusText(status) +
+                  (error != GL_NO_ERROR ? ", " + glErrorText(error) : std::string()));
   }
   labelObject(GL_FRAMEBUFFER, fbo, label + (multisampled ? " (4x MSAA)" : ""));
   return fbo;
@@ -43,9 +54,16 @@ GLuint Framebuffer::makeTargets(bool multisampled,
 
 Framebuffer::Framebuffer(int width, int height, bool msaa, const std::string& label)
     : width_(width), height_(height), msaa_(msaa) {
-  drawFbo_ = makeTargets(msaa, drawBuffers_, label);
-  if (msaa) resolveFbo_ = makeTargets(false, resolveBuffers_, label + " resolved");
-  checkGlErrors("framebuffer '" + label + "'");
+  // Refused before anything is allocated.
+  checkRenderTargetSize(queryGlLimits(), width, height, msaa ? kMsaaSamples : 1);
+  try {
+    drawFbo_ = makeTargets(msaa, drawBuffers_, label);
+    if (msaa) resolveFbo_ = makeTargets(false, resolveBuffers_, label + " resolved");
+    checkGlErrors("framebuffer '" + label + "'");
+  } catch (...) {
+    release();
+    throw;
+  }
 }
 
 Framebuffer::~Framebuffer() {
@@ -93,31 +111,34 @@ void Framebuffer::bindForDrawing(const std::array<bool, kAttachmentCount>& writt
     targets[static_cast<std::size_t>(i)] =
         written[static_cast<std::size_t>(i)] ? GL_COLOR_ATTACHMENT0 + i : GL_NONE;
   }
-  glNamedFramebufferDrawBuffers(drawFbo_, kAttachmentCount, targets.data());
+  glDrawBuffers(kAttachmentCount, targets.data());
   glViewport(0, 0, width_, height_);
 }
 
 void Framebuffer::resolve() const {
   if (!msaa_) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
   for (int i = 0; i < kAttachmentCount; ++i) {
-    glNamedFramebufferReadBuffer(drawFbo_, GL_COLOR_ATTACHMENT0 + i);
     const GLenum target = GL_COLOR_ATTACHMENT0 + i;
-    glNamedFramebufferDrawBuffers(resolveFbo_, 1, &target);
-    glBlitNamedFramebuffer(drawFbo_, resolveFbo_, 0, 0, width_, height_, 0, 0, width_, height_,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glReadBuffer(target);
+    glDrawBuffers(1, &target);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
   }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGlErrors("MSAA resolve");
 }
 
 std::vector<float> Framebuffer::read(Attachment attachment, int channels) const {
-  const GLuint fbo = resolvedId();
-  glNamedFramebufferReadBuffer(fbo, GL_COLOR_ATTACHMENT0 + attachment);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolvedId());
+  glReadBuffer(GL_COLOR_ATTACHMENT0 + attachment);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   const std::size_t w = static_cast<std::size_t>(width_);
   const std::size_t h = static_cast<std::size_t>(height_);
   std::vector<float> rgba(w * h * 4);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   checkGlErrors("reading the framebuffer");
   // GL's rows go up from the bottom; ours start at the top.
   std::vector<float> out(w * h * static_cast<std::size_t>(channels));

@@ -9,32 +9,36 @@ namespace truelight::raster_gl {
 
 namespace {
 
-void attribute(GLuint vao, GLuint location, GLint components, std::size_t offset) {
-  glEnableVertexArrayAttrib(vao, location);
-  glVertexArrayAttribFormat(vao, location, components, GL_FLOAT, GL_FALSE,
-                            static_cast<GLuint>(offset));
-  glVertexArrayAttribBinding(vao, location, 0);
+// Attribute `location` of the bound vertex array, from the bound GL_ARRAY_BUFFER.
+void attribute(GLuint location, GLint components, std::size_t offset) {
+  glEnableVertexAttribArray(location);
+  glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, sizeof(scenes::Vertex),
+                        reinterpret_cast<const void*>(offset));
 }
 
 }  // namespace
 
 Mesh::Mesh(const scenes::Mesh& mesh, const std::string& label)
     : indexCount_(static_cast<GLsizei>(mesh.indices.size())) {
-  glCreateVertexArrays(1, &vao_);
-  glCreateBuffers(1, &vertexBuffer_);
-  glCreateBuffers(1, &indexBuffer_);
-  glNamedBufferStorage(vertexBuffer_,
-                       static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(scenes::Vertex)),
-                       mesh.vertices.data(), 0);
-  glNamedBufferStorage(indexBuffer_,
-                       static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                       mesh.indices.data(), 0);
-  glVertexArrayVertexBuffer(vao_, 0, vertexBuffer_, 0, sizeof(scenes::Vertex));
-  glVertexArrayElementBuffer(vao_, indexBuffer_);
-  attribute(vao_, 0, 3, offsetof(scenes::Vertex, position));
-  attribute(vao_, 1, 4, offsetof(scenes::Vertex, color));
-  attribute(vao_, 2, 3, offsetof(scenes::Vertex, normal));
-  attribute(vao_, 3, 2, offsetof(scenes::Vertex, uv));
+  // Bind-to-edit (OpenGL 3.3): the element buffer binding is the vertex array's own state.
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vertexBuffer_);
+  glGenBuffers(1, &indexBuffer_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer_);
+  glBufferData(GL_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(scenes::Vertex)),
+               mesh.vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  attribute(0, 3, offsetof(scenes::Vertex, position));
+  attribute(1, 4, offsetof(scenes::Vertex, color));
+  attribute(2, 3, offsetof(scenes::Vertex, normal));
+  attribute(3, 2, offsetof(scenes::Vertex, uv));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   labelObject(GL_VERTEX_ARRAY, vao_, "mesh " + label);
   labelObject(GL_BUFFER, vertexBuffer_, "vertices " + label);
   labelObject(GL_BUFFER, indexBuffer_, "indices " + label);

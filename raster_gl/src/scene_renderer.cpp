@@ -103,6 +103,32 @@ const ExpectedUniform kSkyUniforms[] = {
     {"mvp", GL_FLOAT_MAT4, &Uniforms::mvp, false},
 };
 
+// The program's active uniforms by name (array elements under their first element's name:
+// "spotLights[0].ambient"), with their types and locations (-1 inside blocks), as the linked
+// program reports them (glGetActiveUniform: OpenGL 3.1, where program interface queries are 4.3).
+struct ActiveUniform {
+  GLenum type;
+  GLint location;
+};
+
+std::map<std::string, ActiveUniform> activeUniforms(GLuint program) {
+  std::map<std::string, ActiveUniform> uniforms;
+  GLint count = 0, maxLength = 0;
+  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+  glGetProgramiv(program, GL_ACTIVE_UNIFORM_MAX_LENGTH, &maxLength);
+  std::string name(static_cast<std::size_t>(std::max(maxLength, 1)), '\0');
+  for (GLint i = 0; i < count; ++i) {
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(program, static_cast<GLuint>(i), maxLength, &length, &size, &type,
+                       name.data());
+    const std::string text(name.data(), static_cast<std::size_t>(std::max(length, 0)));
+    uniforms[text] = {type, glGetUniformLocation(program, text.c_str())};
+  }
+  return uniforms;
+}
+
 // Reads the uniforms' locations and checks their types; points every sampler at its unit
 // (sampler2D: the diffuse unit, samplerCube: the sky's), whatever the shader set calls it.
 template <std::size_t N>
@@ -110,54 +136,54 @@ Uniforms readUniforms(const ShaderProgram& program, const ExpectedUniform (&expe
                       std::vector<std::string>& notes) {
   Uniforms uniforms;
   const GLuint id = program.id();
+  const std::map<std::string, ActiveUniform> active = activeUniforms(id);
   for (const ExpectedUniform& u : expected) {
-    const GLuint index = glGetProgramResourceIndex(id, GL_UNIFORM, u.name);
-    if (index == GL_INVALID_INDEX) {
+    const auto found = active.find(u.name);
+    if (found == active.end()) {
       if (!u.truelightOnly) {
         notes.push_back("program '" + program.name() + "': uniform " + u.name +
                         " is not active (unused by the shaders, or absent); not set");
       }
       continue;
     }
-    const GLenum props[] = {GL_TYPE};
-    GLint type = 0;
-    glGetProgramResourceiv(id, GL_UNIFORM, index, 1, props, 1, nullptr, &type);
-    if (static_cast<GLenum>(type) != u.type) {
+    if (found->second.type != u.type) {
       throw BlockLayoutError("program '" + program.name() + "': uniform " + u.name + " is " +
-                             glslTypeName(static_cast<GLenum>(type)) + ", expected " +
+                             glslTypeName(found->second.type) + ", expected " +
                              glslTypeName(u.type));
     }
-    uniforms.*u.slot = glGetUniformLocation(id, u.name);
+    uniforms.*u.slot = found->second.location;
   }
-  GLint count = 0;
-  glGetProgramInterfaceiv(id, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
-  for (GLint i = 0; i < count; ++i) {
-    const GLenum props[] = {GL_TYPE, GL_LOCATION};
-    GLint values[2] = {};
-    glGetProgramResourceiv(id, GL_UNIFORM, static_cast<GLuint>(i), 2, props, 2, nullptr, values);
-    if (values[1] < 0) continue;
-    if (values[0] == GL_SAMPLER_2D) glProgramUniform1i(id, values[1], kDiffuseUnit);
-    if (values[0] == GL_SAMPLER_CUBE) glProgramUniform1i(id, values[1], kSkyUnit);
+  // Samplers by glUniform1i on the bound program (no layout(binding) in GLSL 3.30); the frame's
+  // state cache forgets the program binding anyway.
+  glUseProgram(id);
+  for (const auto& [name, uniform] : active) {
+    if (uniform.location < 0) continue;
+    if (uniform.type == GL_SAMPLER_2D) glUniform1i(uniform.location, kDiffuseUnit);
+    if (uniform.type == GL_SAMPLER_CUBE) glUniform1i(uniform.location, kSkyUnit);
   }
+  glUseProgram(0);
   checkGlErrors("uniforms of program '" + program.name() + "'");
   return uniforms;
 }
 
-// The fragment output locations a program writes (location 0 always counts).
+// The fragment output locations a program writes (location 0 always counts): the outputs its
+// fragment source declares, each located by the linked program (OpenGL 3.3 lists no outputs).
 std::array<bool, kAttachmentCount> writtenOutputs(const ShaderProgram& program) {
   std::array<bool, kAttachmentCount> written{};
   written[kColorTarget] = true;
-  GLint count = 0;
-  glGetProgramInterfaceiv(program.id(), GL_PROGRAM_OUTPUT, GL_ACTIVE_RESOURCES, &count);
-  for (GLint i = 0; i < count; ++i) {
-    const GLenum props[] = {GL_LOCATION};
-    GLint location = -1;
-    glGetProgramResourceiv(program.id(), GL_PROGRAM_OUTPUT, static_cast<GLuint>(i), 1, props, 1,
-                           nullptr, &location);
-    if (location >= 0 && location < kAttachmentCount) {
-      written[static_cast<std::size_t>(location)] = true;
+  for (const FragmentOutput& output : program.fragmentOutputs()) {
+    // An array's elements: "name" is its first; the others by subscript.
+    const int elements = output.arraySize < 0 ? kAttachmentCount : std::max(output.arraySize, 1);
+    for (int element = 0; element < elements; ++element) {
+      const std::string name =
+          element == 0 ? output.name : output.name + "[" + std::to_string(element) + "]";
+      const GLint location = glGetFragDataLocation(program.id(), name.c_str());
+      if (location >= 0 && location < kAttachmentCount) {
+        written[static_cast<std::size_t>(location)] = true;
+      }
     }
   }
+  checkGlErrors("outputs of program '" + program.name() + "'");
   return written;
 }
 
@@ -413,7 +439,7 @@ void drawObject(SceneRenderer::Impl& r, FrameContext& f, const Uniforms& u, int 
                 bool bindSurface) {
   const scenes::Object& o = r.scene->objects[static_cast<std::size_t>(index)];
   if (bindSurface) {
-    r.cache.bindTexture(kDiffuseUnit, r.textureOf(index));
+    r.cache.bindTexture(kDiffuseUnit, GL_TEXTURE_2D, r.textureOf(index));
     r.cache.bindUniformBuffer(
         shading::kMaterialBlockBinding,
         r.materialBuffers[static_cast<std::size_t>(r.materialOf(index))].id());
@@ -484,7 +510,7 @@ void drawOutlined(SceneRenderer::Impl& r, FrameContext& f, int spotCount) {
 void drawSky(SceneRenderer::Impl& r, FrameContext& f) {
   if (!r.sky) return;
   r.cache.useProgram(r.sky->id());
-  r.cache.bindTexture(kSkyUnit, r.skybox->id());
+  r.cache.bindTexture(kSkyUnit, GL_TEXTURE_CUBE_MAP, r.skybox->id());
   r.cache.bindVertexArray(r.skyCube->vertexArray());
   const glm::mat4 mvp = f.projection * glm::mat4(glm::mat3(f.view));  // no translation
   if (r.skyUniforms.mvp >= 0)

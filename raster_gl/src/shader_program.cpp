@@ -89,6 +89,7 @@ ShaderProgram::ShaderProgram(const std::filesystem::path& folder, const std::str
     id_ = 0;
     throw ShaderError(vsFile.string() + " + " + fsFile.string() + ": do not link:\n" + log);
   }
+  fragmentOutputs_ = declaredFragmentOutputs(fsSource.text);
   labelObject(GL_PROGRAM, id_, "program " + name);
   checkGlErrors("shader program '" + name + "'");
 }
@@ -98,13 +99,16 @@ ShaderProgram::~ShaderProgram() {
 }
 
 ShaderProgram::ShaderProgram(ShaderProgram&& other) noexcept
-    : id_(std::exchange(other.id_, 0)), name_(std::move(other.name_)) {}
+    : id_(std::exchange(other.id_, 0)),
+      name_(std::move(other.name_)),
+      fragmentOutputs_(std::move(other.fragmentOutputs_)) {}
 
 ShaderProgram& ShaderProgram::operator=(ShaderProgram&& other) noexcept {
   if (this != &other) {
     if (id_ != 0) glDeleteProgram(id_);
     id_ = std::exchange(other.id_, 0);
     name_ = std::move(other.name_);
+    fragmentOutputs_ = std::move(other.fragmentOutputs_);
   }
   return *this;
 }

@@ -15,10 +15,12 @@ void GlStateCache::useProgram(GLuint program) {
   ++counters_.programs;
 }
 
-void GlStateCache::bindTexture(int unit, GLuint texture) {
+void GlStateCache::bindTexture(int unit, GLenum target, GLuint texture) {
   GLuint& bound = textures_.at(static_cast<std::size_t>(unit));
   if (bound == texture) return;
-  glBindTextureUnit(static_cast<GLuint>(unit), texture);
+  // A unit serves one target in a frame (2D on the diffuse unit, the cube on the sky's).
+  glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+  glBindTexture(target, texture);
   bound = texture;
   ++counters_.textures;
 }

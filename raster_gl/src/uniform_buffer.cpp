@@ -8,9 +8,12 @@
 namespace truelight::raster_gl {
 
 UniformBuffer::UniformBuffer(std::size_t size, const std::string& label) : size_(size) {
-  glCreateBuffers(1, &id_);
+  // Bind-to-edit on the generic binding point, which no draw reads (draws read the indexed ones).
+  glGenBuffers(1, &id_);
   const std::vector<unsigned char> zeros(size, 0);
-  glNamedBufferData(id_, static_cast<GLsizeiptr>(size), zeros.data(), GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_UNIFORM_BUFFER, id_);
+  glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(size), zeros.data(), GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_UNIFORM_BUFFER, 0);
   labelObject(GL_BUFFER, id_, "uniform buffer " + label);
   checkGlErrors("uniform buffer '" + label + "'");
 }
@@ -37,7 +40,10 @@ void UniformBuffer::setBindingIndex(GLuint binding) const {
 
 void UniformBuffer::updateData(const void* data, std::size_t offset, std::size_t size) const {
   if (offset + size > size_) throw GlError("UniformBuffer::updateData: range past the end");
-  glNamedBufferSubData(id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(size), data);
+  glBindBuffer(GL_UNIFORM_BUFFER, id_);
+  glBufferSubData(GL_UNIFORM_BUFFER, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(size),
+                  data);
+  glBindBuffer(GL_UNIFORM_BUFFER, 0);
 }
 
 }  // namespace truelight::raster_gl

@@ -24,7 +24,8 @@ namespace truelight::raster_gl {
 
 namespace {
 
-// GLFW's library and one window with its GL 4.5 core context, current on this thread.
+// GLFW's library and one window with its GL 3.3 core context (or later: drivers may give more),
+// current on this thread.
 class GlfwWindow {
  public:
   GlfwWindow(int width, int height, const std::string& title) {
@@ -32,16 +33,23 @@ class GlfwWindow {
       std::cerr << "truelight view: GLFW error " << code << ": " << text << "\n";
     });
     if (glfwInit() != GLFW_TRUE) throw EnvironmentError("cannot initialize GLFW (no display?)");
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (window_ == nullptr) {
       glfwTerminate();
-      throw EnvironmentError("cannot open a window with an OpenGL 4.5 core context");
+      throw EnvironmentError("cannot open a window with an OpenGL 3.3 core context");
     }
     glfwMakeContextCurrent(window_);
+    if (epoxy_gl_version() < 33) {
+      const std::string version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+      glfwDestroyWindow(window_);
+      glfwTerminate();
+      throw EnvironmentError("asked for an OpenGL 3.3 core window, the driver made OpenGL " +
+                             version);
+    }
     glfwSwapInterval(0);
   }
   ~GlfwWindow() {
@@ -64,7 +72,7 @@ class ImGuiSession {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
     ImGui_ImplGlfw_InitForOpenGL(window, true);
-    ImGui_ImplOpenGL3_Init("#version 450");
+    ImGui_ImplOpenGL3_Init("#version 330 core");
   }
   ~ImGuiSession() {
     ImGui_ImplOpenGL3_Shutdown();
@@ -178,8 +186,10 @@ void runViewer(const ViewerOptions& options) {
     moveCamera(window.get(), pose, seconds, lastCursor);
 
     stats = renderer->draw(*target, pose);
-    glBlitNamedFramebuffer(target->resolvedId(), 0, 0, 0, width, height, 0, 0, width, height,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->resolvedId());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     ImGui_ImplOpenGL3_NewFrame();

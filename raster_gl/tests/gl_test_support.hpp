@@ -32,7 +32,7 @@ class GlTest : public ::testing::Test {
       options.debugOutput = true;
       context_.emplace(options);
     } catch (const EnvironmentError& e) {
-      GTEST_SKIP() << "no OpenGL 4.5 context: " << e.what();
+      GTEST_SKIP() << "no OpenGL 3.3 context: " << e.what();
     }
   }
 

@@ -73,13 +73,13 @@ TEST_F(InterfaceTest, PhongBlockOffsetsEqualTheCppStructs) {
 // that the test can see what landed where.
 std::filesystem::path foreignSet(const std::string& name, int slots,
                                  const std::string& exponentType) {
-  const std::string vs = R"(#version 450
+  const std::string vs = R"(#version 330 core
 layout(location = 0) in vec3 position;
 uniform mat4 mvp;
 void main() { gl_Position = mvp * vec4(position, 1.0); }
 )";
   const std::string fs =
-      "#version 450\n"
+      "#version 330 core\n"
       "struct Material { vec3 emission; vec3 ambient; vec3 diffuse; vec3 specular; "
       "float shininess; };\n"
       "struct DirectionalLight { vec3 ambient; vec3 diffuse; vec3 specular; vec3 direction; };\n"
@@ -87,8 +87,8 @@ void main() { gl_Position = mvp * vec4(position, 1.0); }
       "  vec3 direction; " +
       exponentType +
       " exponent; float openingAngle; };\n"
-      "layout(std140, binding = 0) uniform MaterialBlock { Material mat; };\n"
-      "layout(std140, binding = 1) uniform LightingBlock {\n"
+      "layout(std140) uniform MaterialBlock { Material mat; };\n"
+      "layout(std140) uniform LightingBlock {\n"
       "  DirectionalLight dirLight; SpotLight spotLights[" +
       std::to_string(slots) +
       "]; };\n"
@@ -169,7 +169,8 @@ TEST_F(InterfaceTest, WronglyTypedMemberFailsNamingTheMember) {
 }
 
 TEST_F(InterfaceTest, MissingShaderFileIsNamed) {
-  const auto dir = writeShaderSet("missing", {{"phong.vs.glsl", "#version 450\nvoid main() {}\n"}});
+  const auto dir =
+      writeShaderSet("missing", {{"phong.vs.glsl", "#version 330 core\nvoid main() {}\n"}});
   try {
     ShaderProgram program(dir, "phong");
     FAIL();
@@ -181,9 +182,9 @@ TEST_F(InterfaceTest, MissingShaderFileIsNamed) {
 
 TEST_F(InterfaceTest, CompileErrorIsReportedAtFileAndLine) {
   const auto dir = writeShaderSet(
-      "broken",
-      {{"phong.vs.glsl", "#version 450\nvoid main() { gl_Position = vec4(0.0); }\n"},
-       {"phong.fs.glsl", "#version 450\nout vec4 c;\nvoid main() {\n  c = vec4(1.0) +;\n}\n"}});
+      "broken", {{"phong.vs.glsl", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n"},
+                 {"phong.fs.glsl",
+                  "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(1.0) +;\n}\n"}});
   try {
     expectDriverErrors_ = true;
     ShaderProgram program(dir, "phong");

@@ -21,7 +21,7 @@ grep -q "state changes: programs" "$work/log" || fail "--stats printed nothing"
 # A fragment shader with a syntax error on line 4.
 mkdir -p "$work/broken"
 cp "$source_dir"/raster_gl/shaders/*.glsl "$work/broken/"
-printf '#version 450\nout vec4 c;\nvoid main() {\n  c = vec4(1.0) +;\n}\n' >"$work/broken/phong.fs.glsl"
+printf '#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(1.0) +;\n}\n' >"$work/broken/phong.fs.glsl"
 "$truelight" render "$scene" --renderer gl --size 64x48 --shaders "$work/broken" \
   --out "$work/out_broken" >"$work/log" 2>&1
 rc=$?

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "gl_test_support.hpp"
+#include "truelight/raster_gl/gl_limits.hpp"
 #include "truelight/raster_gl/fault.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
@@ -71,6 +72,11 @@ TEST_F(ScenesTest, NormalMatrixIsTheInverseTranspose) {
 }
 
 TEST_F(ScenesTest, MultisampledFrameResolves) {
+  // softpipe has GL_MAX_SAMPLES 1 (below OpenGL 3.3's minimum of 4): no MSAA there.
+  if (queryGlLimits().maxSamples < 4) {
+    GTEST_SKIP() << "this driver cannot multisample 4x (GL_MAX_SAMPLES "
+                 << queryGlLimits().maxSamples << ")";
+  }
   const scenes::Scene scene =
       scenes::loadScene(TRUELIGHT_SOURCE_DIR "/scenes/focused/outlines.json");
   SceneRenderer renderer(scene, {});

@@ -9,10 +9,22 @@ namespace {
 
 class TextureTest : public GlTest {};
 
+// Read back through the 2D binding (OpenGL 3.3 has no direct state access).
 GLint parameter(GLuint texture, GLenum name) {
   GLint value = 0;
-  glGetTextureParameteriv(texture, name, &value);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glGetTexParameteriv(GL_TEXTURE_2D, name, &value);
+  glBindTexture(GL_TEXTURE_2D, 0);
   return value;
+}
+
+std::vector<float> texels(GLuint texture, GLint level, std::size_t count) {
+  std::vector<float> back(count);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTexImage(GL_TEXTURE_2D, level, GL_RGBA, GL_FLOAT, back.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return back;
 }
 
 scenes::Image gradient(int width, int height) {
@@ -32,10 +44,8 @@ TEST_F(TextureTest, ConstructorUploadsLevelZeroOnly) {
   const scenes::Image image = gradient(8, 4);
   const Texture2D texture(image, "gradient");
   EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_MAX_LEVEL), 0);
-  std::vector<float> back(image.texels.size());
-  glGetTextureImage(texture.id(), 0, GL_RGBA, GL_FLOAT,
-                    static_cast<GLsizei>(back.size() * sizeof(float)), back.data());
-  EXPECT_EQ(back, image.texels) << "RGBA32F keeps the texels exactly, row 0 first";
+  EXPECT_EQ(texels(texture.id(), 0, image.texels.size()), image.texels)
+      << "RGBA32F keeps the texels exactly, row 0 first";
 }
 
 TEST_F(TextureTest, SamplerSettingsAndMipChain) {
@@ -51,13 +61,14 @@ TEST_F(TextureTest, SamplerSettingsAndMipChain) {
   EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_WRAP_T), GL_REPEAT);
   EXPECT_EQ(parameter(texture.id(), GL_TEXTURE_MAX_LEVEL), static_cast<GLint>(chain.size() - 1));
   GLfloat bias = 0.0f;
-  glGetTextureParameterfv(texture.id(), GL_TEXTURE_LOD_BIAS, &bias);
+  glBindTexture(GL_TEXTURE_2D, texture.id());
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, &bias);
+  glBindTexture(GL_TEXTURE_2D, 0);
   EXPECT_EQ(bias, -0.5f);
   for (std::size_t level = 1; level < chain.size(); ++level) {
-    std::vector<float> back(chain[level].texels.size());
-    glGetTextureImage(texture.id(), static_cast<GLint>(level), GL_RGBA, GL_FLOAT,
-                      static_cast<GLsizei>(back.size() * sizeof(float)), back.data());
-    EXPECT_EQ(back, chain[level].texels) << "level " << level << " is not the CPU chain's";
+    EXPECT_EQ(texels(texture.id(), static_cast<GLint>(level), chain[level].texels.size()),
+              chain[level].texels)
+        << "level " << level << " is not the CPU chain's";
   }
 
   Texture2D linear(chain[0], "linear");

@@ -1,5 +1,5 @@
 // `truelight view --screenshot` under a virtual X server (xvfb-run -a): the window path renders
-// the same frame as the headless one. Skips where xvfb-run is missing or no GL 4.5 window can be
+// the same frame as the headless one. Skips where xvfb-run is missing or no GL 3.3 window can be
 // made (exit code 3).
 #include <gtest/gtest.h>
 
@@ -23,7 +23,7 @@ TEST(ViewTest, ScreenshotShowsSkyAboveAndGroundBelow) {
       shot.string() + " > view_test.log 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status)) << command;
-  if (WEXITSTATUS(status) == 3) GTEST_SKIP() << "no OpenGL 4.5 window here (see view_test.log)";
+  if (WEXITSTATUS(status) == 3) GTEST_SKIP() << "no OpenGL 3.3 window here (see view_test.log)";
   ASSERT_EQ(WEXITSTATUS(status), 0) << command << " (see view_test.log)";
   const truelight::images::LayeredImage image = truelight::images::readImage(shot);
   ASSERT_EQ(image.width(), 320);

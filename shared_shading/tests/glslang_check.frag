@@ -1,4 +1,4 @@
-#version 450
+#version 330 core
 // A fragment shader as a renderer would write it: every shared function is compiled, and the
 // view-space copies of the lights are made here, in the shader (the matrices are not shared).
 #include "truelight/shading/lighting.glsl"
@@ -7,7 +7,7 @@ uniform int nSpotLights;
 uniform vec3 globalAmbient;
 uniform mat4 view;
 uniform ShadingConfig shadingConfig;
-layout(binding = 0) uniform sampler2D diffuseTexture;
+uniform sampler2D diffuseTexture;
 
 // clang-format off: a GLSL interface block, not a C++ struct
 in Attribs {

@@ -1,4 +1,4 @@
-#version 450
+#version 330 core
 // A per-vertex (Gouraud) use of the shared functions: lighting at the vertex, texture later.
 #include "truelight/shading/lighting.glsl"
 

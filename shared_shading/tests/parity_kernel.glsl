@@ -1,11 +1,11 @@
-// The parity test's kernel, itself shared: the compute shader (parity_kernel.comp) and the C++
+// The parity test's kernel, itself shared: the vertex shader (parity_kernel.vert) and the C++
 // test (tests/shading_parity_test.cpp) run this same text over the same cases, so only the two
 // builds of lighting.glsl differ. A case names a function (mode.x) and packs its inputs.
 #pragma once
 #include "truelight/shading/lighting.glsl"
 #include "truelight/shading/prelude.glsl"
 
-// std430 (and C++): five 16-byte members, no padding, 80 bytes.
+// Five 16-byte members, no padding, 80 bytes: the vertex attributes' stride.
 struct ParityCase {
   vec4 a;
   vec4 b;

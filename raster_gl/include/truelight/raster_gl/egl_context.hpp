@@ -1,11 +1,13 @@
-// A headless OpenGL 4.5 core context made through EGL, current on the creating thread, with GL
+// A headless OpenGL 3.3 core context (the course's TP2 version; a driver may give a later core
+// version) made through EGL, current on the creating thread, with GL
 // entry points loaded through libepoxy. No window and no surface: render into framebuffers.
 //
 // Displays are tried in order: each EGL device (EGL_EXT_platform_device: GPUs, and Mesa's
 // software device), then Mesa's surfaceless platform (EGL_MESA_platform_surfaceless). The first
-// that initializes, creates a 4.5 core context and makes it current without a surface
+// that initializes, creates a 3.3 core context and makes it current without a surface
 // (EGL_KHR_surfaceless_context) wins. Failing all, the constructor throws EnvironmentError naming
-// every step that failed with its EGL error code.
+// every step that failed with its EGL error code and, where the version was refused, the version
+// the driver offers instead.
 #pragma once
 
 #include <epoxy/gl.h>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "truelight/raster_gl/environment_error.hpp"
+#include "truelight/raster_gl/gl_error.hpp"  // glErrorName, for the users of the context
 
 namespace truelight::raster_gl {
 
@@ -48,7 +51,8 @@ class EglContext {
 
   // "device N (NAME)" or "surfaceless": the display that was used.
   const std::string& platform() const { return platform_; }
-  // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) ...".
+  // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) ..."
+  // or "softpipe, 3.3 (Core Profile) Mesa 22.3.6".
   std::string description() const;
 
   bool debugOutputEnabled() const { return debugLog_ != nullptr; }
@@ -65,8 +69,5 @@ class EglContext {
   std::string platform_;
   std::unique_ptr<DebugLog> debugLog_;
 };
-
-// "GL_INVALID_ENUM"... for a glGetError() code.
-const char* glErrorName(GLenum error);
 
 }  // namespace truelight::raster_gl

@@ -25,6 +25,9 @@ enum Attachment : int {
 
 class Framebuffer {
  public:
+  // Checks the size against the implementation's limits first (gl_limits.hpp: GlLimitError,
+  // or EnvironmentError for MSAA the driver lacks), then allocates; GlError, with the status by
+  // name and in hex, if the driver cannot complete it.
   Framebuffer(int width, int height, bool msaa, const std::string& label);
   ~Framebuffer();
   Framebuffer(Framebuffer&& other) noexcept;

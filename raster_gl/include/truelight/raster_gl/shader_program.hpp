@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "truelight/raster_gl/fragment_outputs.hpp"
 
 namespace truelight::raster_gl {
 
@@ -32,10 +35,13 @@ class ShaderProgram {
   const std::string& name() const { return name_; }
   // glGetUniformLocation; -1 for a uniform the program does not have (or the driver dropped).
   GLint uniformLocation(const char* uniform) const { return glGetUniformLocation(id_, uniform); }
+  // The outputs the fragment stage declares (its flattened source), for glGetFragDataLocation.
+  const std::vector<FragmentOutput>& fragmentOutputs() const { return fragmentOutputs_; }
 
  private:
   GLuint id_ = 0;
   std::string name_;
+  std::vector<FragmentOutput> fragmentOutputs_;
 };
 
 }  // namespace truelight::raster_gl

@@ -13,7 +13,7 @@ namespace truelight::raster_gl {
 
 struct StateCounters {
   int programs = 0;      // glUseProgram
-  int textures = 0;      // glBindTextureUnit
+  int textures = 0;      // glActiveTexture + glBindTexture
   int vertexArrays = 0;  // glBindVertexArray
   int buffers = 0;       // glBindBufferBase (uniform buffers)
   int enables = 0;       // glEnable/glDisable/glEnablei/glDisablei
@@ -29,7 +29,8 @@ class GlStateCache {
   static constexpr int kUniformBindings = 4;
 
   void useProgram(GLuint program);
-  void bindTexture(int unit, GLuint texture);
+  // `texture` (of `target`: GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP) on texture unit `unit`.
+  void bindTexture(int unit, GLenum target, GLuint texture);
   void bindVertexArray(GLuint vao);
   void bindUniformBuffer(GLuint binding, GLuint buffer);
   // glEnable/glDisable of `capability`; blending of draw buffer 0 alone goes through setIndexed.

@@ -14,7 +14,8 @@ namespace truelight::raster_gl {
 
 class Texture2D {
  public:
-  // Uploads `level0` with glTexImage2D; rows go up in memory order, so the image's row 0 (its
+  // Uploads `level0` with glTexImage2D (GlLimitError beyond GL_MAX_TEXTURE_SIZE, before any
+  // upload); rows go up in memory order, so the image's row 0 (its
   // top) is at t = 0, where the scene's texture coordinates put v = 0.
   Texture2D(const scenes::Image& level0, const std::string& label);
   ~Texture2D();
@@ -28,6 +29,8 @@ class Texture2D {
   void setWrap(scenes::Wrap wrap);
   // Uploads levels[1..] (the chain the scenes module built on the CPU, so that both renderers
   // sample identical texels) and switches minification to *_MIPMAP_LINEAR of the current filter.
+  // `levels` must be the full chain down to 1x1 (one level for a 1x1 texture); GlError naming
+  // the texture otherwise.
   void enableMipmap(const std::vector<scenes::Image>& levels);
   void setLodBias(float bias);
 
@@ -42,6 +45,7 @@ class Texture2D {
   int width_ = 0;
   int height_ = 0;
   scenes::Filter filter_ = scenes::Filter::Linear;
+  std::string label_;  // for messages
 };
 
 }  // namespace truelight::raster_gl

@@ -2,7 +2,8 @@
 // Their C++ definitions are in include/truelight/shading/glsl_macros.hpp; in C++ this file is
 // empty (the C++ headers define the macros before including any .glsl).
 //
-// Rules of the subset (both builds compile every .glsl file unchanged):
+// Rules of the subset (both builds compile every .glsl file unchanged; GLSL 3.30 core, the
+// course's version, is the GLSL side: no feature of a later version):
 //   - float literals carry the f suffix (0.0f): GLM will not mix float and double;
 //   - no overloading, recursion, pointers, swizzles (use .x/.r and vec3(v4)), uint or switch;
 //   - mod, not fmod; float(i), not casts; structs are filled member by member;
@@ -28,6 +29,7 @@
 #define STD140_INT int
 #define STD140_VEC3 vec3
 #define STD140_VEC4 vec4
-// Layout qualifiers take constant expressions from GLSL 4.40 on: the binding can be a constant.
-#define UNIFORM_BLOCK(name, bindingIndex) layout(std140, binding = bindingIndex) uniform name
+// GLSL 3.30 (the course's version) has no layout(binding): each renderer binds the block by name
+// (glUniformBlockBinding), to the index its C++ build names.
+#define UNIFORM_BLOCK(name, bindingIndex) layout(std140) uniform name
 #endif

@@ -1,6 +1,7 @@
 // The uniform interface of the course's TP2 shaders, defined once for GLSL and C++ (std140).
 // Do not reorder members: the C++ build checks every offset against the std140 rules
-// (include/truelight/shading/uniforms.hpp). Needs #version 440 or later (constant bindings).
+// (include/truelight/shading/uniforms.hpp). GLSL 3.30 core: the bindings (kMaterialBlockBinding,
+// kLightingBlockBinding) are set by name with glUniformBlockBinding, not in the shader.
 //
 // Besides these blocks the shaders declare two plain uniforms themselves:
 //   uniform int nSpotLights;    // how many entries of spotLights are in use (0..kMaxSpotLights)
