@@ -1,4 +1,4 @@
-#version 450
+#version 330 core
 // The sky's texel along the world direction; nothing drawn for the auxiliary targets (id 0 is
 // "nothing": object.id -1 once read back).
 uniform samplerCube skySampler;

@@ -1,4 +1,4 @@
-#version 450
+#version 330 core
 // Outlines are black. The auxiliary targets get the outlined object's id and no surface values.
 uniform int objectId;
 

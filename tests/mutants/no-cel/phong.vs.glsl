@@ -1,4 +1,4 @@
-#version 450
+#version 330 core
 // truelight's TP2 Phong vertex shader: positions and normals to view space, interpolated and
 // normalized per fragment (E12, E13).
 layout(location = 0) in vec3 position;

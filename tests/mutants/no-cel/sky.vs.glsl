@@ -1,4 +1,4 @@
-#version 450
+#version 330 core
 // The skybox: a unit cube around the eye. mvp is projection * view without its translation, and
 // z = w puts every sky fragment at depth 1, where the LEQUAL test keeps it only where nothing
 // was drawn.

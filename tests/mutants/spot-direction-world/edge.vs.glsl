@@ -1,4 +1,4 @@
-#version 450
+#version 330 core
 // The outline (E6): the object pushed out along its normals by 0.05 (object space, as the
 // course's edge shader does), drawn where the stencil does not hold the object itself.
 layout(location = 0) in vec3 position;

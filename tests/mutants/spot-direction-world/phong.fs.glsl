@@ -1,4 +1,4 @@
-#version 450
+#version 330 core
 // truelight's TP2 Phong fragment shader: the lighting is shared_shading's (nothing rewritten
 // here); this file only moves the lights to view space, as the course's annex does, and writes
 // the auxiliary targets (raster_gl/include/truelight/raster_gl/framebuffer.hpp).
