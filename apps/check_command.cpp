@@ -3,9 +3,11 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "exit_codes.hpp"
 #include "render_rt.hpp"
+#include "truelight/raster_gl/render_time_limit.hpp"
 #include "truelight/reports/suite.hpp"
 #include "truelight/reports/thresholds.hpp"
 #include "truelight/rt_reference/hypothesis.hpp"
@@ -94,15 +96,24 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
   request.camera = camera;
   request.width = settings.width;
   request.height = settings.height;
-  const images::LayeredImage raster = renderWithGl(request, settings.gl);
-  const images::LayeredImage reference = renderWithReference(request, RtRenderSettings{});
-
   reports::ViewResult view;
   view.scene = scene.name;
   view.variant = scene.variant;
   view.camera = scene.cameras[camera].name;
   view.name = view.scene + "-" + view.variant + "-" + view.camera;
   for (const auto& object : scene.objects) view.objectNames.push_back(object.name);
+  std::optional<images::LayeredImage> rendered;
+  try {
+    rendered.emplace(renderWithGl(request, settings.gl));
+  } catch (const raster_gl::RenderFailed& e) {
+    // The shaders never finished (or crashed the driver): the view fails, a gate goes on.
+    view.diagnosis.summary = e.what();
+    std::cerr << "truelight: " << view.name << ": " << e.what() << "\n";
+    view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return view;
+  }
+  const images::LayeredImage& raster = *rendered;
+  const images::LayeredImage reference = renderWithReference(request, RtRenderSettings{});
   view.comparison = reports::compareViews(raster, reference, settings.thresholds);
   if (!view.comparison.pass) {
     // Blinn's specular is a valid choice: a view that matches the Blinn reference passes.

@@ -7,6 +7,8 @@
 #include "truelight/raster_gl/egl_context.hpp"
 #include "truelight/raster_gl/fault.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
+#include "truelight/raster_gl/gl_limits.hpp"
+#include "truelight/raster_gl/render_time_limit.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
 
@@ -26,6 +28,13 @@ void addGlRenderOptions(CLI::App& render, GlRenderSettings& settings) {
                   "gl: print the frame's state changes (programs, textures, vertex arrays, "
                   "buffers, enables) and draw calls");
   render.add_flag("--msaa", settings.msaa, "gl: 4x multisampling (leave off for comparisons)");
+  render
+      .add_option("--render-timeout", settings.renderTimeout,
+                  "gl: seconds a render may take before it is stopped and fails (shaders that "
+                  "never finish); 0: no limit (and no render process). Default: " +
+                      std::string(raster_gl::kRenderTimeLimitVariable) + ", else " +
+                      raster_gl::secondsText(raster_gl::kDefaultRenderTimeLimitSeconds))
+      ->check(CLI::NonNegativeNumber);
   render.add_flag("--no-cel", settings.noCel, "gl: no cel bands");
   render.add_flag("--no-outlines", settings.noOutlines, "gl: no stencil outlines");
   render.add_option("--fault", settings.fault, "gl, for tests: render with a deliberate mistake")
@@ -56,8 +65,17 @@ images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSe
     throw BadInput("--shaders " + settings.shaders + ": no such folder");
   }
 
-  raster_gl::EglContext context;
+  double seconds = settings.renderTimeout;
   try {
+    if (seconds < 0.0) seconds = raster_gl::renderTimeLimitFromEnvironment();
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  const auto render = [&request, &settings, &options] {
+    raster_gl::EglContext context;
+    // The size against the implementation's limits before anything is allocated.
+    raster_gl::checkRenderTargetSize(raster_gl::queryGlLimits(), request.width, request.height,
+                                     settings.msaa ? 4 : 1);
     raster_gl::SceneRenderer renderer(request.scene, options);
     for (const std::string& note : renderer.notes())
       std::cerr << "truelight: note: " << note << "\n";
@@ -69,9 +87,14 @@ images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSe
                 << stats.drawCalls << "; clears " << stats.clears << "\n";
     }
     return raster_gl::readRenderLayers(target);
+  };
+  try {
+    return raster_gl::renderWithTimeLimit(render, seconds);
   } catch (const raster_gl::ShaderError& e) {
     throw BadInput(e.what());
   } catch (const raster_gl::BlockLayoutError& e) {
+    throw BadInput(e.what());
+  } catch (const raster_gl::GlLimitError& e) {
     throw BadInput(e.what());
   }
 }

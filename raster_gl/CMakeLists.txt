@@ -15,6 +15,7 @@ add_library(raster_gl STATIC
   src/block_layout.cpp
   src/fault.cpp
   src/scene_renderer.cpp
+  src/render_time_limit.cpp
   src/viewer.cpp)
 target_include_directories(raster_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # GLFW and Dear ImGui are for the window (viewer.cpp) only; the headless path never calls them.

@@ -6,8 +6,8 @@
 #include <algorithm>
 
 #include "gl_test_support.hpp"
-#include "truelight/raster_gl/gl_limits.hpp"
 #include "truelight/raster_gl/fault.hpp"
+#include "truelight/raster_gl/gl_limits.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 namespace truelight::raster_gl::testing {

@@ -1,5 +1,5 @@
 #version 330 core
 out vec4 c;
 void main() {
-  c = vec4(1.0) +;
+  c = vec4(1.0) + ;
 }

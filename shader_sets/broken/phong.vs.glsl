@@ -1,2 +1,4 @@
 #version 330 core
-void main() { gl_Position = vec4(0.0); }
+void main() {
+  gl_Position = vec4(0.0);
+}
