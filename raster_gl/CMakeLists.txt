@@ -54,7 +54,10 @@ add_test(NAME raster_gl.render_cli
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(raster_gl.render_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
 
-truelight_add_test(raster_gl_cpu_test LABEL cpu SOURCES tests/fault_test.cpp LIBS raster_gl)
+truelight_add_test(raster_gl_cpu_test LABEL cpu
+                   SOURCES tests/fault_test.cpp tests/gl_limits_test.cpp
+                           tests/render_time_limit_test.cpp
+                   LIBS raster_gl)
 
 # The window under Xvfb (needs the truelight command).
 truelight_add_test(raster_gl_view_test LABEL gl SOURCES tests/view_test.cpp LIBS images)

@@ -575,8 +575,12 @@ FrameStats SceneRenderer::draw(const Framebuffer& target, const CameraPose& came
   const std::vector<std::byte> lightBytes = r.lightingLayout->pack(lights, spotCount, units);
   if (!lightBytes.empty()) r.lightingBuffer->updateData(lightBytes.data(), 0, lightBytes.size());
 
-  target.bindForDrawing(r.written);
-  // The frame's only clear (E8); the masks must allow it to reach every buffer.
+  // The frame's only clear (E8), into every target: glClear reaches only the draw buffers, and a
+  // target the shaders do not write must still read back as its clear value (softpipe's
+  // renderbuffers start with garbage). The masks must allow it to reach every buffer.
+  std::array<bool, kAttachmentCount> everyTarget{};
+  everyTarget.fill(true);
+  target.bindForDrawing(everyTarget);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   glStencilMask(0xFF);
@@ -585,6 +589,7 @@ FrameStats SceneRenderer::draw(const Framebuffer& target, const CameraPose& came
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   ++f.stats.clears;
+  if (r.written != everyTarget) target.bindForDrawing(r.written);
   r.cache.set(GL_DEPTH_TEST, true);
   glDepthFunc(GL_LESS);
   r.cache.set(GL_STENCIL_TEST, false);

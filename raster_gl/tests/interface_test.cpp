@@ -142,6 +142,37 @@ TEST_F(InterfaceTest, NineSlotSpotArrayWorks) {
   EXPECT_EQ(objectId(*image_, 8, 8), -1.0f);
 }
 
+// OpenGL 3.3 cannot list a program's outputs: they are named from the fragment source and located
+// by the linked program, whatever they are called.
+TEST_F(InterfaceTest, OutputsAreLocatedByTheirNames) {
+  const std::string vs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+  const std::string fs = R"(#version 330 core
+uniform int objectId;
+out vec4 colour;  // the only output without a location: the linker puts it at 0
+layout(location = 4) out vec4 whichObject;
+void helper(out vec4 notAnOutput) { notAnOutput = vec4(0.0); }
+void main() {
+  vec4 unused;
+  helper(unused);
+  colour = vec4(0.25, 0.5, 0.75, 1.0);
+  whichObject = vec4(float(objectId + 1), 0.0, 0.0, 0.0);
+}
+)";
+  RendererOptions options;
+  options.shaderDir =
+      writeShaderSet("named_outputs", {{"phong.vs.glsl", vs}, {"phong.fs.glsl", fs}});
+  const scenes::Scene scene = threeSpotScene();
+  const images::LayeredImage& image = render(scene, 16, 16, options);
+  EXPECT_FLOAT_EQ(pixel(image, "color", 8, 8).b, 0.75f);
+  EXPECT_EQ(objectId(image, 8, 8), 0.0f) << "location 4 was written but not drawn into";
+  // Location 1 is not written: its draw buffer is off and it keeps the clear value.
+  EXPECT_EQ(pixel(image, "position", 8, 8, 3), glm::vec4(0.0f));
+}
+
 TEST_F(InterfaceTest, TooFewSlotsFailsNamingTheMember) {
   RendererOptions options;
   options.shaderDir = foreignSet("two", 2, "float");

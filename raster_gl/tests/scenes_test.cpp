@@ -89,6 +89,21 @@ TEST_F(ScenesTest, MultisampledFrameResolves) {
   EXPECT_GT(sum, 0.0f);
 }
 
+// A size over GL_MAX_RENDERBUFFER_SIZE is refused with the limit, before anything is allocated.
+TEST_F(ScenesTest, RenderTargetBeyondTheLimitIsRefused) {
+  const GlLimits limits = queryGlLimits();
+  try {
+    Framebuffer target(limits.maxRenderbufferSize + 1, 1, false, "too wide");
+    FAIL() << "a target wider than GL_MAX_RENDERBUFFER_SIZE was made";
+  } catch (const GlLimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("GL_MAX_RENDERBUFFER_SIZE " +
+                                         std::to_string(limits.maxRenderbufferSize)),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 // Every fault changes the night street (the cel ones the day street: bands apply to the sun only,
 // which is off at night): a mutant that changes nothing could not be caught. glass-unsorted is
 // FrameTest.UnsortedGlassFaultIsVisible's: the focused glass_stack lists its panes back to front

@@ -1,6 +1,7 @@
 // Texture2D as the scene set-up uses it (E2, E3): level 0 at construction, then the sampler's
 // filtering, wrapping and the CPU-built mip chain, texel for texel.
 #include "gl_test_support.hpp"
+#include "truelight/raster_gl/gl_limits.hpp"
 #include "truelight/raster_gl/texture_2d.hpp"
 #include "truelight/scenes/texture_io.hpp"
 
@@ -77,6 +78,49 @@ TEST_F(TextureTest, SamplerSettingsAndMipChain) {
   linear.enableMipmap(chain);
   EXPECT_EQ(parameter(linear.id(), GL_TEXTURE_MIN_FILTER), GL_LINEAR_MIPMAP_LINEAR);
   EXPECT_EQ(parameter(linear.id(), GL_TEXTURE_WRAP_S), GL_CLAMP_TO_EDGE);
+}
+
+// A 1x1 texture's full mip chain is its level 0 alone: mipmapped, it is complete and samples
+// its texel.
+TEST_F(TextureTest, OneTexelTextureWithMipmapsIsComplete) {
+  scenes::Scene scene;
+  scene.meshes.push_back(scenes::makePlane({4.0f, 4.0f}));
+  scene.materials.push_back(material("lit by ambient only", glm::vec3(0.0f), glm::vec3(1.0f),
+                                     glm::vec3(0.0f), glm::vec3(0.0f)));
+  scenes::Texture texel = solidTexture("one texel", glm::vec4(0.25f, 0.5f, 1.0f, 1.0f));
+  texel.sampler.mipmaps = true;
+  texel.levels = scenes::buildMipChain(texel.levels[0]);
+  ASSERT_EQ(texel.levels.size(), 1u);
+  scene.textures.push_back(texel);
+  scene.objects.push_back(facingPlane("plane", 0, 0, 0.0, 0));
+  scene.lights.globalAmbient = glm::vec3(1.0f);
+  scene.cameras.push_back(frontCamera());
+  const glm::vec4 c = pixel(render(scene, 16, 16), "color", 8, 8);
+  EXPECT_FLOAT_EQ(c.r, 0.25f);
+  EXPECT_FLOAT_EQ(c.g, 0.5f);
+  EXPECT_FLOAT_EQ(c.b, 1.0f);
+}
+
+TEST_F(TextureTest, IncompleteMipChainIsRefusedNamingTheTexture) {
+  std::vector<scenes::Image> chain = scenes::buildMipChain(gradient(8, 4));
+  chain.pop_back();
+  Texture2D texture(chain[0], "bricks");
+  try {
+    texture.enableMipmap(chain);
+    FAIL() << "a chain without its 1x1 level was accepted";
+  } catch (const GlError& e) {
+    EXPECT_STREQ(e.what(), "texture 'bricks': mipmaps need 4 levels for 8x4, the scene built 3");
+  }
+}
+
+TEST_F(TextureTest, TextureBeyondTheLimitIsRefusedBeforeUpload) {
+  GLint limit = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limit);
+  scenes::Image wide;
+  wide.width = limit + 1;
+  wide.height = 1;
+  wide.texels.assign(4u * static_cast<std::size_t>(wide.width), 0.5f);
+  EXPECT_THROW(Texture2D(wide, "too wide"), GlLimitError);
 }
 
 TEST_F(TextureTest, MovedTextureKeepsItsObject) {
