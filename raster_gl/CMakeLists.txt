@@ -54,6 +54,12 @@ add_test(NAME raster_gl.render_cli
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(raster_gl.render_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
 
+# The render time limit: an endless shader stopped, the gate going on (real processes).
+add_test(NAME raster_gl.render_timeout_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_timeout_cli_test.sh
+                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(raster_gl.render_timeout_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
+
 truelight_add_test(raster_gl_cpu_test LABEL cpu
                    SOURCES tests/fault_test.cpp tests/gl_limits_test.cpp
                            tests/render_time_limit_test.cpp
