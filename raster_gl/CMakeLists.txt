@@ -60,6 +60,15 @@ add_test(NAME raster_gl.render_timeout_cli
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(raster_gl.render_timeout_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
 
+# OpenGL 3.3 core is enough: every GL entry point the programs call is 3.3 core (or KHR_debug's,
+# behind its check), read from the programs (nm) and the Khronos core header.
+find_file(TRUELIGHT_GLCOREARB_H GL/glcorearb.h REQUIRED)
+add_test(NAME raster_gl.gl33_entry_points
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/gl33_entry_points_test.py
+                 ${TRUELIGHT_GLCOREARB_H} $<TARGET_FILE:raster_gl> $<TARGET_FILE:truelight>
+                 $<TARGET_FILE:raster_gl_test> $<TARGET_FILE:shading_parity_test>)
+set_tests_properties(raster_gl.gl33_entry_points PROPERTIES LABELS cpu)
+
 truelight_add_test(raster_gl_cpu_test LABEL cpu
                    SOURCES tests/fault_test.cpp tests/gl_limits_test.cpp
                            tests/render_time_limit_test.cpp
