@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
       "  0  success\n"
       "  1  the comparison failed: the lighting is wrong\n"
       "  2  bad input: a malformed scene, a missing file, a bad option\n"
-      "  3  the environment cannot render (no EGL display, no OpenGL 4.5)\n");
+      "  3  the environment cannot render (no EGL display, no OpenGL 3.3 core)\n");
 
   std::function<int()> run;
   addSceneCommands(app, run);

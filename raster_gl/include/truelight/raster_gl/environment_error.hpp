@@ -1,4 +1,4 @@
-// The machine cannot do what was asked (no EGL display, no OpenGL 4.5 core context...): not a bug
+// The machine cannot do what was asked (no EGL display, no OpenGL 3.3 core context...): not a bug
 // in truelight nor in its input. Programs report it and exit with code 3; GL tests skip on it.
 #pragma once
 
