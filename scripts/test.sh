@@ -2,11 +2,15 @@
 # Builds truelight and runs every test:
 #   1. a release build, all tests (labels cpu and gl; gl tests use a headless EGL context; the
 #      gl tests include the gate on every mutant), then the gate on the project's suite;
-#   2. where the release build's reference is x86-64-v3, the `truelight` command built again for
+#   2. the same build on Mesa's second driver, softpipe (OpenGL 3.3 core, the course's version):
+#      every gl test but the mutant gates, then the gate on the project's suite at its size with
+#      every margin >= 10x, then four of the mutant gates (docs/PERFORMANCE.md, "softpipe", has
+#      each one's time and why this subset);
+#   3. where the release build's reference is x86-64-v3, the `truelight` command built again for
 #      the baseline instruction set, and the reference's output of both compared byte for byte;
-#   3. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
+#   4. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
 #      (the release build is Clang's: each compiler builds the project warning-free);
-#   4. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
+#   5. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$TRUELIGHT_ROOT"
@@ -22,6 +26,24 @@ echo "== the gate on the project's suite (our shaders must pass every view)"
 if [ "${TRUELIGHT_QUICK:-0}" = 1 ]; then
   exit 0
 fi
+
+echo "== softpipe (GALLIUM_DRIVER=softpipe, OpenGL 3.3 core): the gl tests, the gate, 4 mutants"
+# The mutant gates (18 gate runs) are left to llvmpipe but for four: the correct set and a valid
+# alternative (Blinn) must pass here too, a shader mutant (gouraud) and a raster fault (stencil
+# outlines) must still be caught. The gate scripts run outside ctest, whose 300 s limit per
+# gate test softpipe can pass on a loaded machine (measured: docs/PERFORMANCE.md). A gl test
+# skips where no context can be made: first make sure the context is softpipe's.
+GALLIUM_DRIVER=softpipe build/tests/shading_parity_test --gtest_filter='*Grid' | tee build/softpipe-parity.log
+grep -q '^GL: softpipe, 3\.3 (Core Profile)' build/softpipe-parity.log || {
+  echo "softpipe stage: the GL context is not softpipe's OpenGL 3.3 core (see above)"
+  exit 1
+}
+GALLIUM_DRIVER=softpipe ctest --test-dir build --output-on-failure --timeout 900 -L gl \
+  -E '^reports[.]gate[.]'
+for mutant in correct valid-blinn gouraud fault-no-outline-stencil; do
+  GALLIUM_DRIVER=softpipe bash reports/tests/mutant_gate_test.sh build/apps/truelight \
+    "$TRUELIGHT_ROOT" "$mutant"
+done
 
 echo "== the reference's output on the baseline instruction set"
 bash scripts/check-isa-identity.sh build build-baseline

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -41,7 +42,8 @@ enum class Outcome : std::uint8_t {
   kOtherError,
 };
 
-// ---- The child's side: blocking writes; a parent gone means SIGPIPE, which ends the child.
+// ---- The child's side: blocking writes; a parent gone means SIGPIPE (or PR_SET_PDEATHSIG),
+// which ends the child.
 
 void writeAll(int fd, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
@@ -81,7 +83,9 @@ void sendError(int fd, Outcome outcome, const char* message) {
   writeText(fd, message);
 }
 
-[[noreturn]] void runChild(const std::function<images::LayeredImage()>& render, int fd,
+// The result goes into `fd`, a memory file (no reader to wait for, however large the image);
+// one byte on `done` then tells the parent it is complete.
+[[noreturn]] void runChild(const std::function<images::LayeredImage()>& render, int fd, int done,
                            pid_t parent) {
   // Ended with the parent, whatever ends it; the parent's handlers (which clean up its own
   // files) are not the child's.
@@ -105,6 +109,7 @@ void sendError(int fd, Outcome outcome, const char* message) {
   } catch (const std::exception& e) {
     sendError(fd, Outcome::kOtherError, e.what());
   }
+  writeValue<std::uint8_t>(done, 1);
   std::cout.flush();
   std::cerr.flush();
   std::fflush(nullptr);
@@ -116,8 +121,10 @@ void sendError(int fd, Outcome outcome, const char* message) {
 
 class ChildReader {
  public:
-  ChildReader(pid_t child, int fd, Clock::time_point deadline, double seconds)
-      : child_(child), fd_(fd), deadline_(deadline), seconds_(seconds) {}
+  // `fd` is the child's pipe (its end means the child's death) or the memory file of its result
+  // (whose end, before the result is complete, means a truncated result).
+  ChildReader(pid_t child, int fd, bool pipe, Clock::time_point deadline, double seconds)
+      : child_(child), fd_(fd), pipe_(pipe), deadline_(deadline), seconds_(seconds) {}
 
   void read(void* data, std::size_t size) {
     char* p = static_cast<char*>(data);
@@ -126,7 +133,7 @@ class ChildReader {
       const ssize_t n = ::read(fd_, p, size);
       if (n < 0 && errno == EINTR) continue;
       if (n < 0) throw RenderFailed("reading the render process's result: " + errorText());
-      if (n == 0) throw RenderFailed(deathText());
+      if (n == 0) throw RenderFailed(pipe_ ? deathText() : "the render's result is truncated");
       p += n;
       size -= static_cast<std::size_t>(n);
     }
@@ -194,6 +201,7 @@ class ChildReader {
  private:
   pid_t child_;
   int fd_;
+  bool pipe_;
   Clock::time_point deadline_;
   double seconds_;
   mutable bool reaped_ = false;
@@ -256,10 +264,15 @@ std::string secondsText(double seconds) {
 images::LayeredImage renderWithTimeLimit(const std::function<images::LayeredImage()>& render,
                                          double seconds) {
   if (seconds <= 0.0) return render();
+  // The image through a pipe would cost a context switch per pipe buffer (64 KiB: 250 for a
+  // 640x360 frame, each a wait for the scheduler on a loaded machine): it goes through a memory
+  // file instead, and the pipe carries only "done" (or, closed early, the child's death).
+  const int data = memfd_create("truelight render", MFD_CLOEXEC);
   int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) {
-    throw std::runtime_error(std::string("cannot make a pipe for the render: ") +
-                             std::strerror(errno));
+  if (data < 0 || pipe2(fds, O_CLOEXEC) != 0) {
+    const std::string why = std::strerror(errno);
+    if (data >= 0) close(data);
+    throw std::runtime_error("cannot make the render process's pipe and memory file: " + why);
   }
   // Whatever the parent has buffered must not be written twice (once by each copy).
   std::cout.flush();
@@ -270,35 +283,41 @@ images::LayeredImage renderWithTimeLimit(const std::function<images::LayeredImag
                                            std::chrono::duration<double>(std::min(seconds, 1e9)));
   const pid_t child = fork();
   if (child < 0) {
+    const std::string why = std::strerror(errno);
     close(fds[0]);
     close(fds[1]);
-    throw std::runtime_error(std::string("cannot start the render process: ") +
-                             std::strerror(errno));
+    close(data);
+    throw std::runtime_error("cannot start the render process: " + why);
   }
   if (child == 0) {
     close(fds[0]);
-    runChild(render, fds[1], parent);
+    runChild(render, data, fds[1], parent);
   }
   close(fds[1]);
-  ChildReader reader(child, fds[0], deadline, seconds);
+  ChildReader done(child, fds[0], true, deadline, seconds);
+  ChildReader result(child, data, false, deadline, seconds);
   Outcome outcome = Outcome::kOtherError;
   std::string message;
   std::optional<images::LayeredImage> image;
   try {
-    outcome = reader.value<Outcome>();
+    done.value<std::uint8_t>();
+    if (lseek(data, 0, SEEK_SET) != 0) throw RenderFailed("cannot read the render's result");
+    outcome = result.value<Outcome>();
     if (outcome == Outcome::kImage) {
-      image.emplace(receiveImage(reader));
+      image.emplace(receiveImage(result));
     } else {
-      message = reader.text();
+      message = result.text();
     }
   } catch (...) {
     // Out of time, or a result that cannot be read: the child goes, whatever it was doing.
-    reader.finish(true);
+    done.finish(true);
     close(fds[0]);
+    close(data);
     throw;
   }
-  reader.finish(false);
+  done.finish(false);
   close(fds[0]);
+  close(data);
   if (!image) rethrow(outcome, message);
   return std::move(*image);
 }
