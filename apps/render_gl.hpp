@@ -17,7 +17,7 @@ struct GlRenderSettings {
   bool noCel = false;                  // --no-cel: no cel bands
   bool noOutlines = false;             // --no-outlines
   std::string fault;                   // --fault NAME (tests only: a deliberate mistake)
-  double renderTimeout = -1.0;         // --render-timeout S (-1: TRUELIGHT_RENDER_TIMEOUT or 120)
+  double renderTimeout = -1.0;         // --render-timeout S (-1: TRUELIGHT_RENDER_TIMEOUT or 300)
 };
 
 void addGlRenderOptions(CLI::App& render, GlRenderSettings& settings);

@@ -26,7 +26,7 @@ class RenderFailed : public std::runtime_error {
 };
 
 // The default limit, in seconds, and the environment variable that overrides it.
-inline constexpr double kDefaultRenderTimeLimitSeconds = 120.0;
+inline constexpr double kDefaultRenderTimeLimitSeconds = 300.0;
 inline constexpr const char* kRenderTimeLimitVariable = "TRUELIGHT_RENDER_TIMEOUT";
 
 // TRUELIGHT_RENDER_TIMEOUT as seconds (0 and above), or the default where it is unset; throws
