@@ -10,7 +10,7 @@ enum ExitCode : int {
   kExitSuccess = 0,
   kExitComparisonFailed = 1,  // the lighting is wrong (check, compare, gate)
   kExitBadInput = 2,          // a malformed scene, a missing file, a bad option
-  kExitEnvironment = 3,       // this machine cannot run it (no EGL display, no GL 4.5, no data)
+  kExitEnvironment = 3,       // this machine cannot run it (no EGL display, no GL 3.3 core, no data)
   kExitInterrupted = 130,     // a sweep stopped by Ctrl-C (128 + SIGINT, as shells report it)
 };
 
@@ -31,7 +31,7 @@ inline std::string exitCodesFooter(std::initializer_list<ExitCode> codes) {
         break;
       case kExitEnvironment:
         text +=
-            "  3    the environment cannot run truelight (no EGL display, no OpenGL 4.5, "
+            "  3    the environment cannot run truelight (no EGL display, no OpenGL 3.3 core, "
             "its data files missing)\n";
         break;
       case kExitInterrupted:

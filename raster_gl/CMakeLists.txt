@@ -3,6 +3,8 @@
 add_library(raster_gl STATIC
   src/egl_context.cpp
   src/gl_error.cpp
+  src/gl_limits.cpp
+  src/fragment_outputs.cpp
   src/texture_2d.cpp
   src/cubemap.cpp
   src/shader_program.cpp
@@ -13,6 +15,7 @@ add_library(raster_gl STATIC
   src/block_layout.cpp
   src/fault.cpp
   src/scene_renderer.cpp
+  src/render_time_limit.cpp
   src/viewer.cpp)
 target_include_directories(raster_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # GLFW and Dear ImGui are for the window (viewer.cpp) only; the headless path never calls them.
@@ -49,7 +52,25 @@ add_test(NAME raster_gl.render_cli
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(raster_gl.render_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
 
-truelight_add_test(raster_gl_cpu_test LABEL cpu SOURCES tests/fault_test.cpp LIBS raster_gl)
+# The render time limit: an endless shader stopped, the gate going on (real processes).
+add_test(NAME raster_gl.render_timeout_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_timeout_cli_test.sh
+                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(raster_gl.render_timeout_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
+
+# OpenGL 3.3 core is enough: every GL entry point the programs call is 3.3 core (or KHR_debug's,
+# behind its check), read from the programs (nm) and the Khronos core header.
+find_file(TRUELIGHT_GLCOREARB_H GL/glcorearb.h REQUIRED)
+add_test(NAME raster_gl.gl33_entry_points
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/gl33_entry_points_test.py
+                 ${TRUELIGHT_GLCOREARB_H} $<TARGET_FILE:raster_gl> $<TARGET_FILE:truelight>
+                 $<TARGET_FILE:raster_gl_test> $<TARGET_FILE:shading_parity_test>)
+set_tests_properties(raster_gl.gl33_entry_points PROPERTIES LABELS cpu)
+
+truelight_add_test(raster_gl_cpu_test LABEL cpu
+                   SOURCES tests/fault_test.cpp tests/gl_limits_test.cpp
+                           tests/render_time_limit_test.cpp
+                   LIBS raster_gl)
 
 # The window under Xvfb (needs the truelight command).
 truelight_add_test(raster_gl_view_test LABEL gl SOURCES tests/view_test.cpp LIBS images)

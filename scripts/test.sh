@@ -4,11 +4,15 @@
 #      gl tests include the gate on every mutant), then the gate on the project's suite;
 #   2. the release build installed into a temporary prefix and packaged as a .deb, and the gate
 #      run from each with the source and build trees hidden (scripts/check-install.sh);
-#   3. where the release build's reference is x86-64-v3, the `truelight` command built again for
+#   3. the same build on Mesa's second driver, softpipe (OpenGL 3.3 core, the course's version):
+#      every gl test but the mutant gates, then the gate on the project's suite at its size with
+#      every margin >= 10x, then four of the mutant gates (docs/PERFORMANCE.md, "softpipe", has
+#      each one's time and why this subset);
+#   4. where the release build's reference is x86-64-v3, the `truelight` command built again for
 #      the baseline instruction set, and the reference's output of both compared byte for byte;
-#   4. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
+#   5. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
 #      (the release build is Clang's: each compiler builds the project warning-free);
-#   5. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
+#   6. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$TRUELIGHT_ROOT"
@@ -27,6 +31,24 @@ fi
 
 echo "== the installed and the packaged truelight, away from the source and build trees"
 bash scripts/check-install.sh build
+
+echo "== softpipe (GALLIUM_DRIVER=softpipe, OpenGL 3.3 core): the gl tests, the gate, 4 mutants"
+# The mutant gates (18 gate runs) are left to llvmpipe but for four: the correct set and a valid
+# alternative (Blinn) must pass here too, a shader mutant (gouraud) and a raster fault (stencil
+# outlines) must still be caught. The gate scripts run outside ctest, whose 300 s limit per
+# gate test softpipe can pass on a loaded machine (measured: docs/PERFORMANCE.md). A gl test
+# skips where no context can be made: first make sure the context is softpipe's.
+GALLIUM_DRIVER=softpipe build/tests/shading_parity_test --gtest_filter='*Grid' | tee build/softpipe-parity.log
+grep -q '^GL: softpipe, 3\.3 (Core Profile)' build/softpipe-parity.log || {
+  echo "softpipe stage: the GL context is not softpipe's OpenGL 3.3 core (see above)"
+  exit 1
+}
+GALLIUM_DRIVER=softpipe ctest --test-dir build --output-on-failure --timeout 900 -L gl \
+  -E '^reports[.]gate[.]'
+for mutant in correct valid-blinn gouraud fault-no-outline-stencil; do
+  GALLIUM_DRIVER=softpipe bash reports/tests/mutant_gate_test.sh build/apps/truelight \
+    "$TRUELIGHT_ROOT" "$mutant"
+done
 
 echo "== the reference's output on the baseline instruction set"
 bash scripts/check-isa-identity.sh build build-baseline

@@ -73,13 +73,13 @@ TEST_F(InterfaceTest, PhongBlockOffsetsEqualTheCppStructs) {
 // that the test can see what landed where.
 std::filesystem::path foreignSet(const std::string& name, int slots,
                                  const std::string& exponentType) {
-  const std::string vs = R"(#version 450
+  const std::string vs = R"(#version 330 core
 layout(location = 0) in vec3 position;
 uniform mat4 mvp;
 void main() { gl_Position = mvp * vec4(position, 1.0); }
 )";
   const std::string fs =
-      "#version 450\n"
+      "#version 330 core\n"
       "struct Material { vec3 emission; vec3 ambient; vec3 diffuse; vec3 specular; "
       "float shininess; };\n"
       "struct DirectionalLight { vec3 ambient; vec3 diffuse; vec3 specular; vec3 direction; };\n"
@@ -87,8 +87,8 @@ void main() { gl_Position = mvp * vec4(position, 1.0); }
       "  vec3 direction; " +
       exponentType +
       " exponent; float openingAngle; };\n"
-      "layout(std140, binding = 0) uniform MaterialBlock { Material mat; };\n"
-      "layout(std140, binding = 1) uniform LightingBlock {\n"
+      "layout(std140) uniform MaterialBlock { Material mat; };\n"
+      "layout(std140) uniform LightingBlock {\n"
       "  DirectionalLight dirLight; SpotLight spotLights[" +
       std::to_string(slots) +
       "]; };\n"
@@ -142,6 +142,37 @@ TEST_F(InterfaceTest, NineSlotSpotArrayWorks) {
   EXPECT_EQ(objectId(*image_, 8, 8), -1.0f);
 }
 
+// OpenGL 3.3 cannot list a program's outputs: they are named from the fragment source and located
+// by the linked program, whatever they are called.
+TEST_F(InterfaceTest, OutputsAreLocatedByTheirNames) {
+  const std::string vs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+  const std::string fs = R"(#version 330 core
+uniform int objectId;
+out vec4 colour;  // the only output without a location: the linker puts it at 0
+layout(location = 4) out vec4 whichObject;
+void helper(out vec4 notAnOutput) { notAnOutput = vec4(0.0); }
+void main() {
+  vec4 unused;
+  helper(unused);
+  colour = vec4(0.25, 0.5, 0.75, 1.0);
+  whichObject = vec4(float(objectId + 1), 0.0, 0.0, 0.0);
+}
+)";
+  RendererOptions options;
+  options.shaderDir =
+      writeShaderSet("named_outputs", {{"phong.vs.glsl", vs}, {"phong.fs.glsl", fs}});
+  const scenes::Scene scene = threeSpotScene();
+  const images::LayeredImage& image = render(scene, 16, 16, options);
+  EXPECT_FLOAT_EQ(pixel(image, "color", 8, 8).b, 0.75f);
+  EXPECT_EQ(objectId(image, 8, 8), 0.0f) << "location 4 was written but not drawn into";
+  // Location 1 is not written: its draw buffer is off and it keeps the clear value.
+  EXPECT_EQ(pixel(image, "position", 8, 8, 3), glm::vec4(0.0f));
+}
+
 TEST_F(InterfaceTest, TooFewSlotsFailsNamingTheMember) {
   RendererOptions options;
   options.shaderDir = foreignSet("two", 2, "float");
@@ -169,7 +200,8 @@ TEST_F(InterfaceTest, WronglyTypedMemberFailsNamingTheMember) {
 }
 
 TEST_F(InterfaceTest, MissingShaderFileIsNamed) {
-  const auto dir = writeShaderSet("missing", {{"phong.vs.glsl", "#version 450\nvoid main() {}\n"}});
+  const auto dir =
+      writeShaderSet("missing", {{"phong.vs.glsl", "#version 330 core\nvoid main() {}\n"}});
   try {
     ShaderProgram program(dir, "phong");
     FAIL();
@@ -181,9 +213,9 @@ TEST_F(InterfaceTest, MissingShaderFileIsNamed) {
 
 TEST_F(InterfaceTest, CompileErrorIsReportedAtFileAndLine) {
   const auto dir = writeShaderSet(
-      "broken",
-      {{"phong.vs.glsl", "#version 450\nvoid main() { gl_Position = vec4(0.0); }\n"},
-       {"phong.fs.glsl", "#version 450\nout vec4 c;\nvoid main() {\n  c = vec4(1.0) +;\n}\n"}});
+      "broken", {{"phong.vs.glsl", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n"},
+                 {"phong.fs.glsl",
+                  "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(1.0) +;\n}\n"}});
   try {
     expectDriverErrors_ = true;
     ShaderProgram program(dir, "phong");

@@ -7,6 +7,7 @@
 
 #include "gl_test_support.hpp"
 #include "truelight/raster_gl/fault.hpp"
+#include "truelight/raster_gl/gl_limits.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 namespace truelight::raster_gl::testing {
@@ -71,6 +72,11 @@ TEST_F(ScenesTest, NormalMatrixIsTheInverseTranspose) {
 }
 
 TEST_F(ScenesTest, MultisampledFrameResolves) {
+  // softpipe has GL_MAX_SAMPLES 1 (below OpenGL 3.3's minimum of 4): no MSAA there.
+  if (queryGlLimits().maxSamples < 4) {
+    GTEST_SKIP() << "this driver cannot multisample 4x (GL_MAX_SAMPLES "
+                 << queryGlLimits().maxSamples << ")";
+  }
   const scenes::Scene scene =
       scenes::loadScene(TRUELIGHT_SOURCE_DIR "/scenes/focused/outlines.json");
   SceneRenderer renderer(scene, {});
@@ -81,6 +87,21 @@ TEST_F(ScenesTest, MultisampledFrameResolves) {
   float sum = 0.0f;
   for (float v : image_->channel("color.G")) sum += v;
   EXPECT_GT(sum, 0.0f);
+}
+
+// A size over GL_MAX_RENDERBUFFER_SIZE is refused with the limit, before anything is allocated.
+TEST_F(ScenesTest, RenderTargetBeyondTheLimitIsRefused) {
+  const GlLimits limits = queryGlLimits();
+  try {
+    Framebuffer target(limits.maxRenderbufferSize + 1, 1, false, "too wide");
+    FAIL() << "a target wider than GL_MAX_RENDERBUFFER_SIZE was made";
+  } catch (const GlLimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("GL_MAX_RENDERBUFFER_SIZE " +
+                                         std::to_string(limits.maxRenderbufferSize)),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
 // Every fault changes the night street (the cel ones the day street: bands apply to the sun only,
