@@ -55,4 +55,6 @@ function(truelight_check_layering)
   truelight_forbid_links(raster_gl rt_reference reports sweeps)
   truelight_forbid_links(images scenes shared_shading raster_gl rt_reference reports sweeps)
   truelight_forbid_links(scenes raster_gl rt_reference reports sweeps images)
+  # grading judges what apps rendered: it reaches neither renderer (nor sweeps, which does).
+  truelight_forbid_links(grading raster_gl rt_reference sweeps)
 endfunction()

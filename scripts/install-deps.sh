@@ -16,6 +16,7 @@ packages=(
   glslang-tools xvfb xauth x11-apps
   python3-matplotlib
   chromium fonts-dejavu-core
+  libzip-dev libssl-dev zip
 )
 
 missing=()

@@ -1,0 +1,28 @@
+# grading: `truelight grade` without the renderers — submissions (zip archives read as untrusted
+# input with libzip, folders), the rule that finds a shader set in them, the criteria table, the
+# probe set, the verdict rules, the reference cache, and the per-submission and class reports
+# and their merge. apps/grade_command.cpp runs the probes (apps::checkView) and hands the
+# results here; cmake/TruelightLayering.cmake checks that this library reaches no renderer.
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(OpenSSL REQUIRED)
+
+add_library(grading STATIC
+  src/archive.cpp
+  src/shader_folder.cpp
+  src/submission.cpp
+  src/temp_dir.cpp)
+target_include_directories(grading PUBLIC include)
+target_link_libraries(grading PUBLIC reports scenes images
+                              PRIVATE PkgConfig::LIBZIP OpenSSL::Crypto nlohmann_json::nlohmann_json
+                                      truelight_warnings)
+target_compile_definitions(grading PRIVATE TRUELIGHT_PROBES_DIR="${PROJECT_SOURCE_DIR}/scenes/probes")
+
+truelight_add_test(grading_test LABEL cpu
+                   SOURCES tests/archive_test.cpp tests/shader_folder_test.cpp
+                           tests/submission_test.cpp tests/zip_writer.cpp
+                   LIBS grading PkgConfig::LIBZIP)
+
+truelight_add_fuzzer(archive_reader_fuzzer
+  SOURCES fuzz/archive_reader_fuzzer.cpp
+  LIBS grading
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
