@@ -8,9 +8,18 @@ find_package(OpenSSL REQUIRED)
 
 add_library(grading STATIC
   src/archive.cpp
+  src/class_summary.cpp
+  src/content_hash.cpp
+  src/criteria.cpp
+  src/evidence.cpp
+  src/output_files.cpp
+  src/probe_set.cpp
+  src/render_cache.cpp
   src/shader_folder.cpp
   src/submission.cpp
-  src/temp_dir.cpp)
+  src/submission_report.cpp
+  src/temp_dir.cpp
+  src/verdict.cpp)
 target_include_directories(grading PUBLIC include)
 target_link_libraries(grading PUBLIC reports scenes images
                               PRIVATE PkgConfig::LIBZIP OpenSSL::Crypto nlohmann_json::nlohmann_json
