@@ -7,10 +7,11 @@ add_executable(truelight
   compare_command.cpp
   check_command.cpp
   gate_command.cpp
+  grade_command.cpp
   scene_commands.cpp
   sweep_command.cpp
   view_command.cpp)
-target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps CLI11::CLI11
+target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps grading CLI11::CLI11
                                         truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
 

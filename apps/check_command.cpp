@@ -94,8 +94,11 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
   request.camera = camera;
   request.width = settings.width;
   request.height = settings.height;
+  const auto renderReference = [&](const RtRenderSettings& rt) {
+    return settings.reference ? settings.reference(request, rt) : renderWithReference(request, rt);
+  };
   const images::LayeredImage raster = renderWithGl(request, settings.gl);
-  const images::LayeredImage reference = renderWithReference(request, RtRenderSettings{});
+  const images::LayeredImage reference = renderReference(RtRenderSettings{});
 
   reports::ViewResult view;
   view.scene = scene.name;
@@ -109,7 +112,7 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
     RtRenderSettings blinn;
     blinn.hypothesis = "blinn";
     reports::ViewComparison againstBlinn =
-        reports::compareViews(raster, renderWithReference(request, blinn), settings.thresholds);
+        reports::compareViews(raster, renderReference(blinn), settings.thresholds);
     if (againstBlinn.pass) {
       view.comparison = std::move(againstBlinn);
       view.diagnosis.specularModel = "Blinn";
@@ -122,7 +125,7 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
     const auto render = [&](const std::string& hypothesis) {
       RtRenderSettings rt;
       rt.hypothesis = hypothesis;
-      return renderWithReference(request, rt);
+      return renderReference(rt);
     };
     view.diagnosis = reports::diagnose(raster, reference, view.comparison, hypothesesToTry(),
                                        render, settings.thresholds);

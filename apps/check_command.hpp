@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "render_gl.hpp"
+#include "render_rt.hpp"
 #include "truelight/reports/report.hpp"
 #include "truelight/sweeps/report_section.hpp"
 
@@ -21,6 +22,9 @@ struct CheckSettings {
   int width = 640, height = 360;
   reports::Thresholds thresholds;
   bool diagnose = true;  // render the hypotheses when the view fails
+  // Where every reference render comes from (empty: renderWithReference); `grade` hands its
+  // cache here.
+  std::function<images::LayeredImage(const RenderRequest&, const RtRenderSettings&)> reference;
 };
 
 // Renders, compares and (on failure) diagnoses one view, and writes its files into outDir.

@@ -12,6 +12,7 @@
 #include "compare_command.hpp"
 #include "exit_codes.hpp"
 #include "gate_command.hpp"
+#include "grade_command.hpp"
 #include "render_command.hpp"
 #include "render_request.hpp"
 #include "scene_commands.hpp"
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   addCompareCommand(app, run);
   addCheckCommand(app, run);
   addGateCommand(app, run);
+  addGradeCommand(app, run);
   addViewCommand(app, run);
   addSweepCommand(app, run);
 

@@ -5,6 +5,7 @@
 # results here; cmake/TruelightLayering.cmake checks that this library reaches no renderer.
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_library(grading STATIC
   src/archive.cpp
@@ -22,7 +23,7 @@ add_library(grading STATIC
   src/verdict.cpp)
 target_include_directories(grading PUBLIC include)
 target_link_libraries(grading PUBLIC reports scenes images
-                              PRIVATE PkgConfig::LIBZIP OpenSSL::Crypto nlohmann_json::nlohmann_json
+                              PRIVATE PkgConfig::LIBZIP OpenSSL::Crypto ZLIB::ZLIB nlohmann_json::nlohmann_json
                                       truelight_warnings)
 target_compile_definitions(grading PRIVATE TRUELIGHT_PROBES_DIR="${PROJECT_SOURCE_DIR}/scenes/probes")
 

@@ -1,10 +1,13 @@
 // References (and the hypothesis renders the diagnosis asks for) do not depend on the
 // submission: one run keeps them in memory (least recently used first out, within a byte
-// budget) and on disk across runs. A disk entry is an EXR named by the SHA-256 of its key (the
-// caller's key names the scene's content, variant, camera, size, probe, hypothesis or reading
-// and truelight's build), written under a temporary name and renamed, so a reader never sees
-// half a file; an entry that does not read back, or reads back with another size or without a
-// colour, is rendered again and replaced. The folder can be deleted at any time.
+// budget) and on disk across runs. A disk entry is a deflated, CRC-checked file named by the
+// SHA-256 of its key (the caller's key names the scene's content, variant, camera, size, probe,
+// hypothesis or reading and truelight's build), written under a temporary name and renamed, so
+// a reader never sees half a file; an entry that does not read back whole, or reads back with
+// another size or without a colour, is rendered again and replaced. The folder can be deleted
+// at any time. Compressing an entry costs about what rendering a 320x180 probe does, so an entry
+// goes to disk at once only where the caller says so (the references every submission needs);
+// the others (the diagnosis's hypothesis renders) when they are asked for a second time.
 #pragma once
 
 #include <cstddef>
@@ -29,11 +32,14 @@ class RenderCache {
   // diskDir "" : memory only. The folder is made (mode 0700) on first write.
   RenderCache(std::filesystem::path diskDir, std::size_t memoryBytes);
 
+  enum class Persist { AtOnce, WhenReused };
+
   // The image for `key`, of width x height: from memory, else from disk, else from render()
-  // (then kept in both). Exceptions from render() pass through; disk errors only make the
-  // cache skip the disk.
+  // (then kept in memory, and on disk as `persist` says). Exceptions from render() pass
+  // through; disk errors only make the cache skip the disk.
   images::LayeredImage get(const std::string& key, int width, int height,
-                           const std::function<images::LayeredImage()>& render);
+                           const std::function<images::LayeredImage()>& render,
+                           Persist persist = Persist::AtOnce);
 
   const RenderCacheStats& stats() const { return stats_; }
   std::filesystem::path fileFor(const std::string& key) const;
@@ -53,6 +59,7 @@ class RenderCache {
     std::list<std::string>::iterator position;
   };
   std::map<std::string, Held> held_;
+  std::map<std::string, bool> asked_;  // every key asked for in this run: on disk yet?
   RenderCacheStats stats_;
 };
 
