@@ -41,7 +41,9 @@ struct GradeOptions {
 
 // SIGINT and SIGTERM stop the run between two probes, so that the temporary folders are removed.
 std::atomic<int> stopSignal{0};
-extern "C" void onStopSignal(int signal) { stopSignal = signal; }
+extern "C" void onStopSignal(int signal) {
+  stopSignal = signal;
+}
 
 void checkNotStopped() {
   if (stopSignal != 0) {
@@ -115,7 +117,8 @@ std::string referenceKey(const Run& run, const LoadedProbe& p, const RtRenderSet
 std::string compileError(const fs::path& shaderDir, const std::string& shownAs) {
   raster_gl::EglContext context;
   try {
-    for (const char* name : {"phong", "edge", "sky"}) raster_gl::ShaderProgram program(shaderDir, name);
+    for (const char* name : {"phong", "edge", "sky"})
+      raster_gl::ShaderProgram program(shaderDir, name);
   } catch (const raster_gl::ShaderError& e) {
     std::string message = e.what();
     const std::string prefix = shaderDir.string() + "/";
@@ -160,7 +163,7 @@ bool causeAlone(const Run& run, const LoadedProbe& p, const reports::ViewResult&
   RenderRequest request{p.scene, p.camera, run.check.width, run.check.height};
   const images::LayeredImage withCause = run.cache->get(
       referenceKey(run, p, rt), run.check.width, run.check.height,
-      [&] { return renderWithReference(request, rt); }, grading::RenderCache::Persist::WhenReused);
+      [&] { return renderWithReference(request, rt); }, grading::RenderCache::Persist::MemoryOnly);
   return reports::compareViews(grading::rasterAsRender(view.comparison.layers), withCause,
                                run.check.thresholds)
       .pass;
@@ -175,13 +178,13 @@ ProbeOutcome runProbe(const Run& run, const LoadedProbe& p, const fs::path& shad
   CheckSettings settings = run.check;
   settings.gl.shaders = shaderDir.string();
   settings.reference = [&](const RenderRequest& request, const RtRenderSettings& rt) {
-    // The references every submission needs go to disk at once; a hypothesis's render (one
-    // failing submission's diagnosis) when another submission asks for it too.
+    // The references every submission needs go to disk; the diagnosis's hypothesis renders
+    // stay in memory (render_cache.hpp says why).
     const bool everyone = rt.hypothesis == "none" || rt.hypothesis == "blinn";
-    return run.cache->get(referenceKey(run, p, rt), request.width, request.height,
-                          [&] { return renderWithReference(request, rt); },
-                          everyone ? grading::RenderCache::Persist::AtOnce
-                                   : grading::RenderCache::Persist::WhenReused);
+    return run.cache->get(
+        referenceKey(run, p, rt), request.width, request.height,
+        [&] { return renderWithReference(request, rt); },
+        everyone ? grading::RenderCache::Persist::Disk : grading::RenderCache::Persist::MemoryOnly);
   };
   const std::string relative = "probes/" + o.probe + "/";
   const fs::path probeDir = submissionDir / relative;
@@ -205,47 +208,95 @@ ProbeOutcome runProbe(const Run& run, const LoadedProbe& p, const fs::path& shad
   return o;
 }
 
+// The specular model a set uses: a vote of the probes that failed against the Phong reference
+// (passed against Blinn's, or diagnosed Phong or Blinn by specularModelOf); without such a
+// probe, Phong where any probe passed against the Phong reference.
 std::string readingOf(const std::vector<ProbeOutcome>& outcomes) {
-  bool blinn = false, passed = false;
+  int blinn = 0, phong = 0;
+  bool passed = false;
   for (const ProbeOutcome& o : outcomes) {
-    blinn = blinn || o.specularModel == "Blinn";
+    blinn += o.specularModel == "Blinn";
+    phong += o.specularModel == "Phong";
     passed = passed || (o.status == ProbeOutcome::Status::Pass && o.specularModel.empty());
   }
-  return blinn ? "Blinn" : passed ? "Phong" : "undetermined";
+  if (blinn + phong == 0) return passed ? "Phong" : "undetermined";
+  return blinn > phong ? "Blinn" : phong > blinn ? "Phong" : "undetermined";
 }
 
-grading::SubmissionResult gradeOne(const Run& run, const grading::SubmissionInput& input,
-                                   const fs::path& dir) {
+// A submission between its extraction and its report.
+struct Pending {
+  grading::SubmissionInput input;
+  grading::SubmissionResult result;
+  std::unique_ptr<grading::TempDir> work;
+  fs::path shaderDir, dir;
+  bool runsProbes = false;
+  double seconds = 0.0;
+};
+
+double since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Extracts the shader set and compiles it: a submission that cannot be graded, or whose set
+// does not compile, is decided here.
+Pending prepareOne(const grading::SubmissionInput& input, const fs::path& dir) {
   const auto start = std::chrono::steady_clock::now();
-  grading::SubmissionResult r;
-  r.name = input.name;
-  r.source = input.path.string();
-  grading::TempDir work;
+  Pending s;
+  s.input = input;
+  s.dir = dir;
+  s.result.name = input.name;
+  s.result.source = input.path.string();
+  s.work = std::make_unique<grading::TempDir>();
   try {
-    const grading::PreparedSubmission prepared = grading::prepareSubmission(input, work.path());
-    r.graded = true;
-    r.folder = prepared.folder;
-    r.note = prepared.note;
-    const std::string shownAs =
-        r.source + (input.archive ? ":" : "/") + (r.folder.empty() ? "" : r.folder + "/");
-    r.problem = compileError(prepared.shaderDir, shownAs);
-    if (!r.problem.empty()) {
-      r.criteria = grading::failAll("the shaders do not compile or link: " + r.problem);
-    } else {
-      for (const LoadedProbe& p : run.probes) {
-        checkNotStopped();
-        r.probes.push_back(runProbe(run, p, prepared.shaderDir, dir));
-      }
-      r.criteria = grading::judgeCriteria(run.set, r.probes);
-      r.specularModel = readingOf(r.probes);
+    const grading::PreparedSubmission prepared = grading::prepareSubmission(input, s.work->path());
+    s.result.graded = true;
+    s.result.folder = prepared.folder;
+    s.result.note = prepared.note;
+    s.shaderDir = prepared.shaderDir;
+    const std::string shownAs = s.result.source + (input.archive ? ":" : "/") +
+                                (s.result.folder.empty() ? "" : s.result.folder + "/");
+    s.result.problem = compileError(prepared.shaderDir, shownAs);
+    if (!s.result.problem.empty()) {
+      s.result.criteria =
+          grading::failAll("the shaders do not compile or link: " + s.result.problem);
     }
+    s.runsProbes = s.result.problem.empty();
   } catch (const grading::SubmissionError& e) {
-    r.graded = false;
-    r.problem = e.what();
+    s.result.graded = false;
+    s.result.problem = e.what();
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  grading::writeSubmissionReport(dir, run.set, r);
-  return r;
+  s.seconds = since(start);
+  return s;
+}
+
+// Every probe on every submission, probe by probe: the references and the hypothesis renders
+// of one probe are all a stretch of the run needs, so the memory cache holds them all.
+void runProbes(const Run& run, std::vector<Pending>& submissions) {
+  for (const LoadedProbe& p : run.probes) {
+    const auto start = std::chrono::steady_clock::now();
+    int counts[3] = {0, 0, 0};
+    for (Pending& s : submissions) {
+      if (!s.runsProbes) continue;
+      checkNotStopped();
+      const auto one = std::chrono::steady_clock::now();
+      s.result.probes.push_back(runProbe(run, p, s.shaderDir, s.dir));
+      s.seconds += since(one);
+      ++counts[static_cast<int>(s.result.probes.back().status)];
+    }
+    std::cout << "probe " << p.probe->name << ": " << counts[0] << " pass, " << counts[1]
+              << " fail, " << counts[2] << " not run (" << since(start) << " s)\n";
+    std::cout.flush();
+  }
+}
+
+void finish(const Run& run, Pending& s) {
+  if (s.runsProbes) {
+    s.result.criteria = grading::judgeCriteria(run.set, s.result.probes);
+    s.result.specularModel = readingOf(s.result.probes);
+  }
+  s.result.seconds = s.seconds;
+  grading::writeSubmissionReport(s.dir, run.set, s.result);
+  s.work.reset();
 }
 
 Run prepareRun(const GradeOptions& o) {
@@ -253,8 +304,8 @@ Run prepareRun(const GradeOptions& o) {
   try {
     run.set = grading::loadProbeSet(o.probes.empty() ? grading::defaultProbeSetFile()
                                                      : fs::path(o.probes));
-    run.check.thresholds = reports::loadThresholds(o.thresholds.empty() ? run.set.thresholds
-                                                                        : fs::path(o.thresholds));
+    run.check.thresholds =
+        reports::loadThresholds(o.thresholds.empty() ? run.set.thresholds : fs::path(o.thresholds));
   } catch (const grading::ProbeSetError& e) {
     throw BadInput(e.what());
   } catch (const std::invalid_argument& e) {
@@ -278,8 +329,9 @@ Run prepareRun(const GradeOptions& o) {
     p.sceneHash = grading::sceneContentHash(p.scene);
     run.probes.push_back(std::move(p));
   }
-  const fs::path disk = o.noCache ? fs::path() : o.cache.empty() ? grading::defaultCacheDir()
-                                                                 : fs::path(o.cache);
+  const fs::path disk = o.noCache         ? fs::path()
+                        : o.cache.empty() ? grading::defaultCacheDir()
+                                          : fs::path(o.cache);
   run.cache = std::make_unique<grading::RenderCache>(
       disk, static_cast<std::size_t>(std::max(0, o.memoryCacheMiB)) << 20);
   return run;
@@ -322,9 +374,8 @@ void printTimes(const std::vector<double>& seconds, double total, const grading:
   std::cout << "grade: " << seconds.size() << " submission(s) in " << total << " s (median "
             << median << " s a submission); references: " << s.renders << " rendered ("
             << s.renderSeconds << " s, " << (total > 0 ? 100.0 * s.renderSeconds / total : 0.0)
-            << "% of the run), " << s.memoryHits << " from memory, " << s.diskHits
-            << " from disk (" << s.diskSeconds << " s reading and writing), " << s.rebuilt
-            << " rebuilt\n";
+            << "% of the run), " << s.memoryHits << " from memory, " << s.diskHits << " from disk ("
+            << s.diskSeconds << " s reading and writing), " << s.rebuilt << " rebuilt\n";
 }
 
 int runMerge(const GradeOptions& o, const std::vector<std::string>& required) {
@@ -371,20 +422,26 @@ int runGrade(const GradeOptions& o) {
 
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
-  std::vector<double> seconds;
+  std::vector<Pending> submissions;
   for (const grading::SubmissionInput& input : grading::shardOf(all, k, n)) {
     checkNotStopped();
     const fs::path dir = fs::path(o.out) / input.name;
     std::error_code ignored;
     fs::remove_all(dir, ignored);
     fs::create_directories(dir);
-    const grading::SubmissionResult result = gradeOne(run, input, dir);
-    printVerdicts(result);
-    seconds.push_back(result.seconds);
-    summary.rows.push_back(grading::summaryRowOf(result));
+    submissions.push_back(prepareOne(input, dir));
+  }
+  runProbes(run, submissions);
+  std::vector<double> seconds;
+  for (Pending& s : submissions) {
+    finish(run, s);
+    printVerdicts(s.result);
+    seconds.push_back(s.result.seconds);
+    summary.rows.push_back(grading::summaryRowOf(s.result));
   }
   grading::writeClassSummary(o.out, summary);
-  printTimes(seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+  printTimes(seconds,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
              *run.cache);
   std::cout << "summary: " << (fs::path(o.out) / "index.html").string() << "\n";
   return exitCodeOf(summary, required);

@@ -28,9 +28,17 @@ target_link_libraries(grading PUBLIC reports scenes images
 target_compile_definitions(grading PRIVATE TRUELIGHT_PROBES_DIR="${PROJECT_SOURCE_DIR}/scenes/probes")
 
 truelight_add_test(grading_test LABEL cpu
-                   SOURCES tests/archive_test.cpp tests/shader_folder_test.cpp
-                           tests/submission_test.cpp tests/zip_writer.cpp
+                   SOURCES tests/archive_test.cpp tests/render_cache_test.cpp
+                           tests/shader_folder_test.cpp tests/submission_test.cpp
+                           tests/summary_test.cpp tests/verdict_test.cpp tests/zip_writer.cpp
                    LIBS grading PkgConfig::LIBZIP)
+
+# `truelight grade` end to end: a small class (folders, zips, broken ones), --require, shards
+# and --merge, and the summary's links in headless Chromium. Exit 77: no EGL here.
+add_test(NAME grading.cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/grade_cli_test.sh $<TARGET_FILE:truelight>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(grading.cli PROPERTIES LABELS gl TIMEOUT 1200 SKIP_RETURN_CODE 77)
 
 truelight_add_fuzzer(archive_reader_fuzzer
   SOURCES fuzz/archive_reader_fuzzer.cpp

@@ -78,7 +78,8 @@ std::string encode(const images::LayeredImage& image) {
 }
 
 // The image, or nullptr for bytes that are not a whole, intact entry of that size.
-std::shared_ptr<const images::LayeredImage> decode(const std::string& bytes, int width, int height) {
+std::shared_ptr<const images::LayeredImage> decode(const std::string& bytes, int width,
+                                                   int height) {
   std::size_t at = sizeof kMagic;
   std::uint64_t size = 0;
   std::uint32_t crc = 0;
@@ -139,24 +140,14 @@ std::filesystem::path RenderCache::fileFor(const std::string& key) const {
 images::LayeredImage RenderCache::get(const std::string& key, int width, int height,
                                       const std::function<images::LayeredImage()>& render,
                                       Persist persist) {
-  const auto emplaced = asked_.emplace(key, false);
-  const auto asked = emplaced.first;
-  const bool first = emplaced.second;
-  const auto persistNow = [&](const images::LayeredImage& image) {
-    if (!asked->second && (persist == Persist::AtOnce || !first)) {
-      toDisk(key, image);
-      asked->second = true;
-    }
-  };
-  if (const auto it = held_.find(key); it != held_.end()) {
+  if (const auto it = held_.find(key); it != held_.end() && it->second.image->width() == width &&
+                                       it->second.image->height() == height) {
     ++stats_.memoryHits;
     recent_.splice(recent_.begin(), recent_, it->second.position);
-    persistNow(*it->second.image);
     return *it->second.image;
   }
-  if (Shared image = fromDisk(key, width, height)) {
+  if (Shared image = persist == Persist::Disk ? fromDisk(key, width, height) : nullptr) {
     ++stats_.diskHits;
-    asked->second = true;
     remember(key, image);
     return *image;
   }
@@ -164,12 +155,17 @@ images::LayeredImage RenderCache::get(const std::string& key, int width, int hei
   auto image = std::make_shared<const images::LayeredImage>(render());
   stats_.renderSeconds += since(start);
   ++stats_.renders;
-  persistNow(*image);
+  if (persist == Persist::Disk) toDisk(key, *image);
   remember(key, image);
   return *image;
 }
 
 void RenderCache::remember(const std::string& key, Shared image) {
+  if (const auto it = held_.find(key); it != held_.end()) {
+    heldBytes_ -= it->second.bytes;
+    recent_.erase(it->second.position);
+    held_.erase(it);
+  }
   const std::size_t bytes = bytesOf(*image);
   if (bytes > memoryBytes_) return;
   while (heldBytes_ + bytes > memoryBytes_ && !recent_.empty()) {

@@ -32,6 +32,7 @@ struct Reading {
   Verdict verdict;
   std::string reason;
   bool primary = false;  // the probe judges the criterion (rather than only showing it)
+  bool named = false;    // a cause is blamed
   double badness = 0.0;  // how far over its thresholds (to choose the evidence of a fail)
 };
 
@@ -40,27 +41,43 @@ double badnessOf(const ProbeOutcome& o) {
                   o.unstableFraction / std::max(o.unstableMaxFraction, 1e-30));
 }
 
+// The cause a probe's failure is blamed on: the diagnosis's, where the image is exactly the
+// reference rendered with it, or where the probe shows a criterion it breaks. An approximate
+// explanation that points at criteria the probe was not built to show (the outline heuristic
+// on a spot's ambient light) is weak evidence: the failure counts as unexplained.
+std::string blamedCause(const Probe& probe, const ProbeOutcome& o) {
+  if (o.status != ProbeOutcome::Status::Fail || o.cause.empty() || o.causeAlone) return o.cause;
+  for (const std::string& id : criteriaBrokenBy(o.cause)) {
+    if (probe.shows(id)) return o.cause;
+  }
+  return "";
+}
+
 // The criteria failed through a named cause anywhere: what an unexplained failure must not be
 // blamed on twice.
-std::set<std::string> failedThroughCauses(const std::vector<ProbeOutcome>& outcomes) {
+std::set<std::string> failedThroughCauses(const ProbeSet& set,
+                                          const std::vector<ProbeOutcome>& outcomes) {
   std::set<std::string> out;
   for (const ProbeOutcome& o : outcomes) {
-    if (o.status != ProbeOutcome::Status::Fail || o.cause.empty()) continue;
-    for (const std::string& id : criteriaBrokenBy(o.cause)) out.insert(id);
+    const auto probe = std::find_if(set.probes.begin(), set.probes.end(),
+                                    [&](const Probe& p) { return p.name == o.probe; });
+    if (probe == set.probes.end() || o.status != ProbeOutcome::Status::Fail) continue;
+    for (const std::string& id : criteriaBrokenBy(blamedCause(*probe, o))) out.insert(id);
   }
   return out;
 }
 
 bool readingOf(const Probe& probe, const ProbeOutcome& o, const std::string& id,
                const std::set<std::string>& causeFails, Reading& r) {
-  const std::vector<std::string> broken = criteriaBrokenBy(o.cause);
+  const std::string cause = blamedCause(probe, o);
+  const std::vector<std::string> broken = criteriaBrokenBy(cause);
   if (!probe.shows(id) && !contains(broken, id)) return false;
   r.primary = contains(probe.judges, id);
   r.badness = badnessOf(o);
   const std::string error = errorAgainstThreshold(o);
   switch (o.status) {
     case ProbeOutcome::Status::NotRun:
-      r = {Verdict::CannotJudge, probe.name + " cannot run: " + o.reason, r.primary, 0.0};
+      r = {Verdict::CannotJudge, probe.name + " cannot run: " + o.reason, r.primary, false, 0.0};
       return true;
     case ProbeOutcome::Status::Pass:
       r.verdict = Verdict::Pass;
@@ -69,18 +86,19 @@ bool readingOf(const Probe& probe, const ProbeOutcome& o, const std::string& id,
     case ProbeOutcome::Status::Fail:
       break;
   }
-  if (!o.cause.empty()) {
+  r.named = !cause.empty();
+  if (!cause.empty()) {
     if (contains(broken, id)) {
       r.verdict = Verdict::Fail;
-      r.reason = probe.name + " fails (stable error " + error + "): " + o.cause +
-                 ", which breaks " + joinedIds(broken);
+      r.reason = probe.name + " fails (stable error " + error + "): " + cause + ", which breaks " +
+                 joinedIds(broken);
     } else if (o.causeAlone) {
       r.verdict = Verdict::Pass;
-      r.reason = probe.name + " is the reference rendered with " + o.cause + " (which breaks " +
+      r.reason = probe.name + " is the reference rendered with " + cause + " (which breaks " +
                  joinedIds(broken) + "): apart from that, right";
     } else {
       r.verdict = Verdict::CannotJudge;
-      r.reason = probe.name + " fails because of " + o.cause + " (" + joinedIds(broken) +
+      r.reason = probe.name + " fails because of " + cause + " (" + joinedIds(broken) +
                  "), which hides " + id;
     }
     return true;
@@ -134,7 +152,7 @@ std::string errorAgainstThreshold(const ProbeOutcome& o) {
 
 std::vector<CriterionVerdict> judgeCriteria(const ProbeSet& set,
                                             const std::vector<ProbeOutcome>& outcomes) {
-  const std::set<std::string> causeFails = failedThroughCauses(outcomes);
+  const std::set<std::string> causeFails = failedThroughCauses(set, outcomes);
   std::vector<CriterionVerdict> out;
   for (const Criterion& c : criteria()) {
     CriterionVerdict v;
@@ -144,7 +162,7 @@ std::vector<CriterionVerdict> judgeCriteria(const ProbeSet& set,
       const auto probe = std::find_if(set.probes.begin(), set.probes.end(),
                                       [&](const Probe& p) { return p.name == o.probe; });
       if (probe == set.probes.end()) continue;
-      Reading r{Verdict::CannotJudge, "", false, 0.0};
+      Reading r{Verdict::CannotJudge, "", false, false, 0.0};
       if (readingOf(*probe, o, v.id, causeFails, r)) readings.emplace_back(&o, r);
     }
     const auto pick = [&](Verdict wanted) -> const std::pair<const ProbeOutcome*, Reading>* {
@@ -153,7 +171,7 @@ std::vector<CriterionVerdict> judgeCriteria(const ProbeSet& set,
         if (entry.second.verdict != wanted) continue;
         // A fail: the worst, a cause named first; a pass: a probe that judges C first.
         const auto key = [&](const auto& e) {
-          return std::make_tuple(!e.first->cause.empty(), e.second.primary, e.second.badness);
+          return std::make_tuple(e.second.named, e.second.primary, e.second.badness);
         };
         if (best == nullptr ||
             (wanted == Verdict::Fail ? key(entry) > key(*best)
@@ -173,7 +191,11 @@ std::vector<CriterionVerdict> judgeCriteria(const ProbeSet& set,
       v.verdict = decided->second.verdict;
       v.reason = decided->second.reason;
       v.probe = decided->first->probe;
-      if (v.verdict == Verdict::Fail) v.cause = decided->first->cause;
+      if (v.verdict == Verdict::Fail) {
+        const auto probe = std::find_if(set.probes.begin(), set.probes.end(),
+                                        [&](const Probe& p) { return p.name == v.probe; });
+        v.cause = blamedCause(*probe, *decided->first);
+      }
       for (const auto& entry : readings) {
         if (&entry != decided && entry.second.verdict != Verdict::Pass) {
           v.notes.push_back(verdictName(entry.second.verdict) + ": " + entry.second.reason);

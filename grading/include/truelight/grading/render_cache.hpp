@@ -5,9 +5,9 @@
 // hypothesis or reading and truelight's build), written under a temporary name and renamed, so
 // a reader never sees half a file; an entry that does not read back whole, or reads back with
 // another size or without a colour, is rendered again and replaced. The folder can be deleted
-// at any time. Compressing an entry costs about what rendering a 320x180 probe does, so an entry
-// goes to disk at once only where the caller says so (the references every submission needs);
-// the others (the diagnosis's hypothesis renders) when they are asked for a second time.
+// at any time. Reading an entry back costs about what rendering a 320x180 probe does, so only
+// the references every submission needs go to disk (Persist::Disk); the diagnosis's hypothesis
+// renders stay in memory (Persist::MemoryOnly).
 #pragma once
 
 #include <cstddef>
@@ -32,14 +32,14 @@ class RenderCache {
   // diskDir "" : memory only. The folder is made (mode 0700) on first write.
   RenderCache(std::filesystem::path diskDir, std::size_t memoryBytes);
 
-  enum class Persist { AtOnce, WhenReused };
+  enum class Persist { Disk, MemoryOnly };
 
   // The image for `key`, of width x height: from memory, else from disk, else from render()
   // (then kept in memory, and on disk as `persist` says). Exceptions from render() pass
   // through; disk errors only make the cache skip the disk.
   images::LayeredImage get(const std::string& key, int width, int height,
                            const std::function<images::LayeredImage()>& render,
-                           Persist persist = Persist::AtOnce);
+                           Persist persist = Persist::Disk);
 
   const RenderCacheStats& stats() const { return stats_; }
   std::filesystem::path fileFor(const std::string& key) const;
@@ -59,7 +59,6 @@ class RenderCache {
     std::list<std::string>::iterator position;
   };
   std::map<std::string, Held> held_;
-  std::map<std::string, bool> asked_;  // every key asked for in this run: on disk yet?
   RenderCacheStats stats_;
 };
 

@@ -5,7 +5,9 @@
 // diagnosis names a cause that breaks C:
 //  - the probe did not run (the shaders cannot hold the scene): cannot judge, with the reason;
 //  - it passes: pass;
-//  - it fails and the diagnosis names a cause that breaks C: fail;
+//  - it fails and the diagnosis names a cause that breaks C: fail (a cause that does not render
+//    the probe's image exactly counts only where the probe shows a criterion it breaks; else
+//    the failure is unexplained);
 //  - it fails for a cause that breaks other criteria: pass where the probe's image is exactly
 //    the reference rendered with that cause (the rest is right), otherwise cannot judge (the
 //    cause hides C);
