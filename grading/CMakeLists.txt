@@ -44,3 +44,19 @@ truelight_add_fuzzer(archive_reader_fuzzer
   SOURCES fuzz/archive_reader_fuzzer.cpp
   LIBS grading
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+
+# The probe/criterion matrix: every mutant of tests/mutants fails exactly the criterion it
+# breaks. The shader mutants in one run (they share the references in memory), each raster
+# fault in its own (a fault applies to a whole run). Not in sanitizer builds: it checks the
+# verdicts, which grading.cli's class already runs there, and would take half an hour.
+if(NOT TRUELIGHT_SANITIZE)
+set(_matrix shaders fault-no-normal-matrix fault-lights-ignore-parent fault-stale-material
+    fault-stale-texture fault-glass-unsorted fault-no-outline-stencil)
+foreach(_group IN LISTS _matrix)
+  add_test(NAME grading.matrix.${_group}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/mutant_matrix_test.sh
+                   $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR} ${_group})
+  set_tests_properties(grading.matrix.${_group} PROPERTIES LABELS gl TIMEOUT 1800
+                                                           SKIP_RETURN_CODE 77)
+endforeach()
+endif()
