@@ -69,7 +69,7 @@ fi
 check "a class with ungraded submissions exits 2 (got $code)" test "$code" = 2
 check "no temporary folder is left" test -z "$(ls -A "$TMPDIR")"
 python3 - "$tmp/all" <<'PY' || failures=$((failures + 1))
-import csv, json, sys
+import csv, json, re, sys
 out = sys.argv[1]
 s = json.load(open(f"{out}/summary.json"))
 assert s["schema"] == "truelight-grade-summary/1", s["schema"]
@@ -87,7 +87,9 @@ assert any(c["id"] == "E15" and c["cause"] == "no-texture" for c in bobGrade["cr
 carol = rows["carol"]
 assert carol["graded"] and set(v("carol").values()) == {"fail"}, v("carol")
 assert "alice" not in carol["problem"] and "carol/phong.fs.glsl" in carol["problem"], carol["problem"]
-assert any(ch.isdigit() for ch in carol["problem"].split("phong.fs.glsl")[1][:4]), carol["problem"]
+line = 1 + next(i for i, l in enumerate(open(f"{out}/../class/carol/phong.fs.glsl")) if "undeclaredThing" in l)
+assert f"carol/phong.fs.glsl:{line}: error" in carol["problem"], (line, carol["problem"])
+assert "truelight-grade-" not in carol["problem"], carol["problem"]  # no private folder shown
 dave = json.load(open(f"{out}/dave/grade.json"))
 night = next(p for p in dave["probes"] if p["probe"] == "street-night")
 assert night["status"] == "not run" and night["reason"] == "the shaders hold 8 spots, this needs 9", night
