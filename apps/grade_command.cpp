@@ -200,6 +200,11 @@ ProbeOutcome runProbe(const Run& run, const LoadedProbe& p, const fs::path& shad
   o.status = view.comparison.pass ? ProbeOutcome::Status::Pass : ProbeOutcome::Status::Fail;
   o.specularModel = view.diagnosis.specularModel;
   o.diagnosis = view.diagnosis.summary;
+  for (const reports::Candidate& c : view.diagnosis.ranked) {
+    if (o.candidates.size() == 8) break;
+    o.candidates.push_back(c.name);
+    o.residuals.push_back(c.residual);
+  }
   if (!view.comparison.pass && view.diagnosis.explained && !view.diagnosis.ranked.empty()) {
     o.cause = view.diagnosis.ranked.front().name;
     o.causeAlone = causeAlone(run, p, view, o.cause);

@@ -100,6 +100,8 @@ json outcomeJson(const ProbeOutcome& o) {
           {"worstPixel", {o.worstX, o.worstY}},
           {"cause", o.cause},
           {"causeAlone", o.causeAlone},
+          {"candidates", o.candidates},
+          {"residuals", o.residuals},
           {"diagnosis", o.diagnosis},
           {"specularModel", o.specularModel},
           {"files",

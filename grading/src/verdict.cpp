@@ -1,6 +1,7 @@
 #include "truelight/grading/verdict.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
@@ -41,37 +42,82 @@ double badnessOf(const ProbeOutcome& o) {
                   o.unstableFraction / std::max(o.unstableMaxFraction, 1e-30));
 }
 
-// The cause a probe's failure is blamed on: the diagnosis's, where the image is exactly the
-// reference rendered with it, or where the probe shows a criterion it breaks. An approximate
-// explanation that points at criteria the probe was not built to show (the outline heuristic
-// on a spot's ambient light) is weak evidence: the failure counts as unexplained.
-std::string blamedCause(const Probe& probe, const ProbeOutcome& o) {
-  if (o.status != ProbeOutcome::Status::Fail || o.cause.empty() || o.causeAlone) return o.cause;
-  for (const std::string& id : criteriaBrokenBy(o.cause)) {
-    if (probe.shows(id)) return o.cause;
-  }
-  return "";
-}
+// What a probe's failure is blamed on (verdict.hpp): one cause, or several that tie.
+struct Blame {
+  std::vector<std::string> causes;  // empty: unexplained
+  bool exact = false;               // the image is the reference rendered with the cause
+};
 
-// The criteria failed through a named cause anywhere: what an unexplained failure must not be
-// blamed on twice.
-std::set<std::string> failedThroughCauses(const ProbeSet& set,
-                                          const std::vector<ProbeOutcome>& outcomes) {
-  std::set<std::string> out;
-  for (const ProbeOutcome& o : outcomes) {
-    const auto probe = std::find_if(set.probes.begin(), set.probes.end(),
-                                    [&](const Probe& p) { return p.name == o.probe; });
-    if (probe == set.probes.end() || o.status != ProbeOutcome::Status::Fail) continue;
-    for (const std::string& id : criteriaBrokenBy(blamedCause(*probe, o))) out.insert(id);
+// The candidates whose residual equals the best one's.
+std::vector<std::string> tiedWithBest(const ProbeOutcome& o) {
+  std::vector<std::string> out = {o.cause};
+  if (o.candidates.empty() || o.candidates.front() != o.cause) return out;
+  const double best = o.residuals.front();
+  for (std::size_t i = 1; i < o.candidates.size() && i < o.residuals.size(); ++i) {
+    if (std::abs(o.residuals[i] - best) <= 1e-12 + 1e-6 * best) out.push_back(o.candidates[i]);
   }
   return out;
 }
 
-bool readingOf(const Probe& probe, const ProbeOutcome& o, const std::string& id,
+// Causes that render some probe's image exactly, and alone.
+std::set<std::string> exactCauses(const std::vector<ProbeOutcome>& outcomes) {
+  std::set<std::string> out;
+  for (const ProbeOutcome& o : outcomes) {
+    if (o.status == ProbeOutcome::Status::Fail && o.causeAlone && tiedWithBest(o).size() == 1) {
+      out.insert(o.cause);
+    }
+  }
+  return out;
+}
+
+Blame blameOf(const Probe& probe, const ProbeOutcome& o, const std::set<std::string>& exact) {
+  if (o.status != ProbeOutcome::Status::Fail || o.cause.empty()) return {};
+  const std::vector<std::string> tied = tiedWithBest(o);
+  if (o.causeAlone) return {tied, true};
+  for (const std::string& c : o.candidates) {
+    if (exact.count(c) != 0) return {{c}, false};
+  }
+  for (const std::string& c : tied) {
+    for (const std::string& id : criteriaBrokenBy(c)) {
+      if (probe.shows(id)) return {tied, false};
+    }
+  }
+  return {};
+}
+
+std::string causesText(const Blame& b) {
+  std::string s;
+  for (const std::string& c : b.causes) s += (s.empty() ? "" : " or ") + c;
+  return s;
+}
+
+// The criteria every cause of a blame breaks.
+std::vector<std::string> brokenByAll(const Blame& b) {
+  if (b.causes.empty()) return {};
+  std::vector<std::string> out = criteriaBrokenBy(b.causes.front());
+  for (std::size_t i = 1; i < b.causes.size(); ++i) {
+    const std::vector<std::string> other = criteriaBrokenBy(b.causes[i]);
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](const std::string& id) { return !contains(other, id); }),
+              out.end());
+  }
+  return out;
+}
+
+bool brokenByAny(const Blame& b, const std::string& id) {
+  return std::any_of(b.causes.begin(), b.causes.end(),
+                     [&](const std::string& c) { return contains(criteriaBrokenBy(c), id); });
+}
+
+const Probe* findProbe(const ProbeSet& set, const std::string& name) {
+  const auto it = std::find_if(set.probes.begin(), set.probes.end(),
+                               [&](const Probe& p) { return p.name == name; });
+  return it == set.probes.end() ? nullptr : &*it;
+}
+
+bool readingOf(const Probe& probe, const ProbeOutcome& o, const Blame& blame, const std::string& id,
                const std::set<std::string>& causeFails, Reading& r) {
-  const std::string cause = blamedCause(probe, o);
-  const std::vector<std::string> broken = criteriaBrokenBy(cause);
-  if (!probe.shows(id) && !contains(broken, id)) return false;
+  if (!probe.shows(id) && !brokenByAny(blame, id)) return false;
   r.primary = contains(probe.judges, id);
   r.badness = badnessOf(o);
   const std::string error = errorAgainstThreshold(o);
@@ -86,20 +132,25 @@ bool readingOf(const Probe& probe, const ProbeOutcome& o, const std::string& id,
     case ProbeOutcome::Status::Fail:
       break;
   }
-  r.named = !cause.empty();
-  if (!cause.empty()) {
-    if (contains(broken, id)) {
+  r.named = !blame.causes.empty();
+  if (r.named) {
+    const std::string causes = causesText(blame);
+    const std::vector<std::string> all = brokenByAll(blame);
+    if (contains(all, id)) {
       r.verdict = Verdict::Fail;
-      r.reason = probe.name + " fails (stable error " + error + "): " + cause + ", which breaks " +
-                 joinedIds(broken);
-    } else if (o.causeAlone) {
+      r.reason = probe.name + " fails (stable error " + error + "): " + causes + ", which breaks " +
+                 joinedIds(all);
+    } else if (brokenByAny(blame, id)) {
+      r.verdict = Verdict::CannotJudge;
+      r.reason = probe.name + " fails in a way " + causes + " explain alike, which " + id +
+                 " does not decide";
+    } else if (blame.exact) {
       r.verdict = Verdict::Pass;
-      r.reason = probe.name + " is the reference rendered with " + cause + " (which breaks " +
-                 joinedIds(broken) + "): apart from that, right";
+      r.reason =
+          probe.name + " is the reference rendered with " + causes + ": apart from that, right";
     } else {
       r.verdict = Verdict::CannotJudge;
-      r.reason = probe.name + " fails because of " + cause + " (" + joinedIds(broken) +
-                 "), which hides " + id;
+      r.reason = probe.name + " fails because of " + causes + ", which hides " + id;
     }
     return true;
   }
@@ -152,53 +203,61 @@ std::string errorAgainstThreshold(const ProbeOutcome& o) {
 
 std::vector<CriterionVerdict> judgeCriteria(const ProbeSet& set,
                                             const std::vector<ProbeOutcome>& outcomes) {
-  const std::set<std::string> causeFails = failedThroughCauses(set, outcomes);
+  const std::set<std::string> exact = exactCauses(outcomes);
+  std::vector<std::pair<const Probe*, Blame>> blames;
+  std::set<std::string> causeFails;  // what an unexplained failure must not be blamed on twice
+  for (const ProbeOutcome& o : outcomes) {
+    const Probe* probe = findProbe(set, o.probe);
+    blames.emplace_back(probe, probe != nullptr ? blameOf(*probe, o, exact) : Blame{});
+    for (const std::string& id : brokenByAll(blames.back().second)) causeFails.insert(id);
+  }
   std::vector<CriterionVerdict> out;
   for (const Criterion& c : criteria()) {
     CriterionVerdict v;
     v.id = c.id;
-    std::vector<std::pair<const ProbeOutcome*, Reading>> readings;
-    for (const ProbeOutcome& o : outcomes) {
-      const auto probe = std::find_if(set.probes.begin(), set.probes.end(),
-                                      [&](const Probe& p) { return p.name == o.probe; });
-      if (probe == set.probes.end()) continue;
+    struct Entry {
+      const ProbeOutcome* outcome;
+      const Blame* blame;
+      Reading reading;
+    };
+    std::vector<Entry> readings;
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+      if (blames[i].first == nullptr) continue;
       Reading r{Verdict::CannotJudge, "", false, false, 0.0};
-      if (readingOf(*probe, o, v.id, causeFails, r)) readings.emplace_back(&o, r);
+      if (readingOf(*blames[i].first, outcomes[i], blames[i].second, v.id, causeFails, r)) {
+        readings.push_back({&outcomes[i], &blames[i].second, r});
+      }
     }
-    const auto pick = [&](Verdict wanted) -> const std::pair<const ProbeOutcome*, Reading>* {
-      const std::pair<const ProbeOutcome*, Reading>* best = nullptr;
-      for (const auto& entry : readings) {
-        if (entry.second.verdict != wanted) continue;
-        // A fail: the worst, a cause named first; a pass: a probe that judges C first.
-        const auto key = [&](const auto& e) {
-          return std::make_tuple(e.second.named, e.second.primary, e.second.badness);
+    const auto pick = [&](Verdict wanted) -> const Entry* {
+      const Entry* best = nullptr;
+      for (const Entry& e : readings) {
+        if (e.reading.verdict != wanted) continue;
+        // A fail: a cause named first, then the worst; a pass: a probe that judges C first.
+        const auto key = [](const Entry& x) {
+          return std::make_tuple(x.reading.named, x.reading.primary, x.reading.badness);
         };
         if (best == nullptr ||
-            (wanted == Verdict::Fail ? key(entry) > key(*best)
-                                     : entry.second.primary && !best->second.primary)) {
-          best = &entry;
+            (wanted == Verdict::Fail ? key(e) > key(*best)
+                                     : e.reading.primary && !best->reading.primary)) {
+          best = &e;
         }
       }
       return best;
     };
-    const auto* decided = pick(Verdict::Fail);
+    const Entry* decided = pick(Verdict::Fail);
     if (decided == nullptr) decided = pick(Verdict::Pass);
     if (decided == nullptr) decided = pick(Verdict::CannotJudge);
     if (decided == nullptr) {
       v.verdict = Verdict::CannotJudge;
       v.reason = "no probe of this set shows it";
     } else {
-      v.verdict = decided->second.verdict;
-      v.reason = decided->second.reason;
-      v.probe = decided->first->probe;
-      if (v.verdict == Verdict::Fail) {
-        const auto probe = std::find_if(set.probes.begin(), set.probes.end(),
-                                        [&](const Probe& p) { return p.name == v.probe; });
-        v.cause = blamedCause(*probe, *decided->first);
-      }
-      for (const auto& entry : readings) {
-        if (&entry != decided && entry.second.verdict != Verdict::Pass) {
-          v.notes.push_back(verdictName(entry.second.verdict) + ": " + entry.second.reason);
+      v.verdict = decided->reading.verdict;
+      v.reason = decided->reading.reason;
+      v.probe = decided->outcome->probe;
+      if (v.verdict == Verdict::Fail) v.cause = causesText(*decided->blame);
+      for (const Entry& e : readings) {
+        if (&e != decided && e.reading.verdict != Verdict::Pass) {
+          v.notes.push_back(verdictName(e.reading.verdict) + ": " + e.reading.reason);
         }
       }
     }

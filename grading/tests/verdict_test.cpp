@@ -99,6 +99,46 @@ TEST(VerdictTest, AnApproximateCauseOutsideWhatTheProbeShowsCountsAsUnexplained)
   EXPECT_EQ(v["E11"], Verdict::Pass);
 }
 
+TEST(VerdictTest, CausesThatTieLeaveTheCriteriaTheyDisagreeOnUndecided) {
+  // street's spots vanish: lights-ignore-parent (E16) and opening-angle-radians (E11) render it
+  // alike. Neither E11 nor E16 is failed by it; E10, which it also shows, passes (exact).
+  ProbeOutcome street = outcome("street", Status::Fail, "lights-ignore-parent", true);
+  street.candidates = {"lights-ignore-parent", "opening-angle-radians", "no-cel"};
+  street.residuals = {1e-8, 1e-8, 0.2};
+  auto all = judgeCriteria(probes(), {street});
+  std::map<std::string, CriterionVerdict> v;
+  for (const auto& c : all) v[c.id] = c;
+  EXPECT_EQ(v["E16"].verdict, Verdict::CannotJudge);
+  EXPECT_NE(v["E16"].reason.find("lights-ignore-parent or opening-angle-radians explain alike"),
+            std::string::npos)
+      << v["E16"].reason;
+  EXPECT_EQ(v["E11"].verdict, Verdict::CannotJudge);
+  EXPECT_EQ(v["E10"].verdict, Verdict::Pass);
+  // Without the tie, the cause is believed.
+  street.residuals = {1e-8, 0.1, 0.2};
+  all = judgeCriteria(probes(), {street});
+  EXPECT_EQ(all[std::find_if(all.begin(), all.end(), [](const auto& c) { return c.id == "E16"; }) -
+                all.begin()]
+                .verdict,
+            Verdict::Fail);
+}
+
+TEST(VerdictTest, ACauseExactElsewhereIsPreferredToAnApproximateOne) {
+  // space fails approximately on the outline heuristic, but its ranking holds stale-material,
+  // which renders diffuse exactly: the one mistake is blamed, and E6 is not failed.
+  ProbeOutcome diffuse = outcome("diffuse", Status::Fail, "stale-material", true);
+  diffuse.candidates = {"stale-material"};
+  diffuse.residuals = {1e-9};
+  ProbeOutcome space = outcome("space", Status::Fail, "outline", false);
+  space.candidates = {"outline", "stale-material"};
+  space.residuals = {0.01, 0.02};
+  const auto v = verdicts({diffuse, space, outcome("spot", Status::Pass)});
+  EXPECT_EQ(v.at("E17"), Verdict::Fail);
+  EXPECT_EQ(v.at("E6"), Verdict::CannotJudge);  // no probe shows it
+  EXPECT_EQ(v.at("E12"), Verdict::Pass);        // diffuse is exact: apart from E17, right
+  EXPECT_EQ(v.at("E11"), Verdict::Pass);
+}
+
 TEST(VerdictTest, AProbeThatCannotRunIsCannotJudgeUnlessAnotherProbeDecides) {
   auto all = judgeCriteria(probes(), {outcome("street", Status::NotRun)});
   const auto e16 =

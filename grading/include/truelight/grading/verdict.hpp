@@ -5,15 +5,19 @@
 // diagnosis names a cause that breaks C:
 //  - the probe did not run (the shaders cannot hold the scene): cannot judge, with the reason;
 //  - it passes: pass;
-//  - it fails and the diagnosis names a cause that breaks C: fail (a cause that does not render
-//    the probe's image exactly counts only where the probe shows a criterion it breaks; else
-//    the failure is unexplained);
+//  - it fails and the blamed cause breaks C: fail; where the probe's image ties between causes
+//    (the same residual: a spot's light gone, whichever way), fail only if all of them break C,
+//    else cannot judge;
 //  - it fails for a cause that breaks other criteria: pass where the probe's image is exactly
 //    the reference rendered with that cause (the rest is right), otherwise cannot judge (the
 //    cause hides C);
 //  - it fails and nothing explains it: fail for the criteria it judges, unless another
 //    criterion it shows fails through a named cause (then cannot judge: the probe cannot tell
 //    them apart), and cannot judge for those it only shows.
+// The blamed cause: the diagnosis's when it renders the probe's image exactly; otherwise a cause
+// that renders another probe's image exactly, where this probe's ranking holds it (one mistake
+// explaining everything before another one explaining this probe approximately); otherwise the
+// diagnosis's where it breaks a criterion the probe shows; otherwise none (unexplained).
 // C fails when one outcome fails it; else passes when one passes it; else cannot be judged.
 #pragma once
 
@@ -40,7 +44,10 @@ struct ProbeOutcome {
   int worstX = -1, worstY = -1;
   std::string cause;        // the diagnosis's best candidate, where it explains the failure
   bool causeAlone = false;  // the image passes against the reference rendered with the cause
-  std::string diagnosis;    // the diagnosis's sentence
+  // The diagnosis's ranking, best first (at most 8), and each candidate's residual.
+  std::vector<std::string> candidates;
+  std::vector<double> residuals;
+  std::string diagnosis;  // the diagnosis's sentence
   std::string specularModel;
   // Evidence, relative to the submission's report folder ("" : none).
   std::string rasterPng, referencePng, heatPng, rasterCrop, referenceCrop, exr;
