@@ -68,31 +68,6 @@ struct Run {
   bool keepExr = false;
 };
 
-std::pair<int, int> parseShard(const std::string& text) {
-  int k = 0, n = 0;
-  char slash = 0, rest = 0;
-  std::istringstream in(text);
-  if (!(in >> k >> slash >> n) || slash != '/' || (in >> rest) || n < 1 || k < 1 || k > n) {
-    throw BadInput("--shard '" + text + "': expected K/N with 1 <= K <= N, e.g. 2/4");
-  }
-  return {k, n};
-}
-
-std::vector<std::string> parseRequired(const std::string& text) {
-  std::vector<std::string> ids;
-  std::istringstream in(text);
-  for (std::string id; std::getline(in, id, ',');) {
-    if (id.empty()) continue;
-    if (grading::findCriterion(id) == nullptr) {
-      std::string known;
-      for (const auto& c : grading::criteria()) known += std::string(" ") + c.id;
-      throw BadInput("--require: unknown criterion '" + id + "' (criteria:" + known + ")");
-    }
-    ids.push_back(id);
-  }
-  return ids;
-}
-
 std::string buildIdentity() {
   std::string digest = "unknown";
   try {
@@ -213,21 +188,6 @@ ProbeOutcome runProbe(const Run& run, const LoadedProbe& p, const fs::path& shad
   return o;
 }
 
-// The specular model a set uses: a vote of the probes that failed against the Phong reference
-// (passed against Blinn's, or diagnosed Phong or Blinn by specularModelOf); without such a
-// probe, Phong where any probe passed against the Phong reference.
-std::string readingOf(const std::vector<ProbeOutcome>& outcomes) {
-  int blinn = 0, phong = 0;
-  bool passed = false;
-  for (const ProbeOutcome& o : outcomes) {
-    blinn += o.specularModel == "Blinn";
-    phong += o.specularModel == "Phong";
-    passed = passed || (o.status == ProbeOutcome::Status::Pass && o.specularModel.empty());
-  }
-  if (blinn + phong == 0) return passed ? "Phong" : "undetermined";
-  return blinn > phong ? "Blinn" : phong > blinn ? "Phong" : "undetermined";
-}
-
 // A submission between its extraction and its report.
 struct Pending {
   grading::SubmissionInput input;
@@ -297,7 +257,7 @@ void runProbes(const Run& run, std::vector<Pending>& submissions) {
 void finish(const Run& run, Pending& s) {
   if (s.runsProbes) {
     s.result.criteria = grading::judgeCriteria(run.set, s.result.probes);
-    s.result.specularModel = readingOf(s.result.probes);
+    s.result.specularModel = grading::specularReading(s.result.probes);
   }
   s.result.seconds = s.seconds;
   grading::writeSubmissionReport(s.dir, run.set, s.result);
@@ -355,18 +315,11 @@ void printVerdicts(const grading::SubmissionResult& r) {
   std::cout.flush();
 }
 
-bool requiredFail(const grading::SummaryRow& row, const std::vector<std::string>& required) {
-  return std::any_of(row.cells.begin(), row.cells.end(), [&](const grading::SummaryCell& c) {
-    return c.verdict == grading::Verdict::Fail &&
-           std::find(required.begin(), required.end(), c.id) != required.end();
-  });
-}
-
 int exitCodeOf(const grading::ClassSummary& summary, const std::vector<std::string>& required) {
   bool ungraded = false, failed = false;
   for (const grading::SummaryRow& row : summary.rows) {
     ungraded = ungraded || !row.graded;
-    failed = failed || requiredFail(row, required);
+    failed = failed || grading::failsAny(row, required);
   }
   return ungraded ? kExitBadInput : failed ? kExitComparisonFailed : kExitSuccess;
 }
@@ -397,14 +350,22 @@ int runMerge(const GradeOptions& o, const std::vector<std::string>& required) {
 }
 
 int runGrade(const GradeOptions& o) {
-  const std::vector<std::string> required = parseRequired(o.require);
+  std::vector<std::string> required;
+  try {
+    required = grading::parseCriterionList(o.require);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput("--require: " + std::string(e.what()));
+  }
   if (!o.merge.empty()) {
     if (!o.submissions.empty()) throw BadInput("--merge takes shard folders, not submissions");
     return runMerge(o, required);
   }
   if (o.submissions.empty()) throw BadInput("grade: no submission given");
   const auto start = std::chrono::steady_clock::now();
-  const auto [k, n] = parseShard(o.shard);
+  int k = 1, n = 1;
+  if (!grading::parseShard(o.shard, k, n)) {
+    throw BadInput("--shard '" + o.shard + "': expected K/N with 1 <= K <= N, e.g. 2/4");
+  }
   std::vector<grading::SubmissionInput> all;
   try {
     all = grading::listSubmissions(o.submissions);

@@ -139,6 +139,12 @@ SummaryRow summaryRowOf(const SubmissionResult& result) {
   return row;
 }
 
+bool failsAny(const SummaryRow& row, const std::vector<std::string>& ids) {
+  return std::any_of(row.cells.begin(), row.cells.end(), [&](const SummaryCell& c) {
+    return c.verdict == Verdict::Fail && std::find(ids.begin(), ids.end(), c.id) != ids.end();
+  });
+}
+
 void writeClassSummary(const std::filesystem::path& dir, const ClassSummary& summary) {
   detail::writeFileAtomically(dir / "summary.json", toJson(summary).dump(2) + "\n");
   detail::writeFileAtomically(dir / "summary.csv", csv(summary));

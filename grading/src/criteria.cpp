@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <map>
+#include <sstream>
+#include <stdexcept>
 
 namespace truelight::grading {
 
@@ -47,6 +49,21 @@ const Criterion* findCriterion(const std::string& id) {
     if (id == c.id) return &c;
   }
   return nullptr;
+}
+
+std::vector<std::string> parseCriterionList(const std::string& text) {
+  std::vector<std::string> ids;
+  std::istringstream in(text);
+  for (std::string id; std::getline(in, id, ',');) {
+    if (id.empty()) continue;
+    if (findCriterion(id) == nullptr) {
+      std::string known;
+      for (const Criterion& c : criteria()) known += std::string(" ") + c.id;
+      throw std::invalid_argument("unknown criterion '" + id + "' (criteria:" + known + ")");
+    }
+    ids.push_back(id);
+  }
+  return ids;
 }
 
 std::vector<std::string> criteriaBrokenBy(const std::string& cause) {

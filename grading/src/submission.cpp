@@ -132,6 +132,13 @@ std::vector<SubmissionInput> listSubmissions(const std::vector<std::string>& arg
   return inputs;
 }
 
+bool parseShard(const std::string& text, int& k, int& n) {
+  std::istringstream in(text);
+  char slash = 0, rest = 0;
+  return static_cast<bool>(in >> k >> slash >> n) && slash == '/' && !(in >> rest) && n >= 1 &&
+         k >= 1 && k <= n;
+}
+
 std::vector<SubmissionInput> shardOf(const std::vector<SubmissionInput>& all, int k, int n) {
   std::vector<SubmissionInput> out;
   for (std::size_t i = 0; i < all.size(); ++i) {

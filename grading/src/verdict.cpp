@@ -266,6 +266,18 @@ std::vector<CriterionVerdict> judgeCriteria(const ProbeSet& set,
   return out;
 }
 
+std::string specularReading(const std::vector<ProbeOutcome>& outcomes) {
+  int blinn = 0, phong = 0;
+  bool passed = false;
+  for (const ProbeOutcome& o : outcomes) {
+    blinn += o.specularModel == "Blinn";
+    phong += o.specularModel == "Phong";
+    passed = passed || (o.status == ProbeOutcome::Status::Pass && o.specularModel.empty());
+  }
+  if (blinn + phong == 0) return passed ? "Phong" : "undetermined";
+  return blinn > phong ? "Blinn" : phong > blinn ? "Phong" : "undetermined";
+}
+
 std::vector<CriterionVerdict> failAll(const std::string& reason) {
   std::vector<CriterionVerdict> out;
   for (const Criterion& c : criteria()) {

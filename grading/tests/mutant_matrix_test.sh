@@ -53,7 +53,7 @@ breaks = {
 # Where today's diagnosis leaves a criterion undecided (docs/GRADING.md, "Where the matrix does
 # not hold yet"): (mutant, criterion) pairs that may be "cannot judge" instead of "pass".
 known = {
-    ("fault-no-outline-stencil", "E7"), ("fault-no-outline-stencil", "E9"),
+    ("fault-no-outline-stencil", "E7"),
 }
 rows = json.load(open(summary))["rows"]
 problems = []

@@ -49,6 +49,9 @@ class SummaryError : public std::runtime_error {
 
 SummaryRow summaryRowOf(const SubmissionResult& result);
 
+// Whether one of `ids` fails in the row (`--require`; "cannot judge" is no failure).
+bool failsAny(const SummaryRow& row, const std::vector<std::string>& ids);
+
 // Writes index.html, summary.csv and summary.json into dir (each whole or not at all).
 void writeClassSummary(const std::filesystem::path& dir, const ClassSummary& summary);
 

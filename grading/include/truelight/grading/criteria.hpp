@@ -20,6 +20,10 @@ const std::vector<Criterion>& criteria();
 // nullptr for an unknown id.
 const Criterion* findCriterion(const std::string& id);
 
+// "E10,E11" -> {"E10", "E11"}; throws std::invalid_argument naming an unknown id and listing
+// the known ones.
+std::vector<std::string> parseCriterionList(const std::string& text);
+
 // The ids a cause breaks: a hypothesis (rt_reference's names, "cel-levels-N" included), a region
 // cause ("glass-order", "outline") or a combination "a+b" (the union). Empty for a valid
 // choice (Blinn) and for a name this table does not know.

@@ -29,6 +29,9 @@ struct SubmissionInput {
 // SubmissionError for an argument that is neither a folder nor a .zip file.
 std::vector<SubmissionInput> listSubmissions(const std::vector<std::string>& arguments);
 
+// "K/N" with 1 <= K <= N; false for anything else.
+bool parseShard(const std::string& text, int& k, int& n);
+
 // The shard K of N (1 <= K <= N): the inputs whose position i in the run's order has
 // i mod N == K - 1.
 std::vector<SubmissionInput> shardOf(const std::vector<SubmissionInput>& all, int k, int n);

@@ -66,6 +66,11 @@ struct CriterionVerdict {
 std::vector<CriterionVerdict> judgeCriteria(const ProbeSet& set,
                                             const std::vector<ProbeOutcome>& outcomes);
 
+// The specular model a set uses: a vote of the probes that failed against the Phong reference
+// (passed against Blinn's, or diagnosed Phong or Blinn); with no such probe, "Phong" where one
+// passed against the Phong reference, else "undetermined".
+std::string specularReading(const std::vector<ProbeOutcome>& outcomes);
+
 // Every criterion failed for one reason (a set that does not compile).
 std::vector<CriterionVerdict> failAll(const std::string& reason);
 
