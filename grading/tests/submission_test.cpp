@@ -53,6 +53,13 @@ TEST(SubmissionTest, ShardsCoverEverySubmissionOnce) {
   ASSERT_EQ(seen.size(), 7u);
   for (int i = 0; i < 7; ++i) EXPECT_EQ(seen[i], "s" + std::to_string(i));
   EXPECT_EQ(shardOf(all, 2, 3).front().name, "s1");
+  int k = 0, n = 0;
+  EXPECT_TRUE(parseShard("2/4", k, n));
+  EXPECT_EQ(k, 2);
+  EXPECT_EQ(n, 4);
+  for (const char* bad : {"0/4", "5/4", "2/0", "2/4x", "2-4", "", "/4", "a/b"}) {
+    EXPECT_FALSE(parseShard(bad, k, n)) << bad;
+  }
 }
 
 TEST(SubmissionTest, ExtractsOnlyTheShaderSetOfAZip) {

@@ -78,6 +78,15 @@ TEST(SummaryTest, RoundTripsThroughItsJsonAndWritesCsvAndHtml) {
   EXPECT_THROW(readClassSummary(dir.path()), SummaryError);
 }
 
+TEST(SummaryTest, RequireFailsOnAFailOnly) {
+  SubmissionResult r = graded("a", Verdict::Fail);
+  r.criteria[5].verdict = Verdict::CannotJudge;  // E11
+  const SummaryRow row = summaryRowOf(r);
+  EXPECT_TRUE(failsAny(row, {"E10"}));
+  EXPECT_FALSE(failsAny(row, {"E11", "E12"}));
+  EXPECT_FALSE(failsAny(row, {}));
+}
+
 TEST(SummaryTest, MergesShardsInTheRunsOrder) {
   const std::vector<std::string> run = {"a", "b", "c", "d", "e"};
   const ClassSummary merged = mergeSummaries({shard(2, 2, run), shard(1, 2, run)}, {"s2", "s1"});

@@ -154,6 +154,22 @@ TEST(VerdictTest, AProbeThatCannotRunIsCannotJudgeUnlessAnotherProbeDecides) {
   EXPECT_NE(e11->notes[0].find("8 spots"), std::string::npos);
 }
 
+TEST(VerdictTest, TheSpecularReadingIsAVoteOfTheProbesThatFailedPhong) {
+  auto o = [](Status s, const char* model) {
+    ProbeOutcome x = outcome("diffuse", s);
+    x.specularModel = model;
+    return x;
+  };
+  EXPECT_EQ(specularReading({o(Status::Pass, ""), o(Status::Pass, "")}), "Phong");
+  EXPECT_EQ(specularReading({o(Status::Pass, ""), o(Status::Pass, "Blinn"), o(Status::Pass, "Blinn"),
+                             o(Status::Fail, "Phong")}),
+            "Blinn");
+  EXPECT_EQ(specularReading({o(Status::Fail, "Phong"), o(Status::Fail, "Blinn")}), "undetermined");
+  EXPECT_EQ(specularReading({o(Status::NotRun, "")}), "undetermined");
+  EXPECT_EQ(parseCriterionList("E10,,E11"), (std::vector<std::string>{"E10", "E11"}));
+  EXPECT_THROW(parseCriterionList("E10,E99"), std::invalid_argument);
+}
+
 TEST(VerdictTest, FailAllFailsEveryCriterion) {
   const auto all = failAll("the shaders do not compile: phong.fs.glsl:12: error");
   ASSERT_EQ(all.size(), criteria().size());
