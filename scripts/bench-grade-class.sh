@@ -4,8 +4,9 @@
 # the way students hand them in (INF2705_remise_TP2/ with the C++ sources and shaders/, some with
 # macOS's __MACOSX/ and .DS_Store, some with CMake's build/shaders copy), graded by one
 # `truelight grade` run with an empty reference cache: the first submission pays for every
-# reference. Prints the run's wall time, the median seconds per submission and the share of the
-# run spent rendering references.
+# reference. Prints the run's wall time, its CPU time (user + system: on a loaded host the wall
+# time says more about the other processes), the median seconds per submission and the share
+# of the run spent rendering references.
 #   scripts/bench-grade-class.sh [BUILD_DIR] [N]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -39,8 +40,10 @@ for i in range(count):
 PY
 echo "bench-grade-class: $count submissions, $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 start=$(date +%s.%N)
-"$build/apps/truelight" grade "$work"/class/*.zip --out "$work/out" --cache "$work/cache" \
-  | grep -E '^grade:' || true
+/usr/bin/time -f "bench-grade-class: cpu %U s user, %S s system, %M KB peak" \
+  "$build/apps/truelight" grade "$work"/class/*.zip --out "$work/out" --cache "$work/cache" \
+  2>"$work/time" | grep -E '^grade:' || true
+grep -E '^bench-grade-class' "$work/time" || true
 end=$(date +%s.%N)
 python3 - "$work/out" "$start" "$end" <<'PY'
 import glob, json, statistics, sys
