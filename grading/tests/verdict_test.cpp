@@ -161,8 +161,8 @@ TEST(VerdictTest, TheSpecularReadingIsAVoteOfTheProbesThatFailedPhong) {
     return x;
   };
   EXPECT_EQ(specularReading({o(Status::Pass, ""), o(Status::Pass, "")}), "Phong");
-  EXPECT_EQ(specularReading({o(Status::Pass, ""), o(Status::Pass, "Blinn"), o(Status::Pass, "Blinn"),
-                             o(Status::Fail, "Phong")}),
+  EXPECT_EQ(specularReading({o(Status::Pass, ""), o(Status::Pass, "Blinn"),
+                             o(Status::Pass, "Blinn"), o(Status::Fail, "Phong")}),
             "Blinn");
   EXPECT_EQ(specularReading({o(Status::Fail, "Phong"), o(Status::Fail, "Blinn")}), "undetermined");
   EXPECT_EQ(specularReading({o(Status::NotRun, "")}), "undetermined");
