@@ -7,10 +7,11 @@ add_executable(truelight
   compare_command.cpp
   check_command.cpp
   gate_command.cpp
+  grade_command.cpp
   scene_commands.cpp
   sweep_command.cpp
   view_command.cpp)
-target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps data_dir
+target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps grading data_dir
                                         CLI11::CLI11 truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
 install(TARGETS truelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

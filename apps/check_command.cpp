@@ -96,6 +96,9 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
   request.camera = camera;
   request.width = settings.width;
   request.height = settings.height;
+  const auto renderReference = [&](const RtRenderSettings& rt) {
+    return settings.reference ? settings.reference(request, rt) : renderWithReference(request, rt);
+  };
   reports::ViewResult view;
   view.scene = scene.name;
   view.variant = scene.variant;
@@ -113,14 +116,14 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
     return view;
   }
   const images::LayeredImage& raster = *rendered;
-  const images::LayeredImage reference = renderWithReference(request, RtRenderSettings{});
+  const images::LayeredImage reference = renderReference(RtRenderSettings{});
   view.comparison = reports::compareViews(raster, reference, settings.thresholds);
   if (!view.comparison.pass) {
     // Blinn's specular is a valid choice: a view that matches the Blinn reference passes.
     RtRenderSettings blinn;
     blinn.hypothesis = "blinn";
     reports::ViewComparison againstBlinn =
-        reports::compareViews(raster, renderWithReference(request, blinn), settings.thresholds);
+        reports::compareViews(raster, renderReference(blinn), settings.thresholds);
     if (againstBlinn.pass) {
       view.comparison = std::move(againstBlinn);
       view.diagnosis.specularModel = "Blinn";
@@ -133,7 +136,7 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
     const auto render = [&](const std::string& hypothesis) {
       RtRenderSettings rt;
       rt.hypothesis = hypothesis;
-      return renderWithReference(request, rt);
+      return renderReference(rt);
     };
     view.diagnosis = reports::diagnose(raster, reference, view.comparison, hypothesesToTry(),
                                        render, settings.thresholds);

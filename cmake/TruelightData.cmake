@@ -11,6 +11,7 @@ set(TRUELIGHT_DATA_PATHS
     shared_shading/glsl         # the lighting, #included by every shader set
     scenes/street               # the course's street
     scenes/focused              # the focused scenes
+    scenes/probes               # grade's probe scenes and probe set
     scenes/textures             # the scenes' textures and skyboxes
     tests/suite                 # the gate's suites and thresholds (the default of --suite)
     tests/mutants/gouraud       # the per-vertex method the sweep configurations chart

@@ -17,6 +17,7 @@ packages=(
   help2man strace
   python3-matplotlib python3-numpy python3-pil
   chromium fonts-dejavu-core
+  libzip-dev libssl-dev zip
 )
 
 missing=()
