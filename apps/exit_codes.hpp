@@ -10,8 +10,8 @@ enum ExitCode : int {
   kExitSuccess = 0,
   kExitComparisonFailed = 1,  // the lighting is wrong (check, compare, gate)
   kExitBadInput = 2,          // a malformed scene, a missing file, a bad option
-  kExitEnvironment = 3,       // this machine cannot run it (no EGL display, no GL 3.3 core, no data)
-  kExitInterrupted = 130,     // a sweep stopped by Ctrl-C (128 + SIGINT, as shells report it)
+  kExitEnvironment = 3,    // this machine cannot run it (no EGL display, no GL 3.3 core, no data)
+  kExitInterrupted = 130,  // a sweep stopped by Ctrl-C (128 + SIGINT, as shells report it)
 };
 
 // The "Exit codes:" section of a help text, listing `codes` only: each subcommand lists the

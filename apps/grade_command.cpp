@@ -20,6 +20,7 @@
 #include "truelight/grading/submission.hpp"
 #include "truelight/grading/temp_dir.hpp"
 #include "truelight/raster_gl/egl_context.hpp"
+#include "truelight/raster_gl/render_time_limit.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
 #include "truelight/reports/thresholds.hpp"
 #include "truelight/scenes/scene_loader.hpp"
@@ -89,11 +90,20 @@ std::string referenceKey(const Run& run, const LoadedProbe& p, const RtRenderSet
 
 // The compiler's or linker's message for the first of the three programs that fails, with the
 // private folder's path written as the submission's; "" when all three link.
-std::string compileError(const fs::path& shaderDir, const std::string& shownAs) {
-  raster_gl::EglContext context;
+// The programs are built in a render process of their own, as every render is: a process that
+// has made an EGL context cannot fork a render process that makes one again (Mesa's state and
+// epoxy's dispatch do not survive the fork), and a compiler that never returns is stopped there.
+std::string compileError(const fs::path& shaderDir, const std::string& shownAs,
+                         double renderTimeout) {
   try {
-    for (const char* name : {"phong", "edge", "sky"})
-      raster_gl::ShaderProgram program(shaderDir, name);
+    raster_gl::renderWithTimeLimit(
+        [&shaderDir] {
+          raster_gl::EglContext context;
+          for (const char* name : {"phong", "edge", "sky"})
+            raster_gl::ShaderProgram program(shaderDir, name);
+          return images::LayeredImage(1, 1);
+        },
+        renderTimeout < 0.0 ? raster_gl::renderTimeLimitFromEnvironment() : renderTimeout);
   } catch (const raster_gl::ShaderError& e) {
     std::string message = e.what();
     const std::string prefix = shaderDir.string() + "/";
@@ -101,6 +111,8 @@ std::string compileError(const fs::path& shaderDir, const std::string& shownAs) 
       message.replace(at, prefix.size(), shownAs);
     }
     return message;
+  } catch (const raster_gl::RenderFailed& e) {
+    return std::string("building the programs: ") + e.what();
   }
   return "";
 }
@@ -220,7 +232,7 @@ Pending prepareOne(const grading::SubmissionInput& input, const fs::path& dir) {
     s.shaderDir = prepared.shaderDir;
     const std::string shownAs = s.result.source + (input.archive ? ":" : "/") +
                                 (s.result.folder.empty() ? "" : s.result.folder + "/");
-    s.result.problem = compileError(prepared.shaderDir, shownAs);
+    s.result.problem = compileError(prepared.shaderDir, shownAs, -1.0);
     if (!s.result.problem.empty()) {
       s.result.criteria =
           grading::failAll("the shaders do not compile or link: " + s.result.problem);

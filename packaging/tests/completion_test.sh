@@ -29,7 +29,7 @@ expect() {
   fi
 }
 
-expect "check compare gate render scene sweep view" ""
+expect "check compare gate grade render scene sweep view" ""
 expect "gate" "ga"
 expect "--shaders --shard" gate --sha
 expect "--spot-angle-units --spp" render --sp
