@@ -11,7 +11,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev mesa-utils
   libepoxy-dev libglfw3-dev libimgui-dev
-  libtbb-dev libassimp-dev nlohmann-json3-dev libcli11-dev
+  libtbb-dev libpng-dev libjpeg-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth x11-apps
   python3-matplotlib

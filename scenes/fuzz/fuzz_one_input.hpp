@@ -18,7 +18,8 @@ inline int loadAllVariants(const std::string& text) {
   LoadOptions options;
   options.loadImages = false;
   options.loadMeshFiles = false;
-  options.maxPrimitiveVertices = kFuzzMaxPrimitiveVertices;
+  options.limits = Limits{};
+  options.limits->vertices = kFuzzMaxPrimitiveVertices;
   int loaded = 0;
   try {
     const Scene scene = loadSceneFromString(text, "fuzz/input.json", "default", options);

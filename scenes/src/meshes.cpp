@@ -7,11 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <assimp/Importer.hpp>
-
-#include "ply_check.hpp"
+#include "message_text.hpp"
+#include "truelight/scenes/input_file.hpp"
 #include "truelight/scenes/scene_error.hpp"
 
 namespace truelight::scenes {
@@ -86,70 +83,23 @@ void addDisc(Mesh& mesh, double radius, double y, bool up, int n, glm::vec4 colo
   }
 }
 
-glm::dmat4 toGlm(const aiMatrix4x4& m) {
-  glm::dmat4 result(1.0);
-  for (int row = 0; row < 4; ++row) {
-    for (int column = 0; column < 4; ++column) result[column][row] = m[row][column];
+// Model files are read by content: only PLY. The formats a user is likely to try get a message
+// that says what to do instead.
+void refuseOtherFormats(const std::filesystem::path& file, std::string_view bytes) {
+  if (bytes.starts_with("ply\n") || bytes.starts_with("ply\r\n")) return;
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::string guess;
+  if (extension == ".obj" || extension == ".gltf" || extension == ".glb" || extension == ".fbx" ||
+      extension == ".stl" || extension == ".dae" || extension == ".3ds" || extension == ".blend") {
+    guess = " (a " + extension.substr(1) + " file?)";
+  } else if (bytes.starts_with("glTF")) {
+    guess = " (a binary glTF file)";
   }
-  return result;
-}
-
-Vertex importedVertex(const aiMesh& source, unsigned i, const glm::dmat4& transform) {
-  Vertex vertex;
-  const aiVector3D& p = source.mVertices[i];
-  vertex.position = glm::vec3(transform * glm::dvec4(p.x, p.y, p.z, 1.0));
-  if (source.mColors[0] != nullptr) {
-    const aiColor4D& c = source.mColors[0][i];
-    vertex.color = {c.r, c.g, c.b, c.a};
-  }
-  if (source.mTextureCoords[0] != nullptr) {
-    const aiVector3D& uv = source.mTextureCoords[0][i];
-    vertex.uv = {uv.x, uv.y};
-  }
-  return vertex;
-}
-
-glm::vec3 unitOrZero(glm::dvec3 v) {
-  const double length = glm::length(v);
-  return length > 0.0 ? glm::vec3(v / length) : glm::vec3(0.0f);
-}
-
-// Normals as in the file (transformed by the normal matrix under a node transform), or, for a
-// mesh without them, flat ones: each triangle gets its own three vertices. (assimp's
-// aiProcess_GenNormals writes face normals onto shared vertices, so the last face wins.)
-void appendAssimpMesh(Mesh& mesh, const aiMesh& source, const glm::dmat4& transform) {
-  const bool identity = transform == glm::dmat4(1.0);
-  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
-  const Index base = nextIndex(mesh);
-  const bool hasNormals = source.mNormals != nullptr;
-  if (hasNormals) {
-    for (unsigned i = 0; i < source.mNumVertices; ++i) {
-      Vertex vertex = importedVertex(source, i, transform);
-      const aiVector3D& n = source.mNormals[i];
-      vertex.normal = identity ? glm::vec3(n.x, n.y, n.z)
-                               : unitOrZero(normalMatrix * glm::dvec3(n.x, n.y, n.z));
-      mesh.vertices.push_back(vertex);
-    }
-  }
-  for (unsigned f = 0; f < source.mNumFaces; ++f) {
-    const aiFace& face = source.mFaces[f];
-    if (face.mNumIndices != 3) continue;  // points and lines left over by triangulation
-    if (hasNormals) {
-      addTriangle(mesh, base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]);
-      continue;
-    }
-    Vertex corners[3];
-    for (int c = 0; c < 3; ++c) corners[c] = importedVertex(source, face.mIndices[c], transform);
-    const glm::vec3 normal =
-        unitOrZero(glm::cross(glm::dvec3(corners[1].position - corners[0].position),
-                              glm::dvec3(corners[2].position - corners[0].position)));
-    const Index first = nextIndex(mesh);
-    for (Vertex& corner : corners) {
-      corner.normal = normal;
-      mesh.vertices.push_back(corner);
-    }
-    addTriangle(mesh, first, first + 1, first + 2);
-  }
+  throw AssetError(
+      file.string() + ": not a PLY file" + guess + ": it starts with " +
+      detail::quotedText(bytes.substr(0, 16)) +
+      "; truelight reads models as PLY only (in Blender: File > Export > Stanford PLY)");
 }
 
 }  // namespace
@@ -283,39 +233,42 @@ Mesh makeSphere(float radius, int segments, int rings, glm::vec4 color) {
   return mesh;
 }
 
-Mesh importMesh(const std::filesystem::path& file) {
-  std::string extension = file.extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) {
-    throw AssetError(file.string() + ": no such model file");
+void MeshBudget::take(std::uint64_t vertices, std::uint64_t triangles, const std::string& what) {
+  const auto refuse = [&](std::uint64_t count, const char* noun, std::uint64_t left,
+                          std::uint64_t limit, const char* variable) {
+    throw AssetError(what + " has " + std::to_string(count) + " " + noun + ", which takes the " +
+                     "scene's meshes past their limit of " + std::to_string(limit) + " " + noun +
+                     " in all (" + std::to_string(left) + " were left; " + variable +
+                     " raises the limit)");
+  };
+  if (vertices > verticesLeft_) {
+    refuse(vertices, "vertices", verticesLeft_, vertexLimit_, "TRUELIGHT_MAX_VERTICES");
   }
-  if (extension == ".ply") detail::checkPlyFile(file);
-  Assimp::Importer importer;
-  // No aiProcess_GenNormals: appendAssimpMesh makes flat normals itself (see there).
-  const aiScene* scene =
-      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mRootNode == nullptr ||
-      (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
-    throw AssetError(file.string() + ": cannot import the model: " + importer.GetErrorString());
+  if (triangles > trianglesLeft_) {
+    refuse(triangles, "triangles", trianglesLeft_, triangleLimit_, "TRUELIGHT_MAX_TRIANGLES");
   }
+  verticesLeft_ -= vertices;
+  trianglesLeft_ -= triangles;
+}
+
+Mesh importMesh(const std::filesystem::path& file, MeshBudget& budget, std::uint64_t maxFileBytes) {
+  const std::string bytes =
+      readInputFile(file, {"model", maxFileBytes, "TRUELIGHT_MAX_FILE_BYTES"});
+  refuseOtherFormats(file, bytes);
   Mesh mesh;
-  std::vector<std::pair<const aiNode*, glm::dmat4>> pending{
-      {scene->mRootNode, toGlm(scene->mRootNode->mTransformation)}};
-  while (!pending.empty()) {
-    const auto [node, transform] = pending.back();
-    pending.pop_back();
-    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-      appendAssimpMesh(mesh, *scene->mMeshes[node->mMeshes[i]], transform);
-    }
-    // Children pushed last-first so that they are merged in file order.
-    for (unsigned i = node->mNumChildren; i-- > 0;) {
-      const aiNode* child = node->mChildren[i];
-      pending.emplace_back(child, transform * toGlm(child->mTransformation));
-    }
+  try {
+    mesh = readPlyMesh(bytes, budget);
+  } catch (const AssetError& error) {
+    throw AssetError(file.string() + ": " + error.what());
   }
   if (mesh.indices.empty()) throw AssetError(file.string() + ": the model has no triangles");
   return mesh;
+}
+
+Mesh importMesh(const std::filesystem::path& file) {
+  const Limits limits;
+  MeshBudget budget(limits);
+  return importMesh(file, budget, limits.assetFileBytes);
 }
 
 }  // namespace truelight::scenes

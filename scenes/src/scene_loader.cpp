@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
 
 #include "json_document.hpp"
+#include "truelight/scenes/input_file.hpp"
 #include "truelight/scenes/meshes.hpp"
 #include "truelight/scenes/texture_io.hpp"
 
@@ -136,8 +136,12 @@ std::filesystem::path resolvePath(const std::filesystem::path& folder, const Nod
 
 class SceneReader {
  public:
-  SceneReader(std::filesystem::path folder, const LoadOptions& options)
-      : folder_(std::move(folder)), options_(options) {}
+  SceneReader(std::filesystem::path folder, const LoadOptions& options, const Limits& limits)
+      : folder_(std::move(folder)),
+        options_(options),
+        limits_(limits),
+        meshBudget_(limits),
+        textureBudget_(limits.textureBytes) {}
 
   void read(const Node& root, Scene& scene) {
     root.requireKeys({"format", "name", "meshes", "materials", "objects", "lights", "cameras"},
@@ -178,7 +182,8 @@ class SceneReader {
       texture.sampler.lodBias = numberOr(def, "lodBias", 0.0f, -16.0, 16.0);
       if (options_.loadImages) {
         try {
-          Image image = loadImage(texture.file);
+          Image image = loadImage(texture.file, textureBudget_, texture.sampler.mipmaps,
+                                  limits_.assetFileBytes);
           texture.levels =
               texture.sampler.mipmaps ? buildMipChain(image) : std::vector<Image>{std::move(image)};
         } catch (const AssetError& error) {
@@ -218,7 +223,7 @@ class SceneReader {
       cubemap.name = name;
       if (options_.loadImages) {
         try {
-          cubemap.faces = loadCubemapFaces(files);
+          cubemap.faces = loadCubemapFaces(files, textureBudget_, limits_.assetFileBytes);
         } catch (const AssetError& error) {
           faces.fail(error.what());
         }
@@ -265,7 +270,7 @@ class SceneReader {
         const std::filesystem::path file = resolvePath(folder_, def.at("file"));
         if (options_.loadMeshFiles) {
           try {
-            mesh = importMesh(file);
+            mesh = importMesh(file, meshBudget_, limits_.assetFileBytes);
           } catch (const AssetError& error) {
             def.at("file").fail(error.what());
           }
@@ -279,13 +284,12 @@ class SceneReader {
     }
   }
 
-  // Refuses a primitive that would take the scene past maxPrimitiveVertices.
+  // Refuses a primitive that would take the scene's meshes past their limits.
   void reserveVertices(const Node& def, MeshCounts counts) {
-    primitiveVertices_ += counts.vertices;
-    if (primitiveVertices_ > options_.maxPrimitiveVertices) {
-      def.fail("this primitive has " + std::to_string(counts.vertices) +
-               " vertices, which takes the scene's primitives past their limit of " +
-               std::to_string(options_.maxPrimitiveVertices) + " vertices in all");
+    try {
+      meshBudget_.take(counts.vertices, counts.triangles, "this primitive");
+    } catch (const AssetError& error) {
+      def.fail(error.what());
     }
   }
 
@@ -593,11 +597,13 @@ class SceneReader {
 
   std::filesystem::path folder_;
   LoadOptions options_;
+  Limits limits_;
+  MeshBudget meshBudget_;
+  TextureBudget textureBudget_;
   NameTable meshes_{"mesh"};
   NameTable materials_{"material"};
   NameTable textures_{"texture"};
   NameTable cubemaps_{"cubemap"};
-  std::size_t primitiveVertices_ = 0;
 };
 
 // The variant names in file order; each must be an object (a merge patch).
@@ -652,18 +658,23 @@ Scene loadSceneFromString(const std::string& text, const std::filesystem::path& 
   if (!document.is_object()) {
     throw SceneError(location, "", "the patched scene is not a JSON object");
   }
-  SceneReader(virtualPath.parent_path(), options).read(Node(document, "", location), scene);
+  const Limits limits = options.limits ? *options.limits : limitsFromEnvironment();
+  SceneReader(virtualPath.parent_path(), options, limits).read(Node(document, "", location), scene);
   return scene;
 }
 
 Scene loadScene(const std::filesystem::path& file, const std::string& variant,
                 const LoadOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string(), "", "cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(file.string(), "", "cannot read the file");
-  return loadSceneFromString(text.str(), file, variant, options);
+  LoadOptions resolved = options;
+  if (!resolved.limits) resolved.limits = limitsFromEnvironment();
+  std::string text;
+  try {
+    text = readInputFile(file,
+                         {"scene", resolved.limits->sceneFileBytes, "TRUELIGHT_MAX_SCENE_BYTES"});
+  } catch (const InputFileError& error) {
+    throw SceneError(file.string(), "", error.problem());
+  }
+  return loadSceneFromString(text, file, variant, resolved);
 }
 
 }  // namespace truelight::scenes

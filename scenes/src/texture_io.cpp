@@ -1,10 +1,12 @@
 #include "truelight/scenes/texture_io.hpp"
 
+#include <cmath>
+#include <sstream>
 #include <string>
-#include <system_error>
 
-#include <OpenImageIO/imageio.h>
-
+#include "image_decoders.hpp"
+#include "message_text.hpp"
+#include "truelight/scenes/input_file.hpp"
 #include "truelight/scenes/scene_error.hpp"
 
 namespace truelight::scenes {
@@ -14,56 +16,165 @@ namespace {
   throw AssetError(file.string() + ": " + problem);
 }
 
+std::string sizeText(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
+
 std::string sizeText(const Image& image) {
-  return std::to_string(image.width) + "x" + std::to_string(image.height);
+  return sizeText(image.width, image.height);
+}
+
+enum class Format { Png, Jpeg, Bmp, Exr };
+
+// The format by the file's first bytes; the extension plays no part.
+Format formatOf(std::string_view bytes) {
+  if (bytes.starts_with("\x89PNG\r\n\x1a\n")) return Format::Png;
+  if (bytes.starts_with("\xff\xd8\xff")) return Format::Jpeg;
+  if (bytes.starts_with("BM")) return Format::Bmp;
+  if (bytes.starts_with("\x76\x2f\x31\x01")) return Format::Exr;
+  std::string what;
+  if (bytes.empty()) {
+    throw AssetError("the image file is empty");
+  } else if (bytes.starts_with("GIF8")) {
+    what = "a GIF image";
+  } else if (bytes.starts_with("II*") || bytes.starts_with("MM\0*")) {
+    what = "a TIFF image";
+  } else if (bytes.starts_with("RIFF") && bytes.substr(8, 4) == "WEBP") {
+    what = "a WebP image";
+  } else if (bytes.starts_with("#?RADIANCE") || bytes.starts_with("#?RGBE")) {
+    what = "a Radiance HDR image";
+  } else if (bytes.starts_with("8BPS")) {
+    what = "a Photoshop image";
+  } else if (bytes.starts_with("DDS ") || bytes.starts_with("\xabKTX")) {
+    what = "a compressed GPU texture";
+  } else {
+    what = "no image format truelight knows: it starts with " +
+           detail::quotedText(bytes.substr(0, 16));
+  }
+  throw AssetError("not a PNG, JPEG, BMP or EXR image (" + what + "); convert it to PNG");
+}
+
+std::string valueText(float value) {
+  std::ostringstream out;
+  out.precision(9);
+  out << value;
+  return out.str();
+}
+
+void refuseBadTexels(const detail::DecodedImage& decoded) {
+  const Image& image = decoded.image;
+  for (std::size_t i = 0; i < image.texels.size(); ++i) {
+    const float value = image.texels[i];
+    if (std::isfinite(value) && std::abs(value) <= kLargestTexel) continue;
+    const std::size_t texel = i / 4;
+    const auto x = static_cast<int>(texel % static_cast<std::size_t>(image.width));
+    const auto y = static_cast<int>(texel / static_cast<std::size_t>(image.width));
+    throw AssetError("texel (" + std::to_string(x) + ", " + std::to_string(y) + ") channel " +
+                     decoded.channels[i % 4] + " is " + valueText(value) +
+                     "; texel values must be finite and within +-1e6 (their products in the "
+                     "lighting would overflow float)");
+  }
 }
 
 }  // namespace
 
-Image loadImage(const std::filesystem::path& file) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) fail(file, "no such image file");
-  // Texel values as stored: OpenImageIO would otherwise multiply colour by alpha on reading
-  // PNG (it holds images with associated alpha).
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto input = OIIO::ImageInput::open(file.string(), &config);
-  if (!input) fail(file, "cannot read the image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-    fail(file, "the image is empty (" + std::to_string(spec.width) + "x" +
-                   std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) +
-                   " channels)");
+namespace detail {
+
+void allocateImage(Image& image, int width, int height) {
+  image.width = width;
+  image.height = height;
+  image.texels.assign(
+      std::size_t{4} * static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f);
+}
+
+std::array<std::string, 4> channelNames(int channels) {
+  switch (channels) {
+    case 1:
+      return {"Y", "Y", "Y", ""};
+    case 2:
+      return {"Y", "Y", "Y", "A"};
+    case 3:
+      return {"R", "G", "B", ""};
+    default:
+      return {"R", "G", "B", "A"};
   }
-  if (spec.width > kMaxImageSize || spec.height > kMaxImageSize) {
-    fail(file, "the image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                   "; at most " + std::to_string(kMaxImageSize) + " texels a side are allowed");
-  }
-  if (spec.depth > 1 || spec.deep) fail(file, "volume and deep images are not textures");
-  const int channels = spec.nchannels;
-  const auto texelCount = static_cast<std::size_t>(spec.width) * spec.height;
-  std::vector<float> stored(texelCount * channels);
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, stored.data())) {
-    fail(file, "cannot read the image: " + input->geterror());
-  }
-  Image image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.texels.resize(texelCount * 4);
-  for (std::size_t i = 0; i < texelCount; ++i) {
-    const float* in = &stored[i * channels];
-    float* out = &image.texels[i * 4];
-    if (channels <= 2) {
-      out[0] = out[1] = out[2] = in[0];
-      out[3] = channels == 2 ? in[1] : 1.0f;
-    } else {
-      out[0] = in[0];
-      out[1] = in[1];
-      out[2] = in[2];
-      out[3] = channels >= 4 ? in[3] : 1.0f;
+}
+
+}  // namespace detail
+
+std::uint64_t heldBytes(int width, int height, bool mipmaps) {
+  std::uint64_t texels = std::uint64_t(width) * std::uint64_t(height);
+  if (mipmaps) {
+    for (int w = width, h = height; w > 1 || h > 1;) {
+      w = std::max(1, w / 2);
+      h = std::max(1, h / 2);
+      texels += std::uint64_t(w) * std::uint64_t(h);
     }
   }
-  return image;
+  return texels * 4 * sizeof(float);
+}
+
+void TextureBudget::take(int width, int height, bool mipmaps) {
+  const std::uint64_t bytes = heldBytes(width, height, mipmaps);
+  if (bytes > left_) {
+    throw AssetError("the image is " + sizeText(width, height) + ", which takes " +
+                     byteCountText(bytes) + " as RGBA float" +
+                     (mipmaps ? " with its mip chain" : "") + "; the scene's images may take " +
+                     byteCountText(left_) + " more (the limit for all of them is " +
+                     byteCountText(limit_) + "; TRUELIGHT_MAX_TEXTURE_BYTES raises it)");
+  }
+  left_ -= bytes;
+}
+
+Image decodeImage(std::string_view bytes, TextureBudget& budget, bool mipmaps,
+                  bool verifyChecksums) {
+  detail::DecodeRules rules;
+  rules.checkSize = [&](int width, int height) {
+    if (width <= 0 || height <= 0)
+      throw AssetError("the image is empty (" + sizeText(width, height) + ")");
+    if (width > kMaxImageSize || height > kMaxImageSize) {
+      throw AssetError("the image is " + sizeText(width, height) + "; at most " +
+                       std::to_string(kMaxImageSize) + " texels a side are allowed");
+    }
+    budget.take(width, height, mipmaps);
+  };
+  // libjpeg's buffers for a progressive image take less than the image itself as RGBA float.
+  rules.maxDecoderBytes = std::max<std::uint64_t>(budget.limit(), 64 * kMiB);
+  rules.verifyChecksums = verifyChecksums;
+  detail::DecodedImage decoded;
+  switch (formatOf(bytes)) {
+    case Format::Png:
+      decoded = detail::decodePng(bytes, rules);
+      break;
+    case Format::Jpeg:
+      decoded = detail::decodeJpeg(bytes, rules);
+      break;
+    case Format::Bmp:
+      decoded = detail::decodeBmp(bytes, rules);
+      break;
+    case Format::Exr:
+      decoded = detail::decodeExr(bytes, rules);
+      break;
+  }
+  refuseBadTexels(decoded);
+  return std::move(decoded.image);
+}
+
+Image loadImage(const std::filesystem::path& file, TextureBudget& budget, bool mipmaps,
+                std::uint64_t maxFileBytes) {
+  const std::string bytes =
+      readInputFile(file, {"image", maxFileBytes, "TRUELIGHT_MAX_FILE_BYTES"});
+  try {
+    return decodeImage(bytes, budget, mipmaps);
+  } catch (const AssetError& error) {
+    fail(file, error.what());
+  }
+}
+
+Image loadImage(const std::filesystem::path& file) {
+  const Limits limits;
+  TextureBudget budget(limits.textureBytes);
+  return loadImage(file, budget, false, limits.assetFileBytes);
 }
 
 std::vector<Image> buildMipChain(const Image& level0) {
@@ -96,11 +207,12 @@ std::vector<Image> buildMipChain(const Image& level0) {
   return chain;
 }
 
-std::array<Image, 6> loadCubemapFaces(const std::array<std::filesystem::path, 6>& files) {
+std::array<Image, 6> loadCubemapFaces(const std::array<std::filesystem::path, 6>& files,
+                                      TextureBudget& budget, std::uint64_t maxFileBytes) {
   static constexpr std::array<const char*, 6> kFaceNames = {"+x", "-x", "+y", "-y", "+z", "-z"};
   std::array<Image, 6> faces;
   for (std::size_t i = 0; i < faces.size(); ++i) {
-    faces[i] = loadImage(files[i]);
+    faces[i] = loadImage(files[i], budget, false, maxFileBytes);
     const std::string face = std::string("cubemap face ") + kFaceNames[i] + " ";
     if (faces[i].width != faces[i].height) {
       fail(files[i], face + "is " + sizeText(faces[i]) + "; cubemap faces must be square");
@@ -111,6 +223,12 @@ std::array<Image, 6> loadCubemapFaces(const std::array<std::filesystem::path, 6>
     }
   }
   return faces;
+}
+
+std::array<Image, 6> loadCubemapFaces(const std::array<std::filesystem::path, 6>& files) {
+  const Limits limits;
+  TextureBudget budget(limits.textureBytes);
+  return loadCubemapFaces(files, budget, limits.assetFileBytes);
 }
 
 }  // namespace truelight::scenes

@@ -191,7 +191,7 @@ TEST(SceneLoader, MissingFileIsAnError) {
     loadScene("no/such/scene.json");
     FAIL() << "expected a SceneError";
   } catch (const SceneError& error) {
-    EXPECT_EQ(std::string(error.what()), "no/such/scene.json: cannot open the file for reading");
+    EXPECT_EQ(std::string(error.what()), "no/such/scene.json: no such scene file");
   }
 }
 

@@ -274,14 +274,15 @@ std::string importError(const std::string& name, const std::string& contents) {
   return "";
 }
 
-// assimp 5.2 loops forever on the first and crashes on the second; the PLY check refuses them.
+// assimp 5.2 looped forever on the first and crashed on the second; the PLY reader refuses
+// them (ply_hostile_test.cpp has the rest).
 TEST(MeshImport, MalformedPlyFilesAreRefused) {
   const std::string header =
       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
       "property float y\nproperty float z\nelement face 1\n"
       "property list uchar int vertex_indices\nend_header\n";
   EXPECT_NE(importError("noend.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 9\n")
-                .find("no \"ply\" ... \"end_header\" header"),
+                .find("no end_header line"),
             std::string::npos);
   EXPECT_NE(importError("truncated.ply", header + std::string(20, '\0')).find("truncated"),
             std::string::npos);
@@ -289,7 +290,7 @@ TEST(MeshImport, MalformedPlyFilesAreRefused) {
   for (const std::int32_t index : {0, 1, 7}) {
     badIndex.append(reinterpret_cast<const char*>(&index), sizeof(index));
   }
-  EXPECT_NE(importError("badindex.ply", badIndex).find("vertex index 7 outside [0, 3)"),
+  EXPECT_NE(importError("badindex.ply", badIndex).find("vertex index 7 is outside [0, 3)"),
             std::string::npos);
   EXPECT_FALSE(importError("garbage.obj", "this is not a model").empty());
 }

@@ -120,7 +120,8 @@ TEST(LoadImage, ErrorsNameTheFile) {
   const auto garbage = tempDir() / "garbage.png";
   std::ofstream(garbage) << "not a png";
   const std::string message = errorOf(garbage);
-  EXPECT_TRUE(message.starts_with(garbage.string() + ": cannot read the image: ")) << message;
+  EXPECT_TRUE(message.starts_with(garbage.string() + ": not a PNG, JPEG, BMP or EXR image"))
+      << message;
 }
 
 TEST(MipChain, SizesHalveWithFloorDownToOne) {

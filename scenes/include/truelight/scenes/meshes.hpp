@@ -1,4 +1,5 @@
-// Procedural primitives (docs/SCENE_FORMAT.md, "Meshes") and mesh import with assimp.
+// Procedural primitives (docs/SCENE_FORMAT.md, "Meshes") and model files (PLY, read by the
+// project's own reader).
 //
 // Every primitive has unit normals, the given RGBA colour on every vertex and texture
 // coordinates; triangles wind counter-clockwise seen from outside (from the side the normals
@@ -27,10 +28,14 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include <glm/glm.hpp>
 
+#include "truelight/scenes/limits.hpp"
 #include "truelight/scenes/scene.hpp"
 
 namespace truelight::scenes {
@@ -55,10 +60,44 @@ Mesh makeCone(float radius, float height, int segments = 24, bool cap = true,
               glm::vec4 color = glm::vec4(1.0f));
 Mesh makeSphere(float radius, int segments = 24, int rings = 12, glm::vec4 color = glm::vec4(1.0f));
 
-// Imports a model file with assimp (triangulated, identical vertices joined, flat normals where
-// the file has none). All its meshes are merged, each placed by its node's transform. Colours
-// are vertex colour set 0 (white where absent), texture coordinates set 0 as written in the file
-// (not flipped; (0, 0) where absent). Throws AssetError naming the file and assimp's message.
+// What the meshes of one scene may still take: every primitive and model file takes its vertices
+// and triangles before they are made (Limits::vertices, Limits::triangles).
+class MeshBudget {
+ public:
+  MeshBudget(std::uint64_t vertices, std::uint64_t triangles)
+      : verticesLeft_(vertices),
+        trianglesLeft_(triangles),
+        vertexLimit_(vertices),
+        triangleLimit_(triangles) {}
+  explicit MeshBudget(const Limits& limits) : MeshBudget(limits.vertices, limits.triangles) {}
+
+  // Takes the counts of `what` ("this primitive", "the model"), or throws AssetError naming the
+  // limit it would pass and the environment variable that raises it.
+  void take(std::uint64_t vertices, std::uint64_t triangles, const std::string& what);
+  std::uint64_t verticesLeft() const { return verticesLeft_; }
+  std::uint64_t trianglesLeft() const { return trianglesLeft_; }
+
+ private:
+  std::uint64_t verticesLeft_;
+  std::uint64_t trianglesLeft_;
+  std::uint64_t vertexLimit_;
+  std::uint64_t triangleLimit_;
+};
+
+// Reads a PLY model file (ASCII or binary, docs/SCENE_FORMAT.md "Model files") with the
+// project's own reader; other formats (OBJ, glTF, ...) are refused by their content. Polygons
+// are triangulated (triangulatePolygon), normals are the file's or, where it has none, flat:
+// each triangle gets its own three vertices. Colours are red, green, blue and alpha (white and
+// opaque where absent); texture coordinates are the first of the pairs (s, t), (u, v),
+// (texture_u, texture_v), (texture_s, texture_t) as written (not flipped; (0, 0) where absent).
+// Throws AssetError naming the file and where the problem is (header line, body line or byte
+// offset, element and item); a file over maxFileBytes or a model past `budget` is refused before
+// it is read or its vertices are allocated.
+Mesh importMesh(const std::filesystem::path& file, MeshBudget& budget, std::uint64_t maxFileBytes);
+// The same with the default Limits.
 Mesh importMesh(const std::filesystem::path& file);
+
+// The PLY reader on bytes in memory (as importMesh, but the message has no file name).
+Mesh readPlyMesh(std::string_view bytes, MeshBudget& budget);
 
 }  // namespace truelight::scenes

@@ -13,8 +13,11 @@
 //  - Sun and spot directions and rotation axes are stored normalized.
 //  - A vertex colour is [r, g, b, a] or one number (grey, alpha 1); each component >= 0.
 //  - uvRepeat components must be > 0.
-//  - All the primitives of a scene together may have at most LoadOptions::maxPrimitiveVertices
-//    vertices (a bound on memory; the format's own limits allow a 4096 x 4096 sphere).
+//  - Everything a scene brings is bounded by Limits (limits.hpp, docs/SCENE_FORMAT.md "Limits"):
+//    the scene file's size, each model and image file's size, the vertices and triangles of all
+//    its meshes together (the format's own limits would allow a 4096 x 4096 sphere), and the
+//    bytes of all its images as held, mip chains included. Each is checked before the memory is
+//    allocated: files by their size, images by their header, models by their declared counts.
 //  - Duplicate keys in an object are refused, and so is nesting deeper than kMaxJsonDepth.
 //  - A JSON syntax error is reported as `FILE:LINE:COLUMN: /pointer: problem`.
 //  - Objects are ordered so that every parent comes before its children: each object keeps its
@@ -26,8 +29,10 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "truelight/scenes/limits.hpp"
 #include "truelight/scenes/scene.hpp"
 #include "truelight/scenes/scene_error.hpp"
 
@@ -36,7 +41,6 @@ namespace truelight::scenes {
 inline constexpr const char* kSceneFormat = "truelight-scene/1";
 inline constexpr int kMaxCount = 4096;    // segments, rings, subdivisions
 inline constexpr int kMaxJsonDepth = 64;  // nesting of arrays and objects
-inline constexpr std::size_t kDefaultMaxPrimitiveVertices = std::size_t{1} << 23;
 
 struct LoadOptions {
   // false: textures and cubemaps keep their file and sampler but no texels (levels empty,
@@ -44,11 +48,14 @@ struct LoadOptions {
   bool loadImages = true;
   // false: meshes given by a file are left empty (a name and no vertices).
   bool loadMeshFiles = true;
-  std::size_t maxPrimitiveVertices = kDefaultMaxPrimitiveVertices;
+  // The limits to load under; absent, limitsFromEnvironment() (the defaults, or the environment
+  // variables that replace them).
+  std::optional<Limits> limits = std::nullopt;
 };
 
 // Loads `file`, patched by `variant` ("default": unpatched). Relative paths inside are relative
-// to the file's folder; error messages name the file as given here.
+// to the file's folder; error messages name the file as given here. Only a regular file is
+// read, and only when it is within Limits::sceneFileBytes (input_file.hpp).
 Scene loadScene(const std::filesystem::path& file, const std::string& variant = "default",
                 const LoadOptions& options = {});
 
