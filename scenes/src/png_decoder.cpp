@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "image_decoders.hpp"
+#include "message_text.hpp"
 #include "truelight/scenes/scene_error.hpp"
 
 namespace truelight::scenes::detail {
@@ -113,6 +114,47 @@ void storeRow(void* target, const unsigned char* row, png_uint_32 y) {
   }
 }
 
+std::uint32_t bigEndian32(std::string_view bytes, std::size_t at) {
+  const auto byte = [&](std::size_t i) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i]));
+  };
+  return (byte(0) << 24) | (byte(1) << 16) | (byte(2) << 8) | byte(3);
+}
+
+// libpng allocates, and zeroes, a chunk's declared length before it reads the chunk's data (and
+// checks the length only against 2^31 - 1 for most chunks): a 709-byte file whose tEXt chunk
+// declares 1.2 GB made it take 1.2 GB. So the chunk list is walked first, in the bytes already
+// in memory: every chunk up to IEND must fit in the file, and an ancillary chunk (which truelight
+// never uses but for tRNS) may hold at most kMaxAncillaryBytes.
+constexpr std::uint32_t kMaxAncillaryBytes = 8u << 20;
+
+void checkChunks(std::string_view bytes) {
+  std::size_t at = 8;
+  while (true) {
+    if (bytes.size() - at < 12) {
+      throw AssetError("not a valid PNG: the file ends at byte " + std::to_string(bytes.size()) +
+                       ", inside or before the chunk at byte " + std::to_string(at) +
+                       " (truncated?)");
+    }
+    const std::uint32_t length = bigEndian32(bytes, at);
+    const std::string type = detail::quotedText(bytes.substr(at + 4, 4));
+    if (length > bytes.size() - at - 12) {
+      throw AssetError("not a valid PNG: chunk " + type + " at byte " + std::to_string(at) +
+                       " declares " + std::to_string(length) + " bytes, but the file ends " +
+                       std::to_string(bytes.size() - at - 12) +
+                       " bytes after its header (truncated?)");
+    }
+    const bool ancillary = (static_cast<unsigned char>(bytes[at + 4]) & 0x20) != 0;
+    if (ancillary && length > kMaxAncillaryBytes) {
+      throw AssetError("not a valid PNG: ancillary chunk " + type + " at byte " +
+                       std::to_string(at) + " holds " + std::to_string(length) +
+                       " bytes (at most 8 MiB are read)");
+    }
+    if (bytes.substr(at + 4, 4) == "IEND") return;
+    at += 12 + std::size_t{length};
+  }
+}
+
 class PngReader {
  public:
   explicit PngReader(PngSource& source)
@@ -139,6 +181,7 @@ class PngReader {
 }  // namespace
 
 DecodedImage decodePng(std::string_view bytes, const DecodeRules& rules) {
+  checkChunks(bytes);
   PngSource source{reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), 0, {}};
   PngReader reader(source);
   png_structp png = reader.png();
@@ -149,6 +192,10 @@ DecodedImage decodePng(std::string_view bytes, const DecodeRules& rules) {
   png_set_chunk_malloc_max(png, 8u << 20);
   png_set_chunk_cache_max(png, 1000);
   if (!rules.verifyChecksums) png_set_crc_action(png, PNG_CRC_QUIET_USE, PNG_CRC_QUIET_USE);
+  // Text, colour profiles and the other ancillary chunks but tRNS are skipped unread (libpng
+  // would otherwise inflate the compressed ones).
+  static constexpr png_byte kSkipped[] = "tEXt\0zTXt\0iTXt\0iCCP\0sPLT\0eXIf\0tIME\0pHYs\0";
+  png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, kSkipped, 8);
   const auto failed = [&] { return AssetError(std::string("not a valid PNG: ") + source.message); };
   PngLayout layout;
   if (!readHeader(png, reader.info(), layout)) throw failed();

@@ -184,8 +184,11 @@ class SceneReader {
         try {
           Image image = loadImage(texture.file, textureBudget_, texture.sampler.mipmaps,
                                   limits_.assetFileBytes);
-          texture.levels =
-              texture.sampler.mipmaps ? buildMipChain(image) : std::vector<Image>{std::move(image)};
+          if (texture.sampler.mipmaps) {
+            texture.levels = buildMipChain(std::move(image));
+          } else {
+            texture.levels.push_back(std::move(image));  // not {image}: that would copy it
+          }
         } catch (const AssetError& error) {
           def.at("file").fail(error.what());
         }

@@ -1,5 +1,7 @@
 #include "truelight/scenes/texture_io.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -178,7 +180,14 @@ Image loadImage(const std::filesystem::path& file) {
 }
 
 std::vector<Image> buildMipChain(const Image& level0) {
-  std::vector<Image> chain{level0};
+  return buildMipChain(Image(level0));
+}
+
+std::vector<Image> buildMipChain(Image&& level0) {
+  std::vector<Image> chain;
+  chain.reserve(static_cast<std::size_t>(
+      std::bit_width(static_cast<unsigned>(std::max({level0.width, level0.height, 1})))));
+  chain.push_back(std::move(level0));
   while (chain.back().width > 1 || chain.back().height > 1) {
     const Image& above = chain.back();
     Image level;

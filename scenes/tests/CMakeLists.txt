@@ -1,5 +1,6 @@
 truelight_add_test(scenes_test LABEL cpu
   SOURCES
+    fuzz_findings_test.cpp
     image_decoders_test.cpp
     image_hostile_test.cpp
     image_writers.cpp

@@ -104,7 +104,7 @@ INSTANTIATE_TEST_SUITE_P(
         OiioCase{"ExrPiz", ".exr", 3, OIIO::TypeDesc::FLOAT, {{"compression", "piz"}}},
         OiioCase{"ExrNone", ".exr", 4, OIIO::TypeDesc::FLOAT, {{"compression", "none"}}},
         OiioCase{"ExrTiled", ".exr", 4, OIIO::TypeDesc::FLOAT, {}, 4}),
-    [](const ::testing::TestParamInfo<OiioCase>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<OiioCase>& entry) { return std::string(entry.param.name); });
 
 // Packed PNG rows: `bits` a sample, values from `samples` in order.
 std::vector<std::uint8_t> packRows(int width, int height, int samplesPerPixel, int bits,
@@ -184,7 +184,9 @@ INSTANTIATE_TEST_SUITE_P(
                       LibpngCase{"InterlacedRgba", PNG_COLOR_TYPE_RGB_ALPHA, 8, true, false},
                       LibpngCase{"InterlacedRgb16", PNG_COLOR_TYPE_RGB, 16, true, false},
                       LibpngCase{"InterlacedPalette", PNG_COLOR_TYPE_PALETTE, 2, true, false}),
-    [](const ::testing::TestParamInfo<LibpngCase>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<LibpngCase>& entry) {
+      return std::string(entry.param.name);
+    });
 
 // The project's own textures and sky faces.
 TEST(ImageDecoders, ProjectTexturesReadAsOiioReadsThem) {

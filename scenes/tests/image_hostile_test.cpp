@@ -114,6 +114,11 @@ std::vector<HostileImage> hostileImages() {
   std::string masks = bmpHeader(1, 1, 32, 3);
   for (const std::uint32_t mask : {0x00ff00ffu, 0x0000ff00u, 0x000000ffu}) put(masks, mask);
   masks += std::string(4, '\0');
+  // A text chunk declaring 1.2 GB in a file of a few hundred bytes (found by texture_fuzzer):
+  // libpng allocated and zeroed the declared length before reading.
+  std::string hugeText = png.substr(0, 33);
+  putBigEndian(hugeText, std::uint32_t{1263818781});
+  hugeText += "tEXtComment";
   std::string gif = "GIF89a";
   gif += std::string(20, '\0');
   return {
@@ -127,6 +132,8 @@ std::vector<HostileImage> hostileImages() {
       {"PngBadChecksum", "crc.png", badCrc, "not a valid PNG"},
       {"PngDamagedData", "data.png", badData, "not a valid PNG"},
       {"PngWithoutEnd", "end.png", png.substr(0, png.size() - 12), "not a valid PNG"},
+      {"PngHugeTextChunk", "text.png", hugeText,
+       "chunk \"tEXt\" at byte 33 declares 1263818781 bytes, but the file ends 3 bytes after"},
       {"JpegHugeHeader", "huge.jpg", hugeJpeg,
        "the image is 60000x60000; at most 16384 texels a side"},
       {"JpegTruncated", "cut.jpg", jpeg.substr(0, jpeg.size() * 2 / 3),
@@ -176,8 +183,8 @@ TEST_P(HostileImages, AreRefusedSayingWhy) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ImageFiles, HostileImages, ::testing::ValuesIn(hostileImages()),
-                         [](const ::testing::TestParamInfo<HostileImage>& info) {
-                           return std::string(info.param.name);
+                         [](const ::testing::TestParamInfo<HostileImage>& entry) {
+                           return std::string(entry.param.name);
                          });
 
 // A truncated download of each format, cut at every length: refused, never read past its end.

@@ -177,8 +177,8 @@ INSTANTIATE_TEST_SUITE_P(PlyFiles, BlenderLayouts,
                                            Layout{Encoding::BinaryBig, true, true},
                                            Layout{Encoding::Ascii, true, true},
                                            Layout{Encoding::Ascii, false, false}),
-                         [](const ::testing::TestParamInfo<Layout>& info) {
-                           const Layout& l = info.param;
+                         [](const ::testing::TestParamInfo<Layout>& entry) {
+                           const Layout& l = entry.param;
                            const char* encoding = l.encoding == Encoding::Ascii ? "Ascii"
                                                   : l.encoding == Encoding::BinaryBig
                                                       ? "BigEndian"

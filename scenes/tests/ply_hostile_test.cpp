@@ -255,8 +255,8 @@ TEST_P(HostilePly, IsRefusedSayingWhereAndWhy) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PlyFiles, HostilePly, ::testing::ValuesIn(hostileCases()),
-                         [](const ::testing::TestParamInfo<HostileCase>& info) {
-                           return std::string(info.param.name);
+                         [](const ::testing::TestParamInfo<HostileCase>& entry) {
+                           return std::string(entry.param.name);
                          });
 
 // A truncated download: every prefix of a valid file is refused (or, cut inside the trailing

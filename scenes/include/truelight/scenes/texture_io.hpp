@@ -64,6 +64,8 @@ Image decodeImage(std::string_view bytes, TextureBudget& budget, bool mipmaps,
 // (5x3 -> 2x1 -> 1x1 reads columns 0..3 and rows 0..1 of level 0). The mean is summed in float
 // in the order (0,0), (1,0), (0,1), (1,1).
 std::vector<Image> buildMipChain(const Image& level0);
+// The same, taking level0 over instead of copying it (a 4096 x 4096 level 0 is 256 MiB).
+std::vector<Image> buildMipChain(Image&& level0);
 
 // Six images, in OpenGL's face order +X, -X, +Y, -Y, +Z, -Z, that must be square and all of one
 // size. Throws AssetError naming the face and the file.
