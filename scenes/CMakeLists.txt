@@ -4,6 +4,7 @@
 add_library(scenes STATIC
   src/bmp_decoder.cpp
   src/exr_decoder.cpp
+  src/exr_header.cpp
   src/input_file.cpp
   src/jpeg_decoder.cpp
   src/json_document.cpp
@@ -23,7 +24,7 @@ target_include_directories(scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(scenes
   PUBLIC glm::glm shared_shading
-  PRIVATE nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG OpenEXR::OpenEXR OpenEXR::OpenEXRUtil
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG OpenEXR::OpenEXR
           truelight_warnings)
 
 add_subdirectory(tests)

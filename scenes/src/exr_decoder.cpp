@@ -1,8 +1,7 @@
-// EXR through OpenEXR, after OpenEXR's own check of the file (checkOpenEXRFile, the validation
-// its fuzzers run: every read path with memory and time bounds), and with OpenEXR's header limits
-// set to the largest texture, so no damaged header makes it allocate a huge data window.
+// EXR through OpenEXR, after the project's own walk of the header (exr_header.hpp), which checks
+// the image's size against the budget before OpenEXR allocates anything; OpenEXR's header limits
+// are set to the largest texture too.
 #include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfCheckFile.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfIO.h>
@@ -14,6 +13,7 @@
 #include <cstring>
 #include <mutex>
 
+#include "exr_header.hpp"
 #include "image_decoders.hpp"
 #include "truelight/scenes/scene_error.hpp"
 #include "truelight/scenes/texture_io.hpp"
@@ -84,15 +84,17 @@ std::array<std::string, 4> chooseChannels(const Imf::ChannelList& channels) {
   return chosen;
 }
 
-DecodedImage readPixels(std::string_view bytes, const DecodeRules& rules) {
+// The size was checked (checkExrHeader, rules.checkSize) before this opens the file; OpenEXR
+// must see the same one.
+DecodedImage readPixels(std::string_view bytes, const ExrLayout& checked) {
   MemoryStream stream(bytes);
   Imf::InputFile file(stream);
   const Imath::Box2i window = file.header().dataWindow();
   const std::int64_t width = std::int64_t{window.max.x} - window.min.x + 1;
   const std::int64_t height = std::int64_t{window.max.y} - window.min.y + 1;
-  if (width <= 0 || height <= 0) throw AssetError("not a valid EXR: an empty data window");
-  rules.checkSize(static_cast<int>(std::min<std::int64_t>(width, 1 << 30)),
-                  static_cast<int>(std::min<std::int64_t>(height, 1 << 30)));
+  if (width != checked.width || height != checked.height) {
+    throw AssetError("not a valid EXR: OpenEXR reads another data window than its header holds");
+  }
   DecodedImage decoded;
   decoded.channels = chooseChannels(file.header().channels());
   allocateImage(decoded.image, static_cast<int>(width), static_cast<int>(height));
@@ -121,11 +123,10 @@ DecodedImage readPixels(std::string_view bytes, const DecodeRules& rules) {
 
 DecodedImage decodeExr(std::string_view bytes, const DecodeRules& rules) {
   limitHeaders();
-  if (Imf::checkOpenEXRFile(bytes.data(), bytes.size(), true, true, true)) {
-    throw AssetError("not a valid EXR: OpenEXR's check of the file fails (damaged or truncated)");
-  }
+  const ExrLayout layout = checkExrHeader(bytes);
+  rules.checkSize(layout.width, layout.height);
   try {
-    return readPixels(bytes, rules);
+    return readPixels(bytes, layout);
   } catch (const AssetError&) {
     throw;
   } catch (const std::exception& error) {

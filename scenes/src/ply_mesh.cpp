@@ -203,7 +203,9 @@ class BodyReader {
         minimum +=
             ascii ? 2 : detail::plySize(property.isList ? property.countType : property.type);
       }
-      if (element.count > 0 && element.count > available / minimum) {
+      // In ASCII the file's last value needs no separator after it.
+      const std::uint64_t room = ascii ? available + 1 : available;
+      if (element.count > 0 && element.count > room / minimum) {
         throw AssetError("header line " + std::to_string(element.headerLine) + ": " +
                          std::to_string(element.count) + " " + quotedText(element.name) +
                          " items need at least " + std::to_string(minimum) + " bytes each, but " +

@@ -20,6 +20,8 @@ const std::filesystem::path kFindings =
 // What each finding's message must say.
 const std::map<std::string, std::string> kExpected = {
     {"texture-libpng-huge-text-chunk.png", "chunk \"tEXt\" at byte 54 declares 1263818781 bytes"},
+    {"texture-openexr-huge-string-attribute.exr",
+     "attribute \"Exif:ImageHistory\" at byte 8 declares 1296131870 bytes"},
 };
 
 std::string refusal(const std::filesystem::path& file) {

@@ -119,6 +119,21 @@ std::vector<HostileImage> hostileImages() {
   std::string hugeText = png.substr(0, 33);
   putBigEndian(hugeText, std::uint32_t{1263818781});
   hugeText += "tEXtComment";
+  const std::string exr = smallImage(folder, "e.exr", 3, OIIO::TypeDesc::HALF);
+  const auto exrWith = [&](std::uint32_t flags) {
+    std::string patched = exr;
+    patched[5] = static_cast<char>(patched[5] | (flags >> 8));
+    return patched;
+  };
+  // The data window set to 16000 x 16000 (its box2i follows the attribute's name, type and size).
+  std::string exrBomb = exr;
+  const std::size_t window = exrBomb.find(std::string("dataWindow\0box2i\0", 17)) + 17 + 4;
+  std::string box;
+  for (const std::int32_t v : {0, 0, 15999, 15999}) put(box, v);
+  exrBomb.replace(window, 16, box);
+  std::string hugeAttribute = std::string("\x76\x2f\x31\x01\x02\0\0\0comment\0string\0", 23);
+  put(hugeAttribute, std::int32_t{2000000000});
+  hugeAttribute += "a short comment";
   std::string gif = "GIF89a";
   gif += std::string(20, '\0');
   return {
@@ -163,6 +178,16 @@ std::vector<HostileImage> hostileImages() {
        "it starts with \"<!DOCTYPE html><\")"},
       {"Empty", "empty.png", "", "the image file is empty"},
       {"ExrMagicOnly", "m.exr", "\x76\x2f\x31\x01", "not a valid EXR"},
+      {"ExrMultiPart", "parts.exr", exrWith(0x1000), "multi-part EXR files are not read"},
+      {"ExrDeep", "deep.exr", exrWith(0x800), "deep EXR files are not textures"},
+      {"ExrHugeAttribute", "attr.exr", hugeAttribute,
+       "attribute \"comment\" at byte 8 declares 2000000000 bytes, but the file has 15 after it"},
+      {"ExrWindowBeyondFile", "window.exr", exrBomb,
+       "its 16000x16000 data window needs an offset table of"},
+      {"ExrBomb", "bomb.exr", exrBomb + std::string(16000 * 8, '\0'),
+       "the image is 16000x16000, which takes 3.8 GiB as RGBA float"},
+      {"ExrTruncatedHeader", "cut.exr", exr.substr(0, 40),
+       "bytes, but the file has 13 after it (truncated?)"},
   };
 }
 
@@ -305,9 +330,13 @@ TEST(ImageFiles, ExrWithoutColourChannelsIsRefused) {
   ASSERT_TRUE(out->open(file.string(), spec));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, std::vector<float>(8, 1.0f).data()));
   out->close();
-  EXPECT_NE(imageError(file).find("needs channels R, G, B (and A) or Y (and A); this one has"),
+  EXPECT_NE(imageError(file).find("needs channels R, G, B (and A) or Y (and A); this one has "
+                                  "Z, diffuse.R"),
             std::string::npos)
       << imageError(file);
+  // Two channels as OpenImageIO names them by default (R, G): not a colour, not grey and alpha.
+  writeWithOiio(file, 2, 2, 2, OIIO::TypeDesc::HALF, std::vector<float>(8, 1.0f));
+  EXPECT_NE(imageError(file).find("this one has G, R"), std::string::npos) << imageError(file);
 }
 
 // What is not a regular file is refused by what it is, before anything is read (a named pipe

@@ -228,6 +228,16 @@ TEST(PlyFiles, ConcavePolygonsAreCoveredExactly) {
   EXPECT_NEAR(area, 4.0 + 3.0, 1e-6);  // the dart and the L
 }
 
+TEST(PlyFiles, LastLineNeedsNoNewline) {
+  const TempFolder folder;
+  const Mesh mesh = importMesh(folder.write(
+      "short.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar uchar vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2"));
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+}
+
 TEST(PlyFiles, PointsAndEdgesAmongFacesAreLeftOut) {
   const TempFolder folder;
   const Mesh mesh = importMesh(folder.write(
