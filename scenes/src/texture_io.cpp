@@ -41,7 +41,7 @@ Format formatOf(std::string_view bytes) {
     what = "a GIF image";
   } else if (bytes.starts_with("II*") || bytes.starts_with("MM\0*")) {
     what = "a TIFF image";
-  } else if (bytes.starts_with("RIFF") && bytes.substr(8, 4) == "WEBP") {
+  } else if (bytes.starts_with("RIFF") && bytes.size() >= 12 && bytes.substr(8, 4) == "WEBP") {
     what = "a WebP image";
   } else if (bytes.starts_with("#?RADIANCE") || bytes.starts_with("#?RGBE")) {
     what = "a Radiance HDR image";

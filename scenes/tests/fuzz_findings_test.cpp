@@ -20,6 +20,9 @@ const std::filesystem::path kFindings =
 // What each finding's message must say.
 const std::map<std::string, std::string> kExpected = {
     {"texture-libpng-huge-text-chunk.png", "chunk \"tEXt\" at byte 54 declares 1263818781 bytes"},
+    {"texture-truelight-short-riff.webp",
+     "not a PNG, JPEG, BMP or EXR image (no image format truelight knows: it starts with "
+     "\"RIFFv\\x22\")"},
     {"texture-openexr-huge-string-attribute.exr",
      "attribute \"Exif:ImageHistory\" at byte 8 declares 1296131870 bytes"},
 };
