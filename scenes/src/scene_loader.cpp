@@ -128,6 +128,12 @@ glm::dvec3 unitDirection(const Node& node, const char* what) {
   return glm::normalize(v / largest);
 }
 
+// A reader's own failure (which the fuzzers look for, and none is known): still reported at the
+// key that names the file rather than as a bare library message.
+std::string unexpected(const std::filesystem::path& file, const std::exception& error) {
+  return file.string() + ": cannot be read (" + error.what() + ")";
+}
+
 std::filesystem::path resolvePath(const std::filesystem::path& folder, const Node& node) {
   const std::string text = node.string();
   if (text.empty()) node.fail("a file name must not be empty");
@@ -191,6 +197,8 @@ class SceneReader {
           }
         } catch (const AssetError& error) {
           def.at("file").fail(error.what());
+        } catch (const std::exception& error) {
+          def.at("file").fail(unexpected(texture.file, error));
         }
       }
       textures_.add(name);
@@ -229,6 +237,8 @@ class SceneReader {
           cubemap.faces = loadCubemapFaces(files, textureBudget_, limits_.assetFileBytes);
         } catch (const AssetError& error) {
           faces.fail(error.what());
+        } catch (const std::exception& error) {
+          faces.fail(unexpected(files[0].parent_path(), error));
         }
       }
       cubemaps_.add(name);
@@ -276,6 +286,8 @@ class SceneReader {
             mesh = importMesh(file, meshBudget_, limits_.assetFileBytes);
           } catch (const AssetError& error) {
             def.at("file").fail(error.what());
+          } catch (const std::exception& error) {
+            def.at("file").fail(unexpected(file, error));
           }
         }
       } else {

@@ -215,6 +215,7 @@ INSTANTIATE_TEST_SUITE_P(ImageFiles, HostileImages, ::testing::ValuesIn(hostileI
 // A truncated download of each format, cut at every length: refused, never read past its end.
 TEST(ImageFiles, EveryTruncationIsRefused) {
   const TempFolder folder;
+  int tried = 0;
   for (const auto& [name, channels, type] :
        std::vector<std::tuple<const char*, int, OIIO::TypeDesc>>{
            {"t.png", 4, OIIO::TypeDesc::UINT8},
@@ -233,7 +234,9 @@ TEST(ImageFiles, EveryTruncationIsRefused) {
     }
     // JPEG and BMP files may end in bytes a reader never needs (an end marker, row padding).
     EXPECT_GE(refused, static_cast<int>(whole.size()) - 2) << name;
+    tried += static_cast<int>(whole.size());
   }
+  RecordProperty("truncations", tried);
 }
 
 // Seeded byte flips: each result loads or is refused with an AssetError.
