@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cstring>
 #include <mutex>
+#include <optional>
+#include <string_view>
 
 #include "exr_header.hpp"
 #include "image_decoders.hpp"
@@ -61,6 +63,17 @@ std::string channelList(const Imf::ChannelList& channels) {
   return names.empty() ? "none" : names;
 }
 
+// The name of the file's one channel besides A, if it has just one.
+std::optional<std::string> soleChannel(const Imf::ChannelList& channels) {
+  std::optional<std::string> sole;
+  for (auto it = channels.begin(); it != channels.end(); ++it) {
+    if (std::string_view(it.name()) == "A") continue;
+    if (sole) return std::nullopt;
+    sole = it.name();
+  }
+  return sole;
+}
+
 // The file channel read into each of R, G, B, A ("" where there is none).
 std::array<std::string, 4> chooseChannels(const Imf::ChannelList& channels) {
   const auto has = [&](const char* name) { return channels.findChannel(name) != nullptr; };
@@ -69,9 +82,13 @@ std::array<std::string, 4> chooseChannels(const Imf::ChannelList& channels) {
     chosen = {"R", "G", "B", ""};
   } else if (has("Y") && !has("RY") && !has("BY")) {
     chosen = {"Y", "Y", "Y", ""};
+  } else if (const auto only = soleChannel(channels)) {
+    chosen = {*only, *only, *only, ""};  // one channel, whatever its name, is grey
   } else {
-    throw AssetError("an EXR texture needs channels R, G, B (and A) or Y (and A); this one has " +
-                     channelList(channels));
+    throw AssetError(
+        "an EXR texture needs channels R, G, B (and A), or one channel (and A); "
+        "this one has " +
+        channelList(channels));
   }
   if (has("A")) chosen[3] = "A";
   for (const std::string& name : chosen) {
@@ -101,7 +118,7 @@ DecodedImage readPixels(std::string_view bytes, const ExrLayout& checked) {
   Imf::FrameBuffer frame;
   const std::size_t texel = 4 * sizeof(float);
   float* texels = decoded.image.texels.data();
-  const int copies = decoded.channels[0] == "Y" ? 1 : 3;
+  const int copies = decoded.channels[0] == decoded.channels[1] ? 1 : 3;
   for (int c = 0; c < copies; ++c) {
     frame.insert(decoded.channels[c], Imf::Slice::Make(Imf::FLOAT, texels + c, window, texel,
                                                        texel * static_cast<std::size_t>(width)));

@@ -15,6 +15,27 @@ constexpr std::uint32_t kLongNamesFlag = 0x400;
 constexpr std::uint32_t kDeepFlag = 0x800;
 constexpr std::uint32_t kMultiPartFlag = 0x1000;
 constexpr int kMaxAttributes = 1024;
+// OpenEXR sizes its line buffers by the channels: more than this many are refused.
+constexpr int kMaxChannels = 64;
+
+// The value sizes of OpenEXR's fixed-size attribute types. OpenEXR 3.1 reads such a value
+// without looking at its declared size, so a declared size that differs would make it read the
+// rest of the header from another place than the walk did.
+std::optional<std::size_t> fixedSize(std::string_view type) {
+  static const std::pair<std::string_view, std::size_t> kSizes[] = {
+      {"box2i", 16},      {"box2f", 16},   {"chromaticities", 32},
+      {"compression", 1}, {"double", 8},   {"envmap", 1},
+      {"float", 4},       {"int", 4},      {"keycode", 28},
+      {"lineOrder", 1},   {"m33f", 36},    {"m33d", 72},
+      {"m44f", 64},       {"m44d", 128},   {"rational", 8},
+      {"tiledesc", 9},    {"timecode", 8}, {"v2i", 8},
+      {"v2f", 8},         {"v2d", 16},     {"v3i", 12},
+      {"v3f", 12},        {"v3d", 24},     {"deepImageState", 1}};
+  for (const auto& [name, size] : kSizes) {
+    if (name == type) return size;
+  }
+  return std::nullopt;
+}
 
 [[noreturn]] void invalid(const std::string& problem) {
   throw AssetError("not a valid EXR: " + problem);
@@ -106,6 +127,7 @@ class HeaderWalk {
     }
     const std::string_view value = bytes_.substr(at_, static_cast<std::size_t>(size));
     at_ += static_cast<std::size_t>(size);
+    checkValue(name, type, value);
     if (name == "dataWindow") {
       if (type != "box2i" || value.size() != 16) invalid("dataWindow is not a box2i");
       for (int i = 0; i < 4; ++i) {
@@ -121,6 +143,60 @@ class HeaderWalk {
       tileWidth_ = littleEndian32(value, 0);
       tileHeight_ = littleEndian32(value, 4);
       hasTiles_ = true;
+    }
+  }
+
+  // The value must be exactly what OpenEXR will read for its type, and hold no length that
+  // OpenEXR would allocate before reading.
+  void checkValue(std::string_view name, std::string_view type, std::string_view value) const {
+    const auto bad = [&](const std::string& problem) {
+      invalid("attribute " + quotedText(name) + " (" + quotedText(type) + "): " + problem);
+    };
+    if (const auto size = fixedSize(type)) {
+      if (value.size() != *size) {
+        bad("declares " + std::to_string(value.size()) + " bytes; its type has " +
+            std::to_string(*size));
+      }
+    } else if (type == "chlist") {
+      checkChannelList(value, bad);
+    } else if (type == "stringvector") {
+      // Each string: a 4-byte length, then the characters.
+      for (std::size_t at = 0; at < value.size();) {
+        if (value.size() - at < 4) bad("a string's length is cut");
+        const auto length = static_cast<std::int32_t>(littleEndian32(value, at));
+        at += 4;
+        if (length < 0 || static_cast<std::size_t>(length) > value.size() - at) {
+          bad("a string of " + std::to_string(length) + " bytes in " +
+              std::to_string(value.size() - at) + " left");
+        }
+        at += static_cast<std::size_t>(length);
+      }
+    } else if (type == "preview") {
+      if (value.size() < 8) bad("its size is cut");
+      const std::uint64_t texels =
+          std::uint64_t{littleEndian32(value, 0)} * littleEndian32(value, 4);
+      if (texels * 4 != value.size() - 8) bad("its pixels do not match its size");
+    } else if (type == "idmanifest") {
+      bad("ID manifests are not read");  // a compressed value that OpenEXR inflates
+    }
+  }
+
+  // Names, each followed by 16 bytes (type, linearity, reserved, x and y sampling), then 0.
+  template <typename Bad>
+  void checkChannelList(std::string_view value, const Bad& bad) const {
+    std::size_t at = 0;
+    for (int count = 0;; ++count) {
+      if (at >= value.size()) bad("the channel list is cut");
+      if (value[at] == '\0') {
+        if (at + 1 != value.size()) bad("bytes after the channel list");
+        return;
+      }
+      if (count == kMaxChannels) bad("more than " + std::to_string(kMaxChannels) + " channels");
+      const std::size_t end = value.find('\0', at);
+      if (end == std::string_view::npos || end - at > maxName_) bad("a channel name is cut");
+      at = end + 1;
+      if (value.size() - at < 16) bad("a channel is cut");
+      at += 16;
     }
   }
 

@@ -23,6 +23,8 @@ const std::map<std::string, std::string> kExpected = {
     {"texture-truelight-short-riff.webp",
      "not a PNG, JPEG, BMP or EXR image (no image format truelight knows: it starts with "
      "\"RIFFv\\x22\")"},
+    {"texture-openexr-attribute-size-mismatch.exr",
+     "attribute \"lineOrderdisplnWoiydaw\" (\"box2i\"): declares 144 bytes; its type has 16"},
     {"texture-openexr-huge-string-attribute.exr",
      "attribute \"Exif:ImageHistory\" at byte 8 declares 1296131870 bytes"},
 };

@@ -100,6 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
         OiioCase{"ExrFloatRgb", ".exr", 3, OIIO::TypeDesc::FLOAT, {}},
         OiioCase{"ExrFloatY", ".exr", 1, OIIO::TypeDesc::FLOAT, {}},
         OiioCase{"ExrFloatYa", ".exr", 2, OIIO::TypeDesc::FLOAT, {}, 0, {"Y", "A"}},
+        OiioCase{"ExrOneChannelNamedR", ".exr", 1, OIIO::TypeDesc::HALF, {}, 0, {"R"}},
         OiioCase{"ExrHalfRgba", ".exr", 4, OIIO::TypeDesc::HALF, {}},
         OiioCase{"ExrPiz", ".exr", 3, OIIO::TypeDesc::FLOAT, {{"compression", "piz"}}},
         OiioCase{"ExrNone", ".exr", 4, OIIO::TypeDesc::FLOAT, {{"compression", "none"}}},
@@ -187,6 +188,18 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<LibpngCase>& entry) {
       return std::string(entry.param.name);
     });
+
+// One channel besides alpha is grey, whatever its name (OpenImageIO would list A first and
+// make it the grey).
+TEST(ImageDecoders, OneChannelAndAlphaAreGreyAndAlpha) {
+  const TempFolder folder;
+  const auto file = folder / "za.exr";
+  writeWithOiio(file, 2, 1, 2, OIIO::TypeDesc::FLOAT, std::vector<float>{0.25f, 1.0f, 3.0f, 0.5f},
+                {}, 0, {"Z", "A"});
+  const Image image = loadImage(file);
+  EXPECT_EQ(image.texel(0, 0), glm::vec4(0.25f, 0.25f, 0.25f, 1.0f));
+  EXPECT_EQ(image.texel(1, 0), glm::vec4(3.0f, 3.0f, 3.0f, 0.5f));
+}
 
 // The project's own textures and sky faces.
 TEST(ImageDecoders, ProjectTexturesReadAsOiioReadsThem) {

@@ -134,6 +134,10 @@ std::vector<HostileImage> hostileImages() {
   std::string hugeAttribute = std::string("\x76\x2f\x31\x01\x02\0\0\0comment\0string\0", 23);
   put(hugeAttribute, std::int32_t{2000000000});
   hugeAttribute += "a short comment";
+  // A box2i declaring 144 bytes (OpenEXR reads 16 and parses the rest as attributes).
+  std::string longBox = std::string("\x76\x2f\x31\x01\x02\0\0\0displayWindow\0box2i\0", 28);
+  put(longBox, std::int32_t{144});
+  longBox += std::string(144, '\0');
   std::string gif = "GIF89a";
   gif += std::string(20, '\0');
   return {
@@ -186,6 +190,8 @@ std::vector<HostileImage> hostileImages() {
        "its 16000x16000 data window needs an offset table of"},
       {"ExrBomb", "bomb.exr", exrBomb + std::string(16000 * 8, '\0'),
        "the image is 16000x16000, which takes 3.8 GiB as RGBA float"},
+      {"ExrMismatchedAttribute", "box.exr", longBox,
+       "attribute \"displayWindow\" (\"box2i\"): declares 144 bytes; its type has 16"},
       {"ExrTruncatedHeader", "cut.exr", exr.substr(0, 40),
        "bytes, but the file has 13 after it (truncated?)"},
   };
@@ -333,8 +339,8 @@ TEST(ImageFiles, ExrWithoutColourChannelsIsRefused) {
   ASSERT_TRUE(out->open(file.string(), spec));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, std::vector<float>(8, 1.0f).data()));
   out->close();
-  EXPECT_NE(imageError(file).find("needs channels R, G, B (and A) or Y (and A); this one has "
-                                  "Z, diffuse.R"),
+  EXPECT_NE(imageError(file).find("needs channels R, G, B (and A), or one channel (and A); this "
+                                  "one has Z, diffuse.R"),
             std::string::npos)
       << imageError(file);
   // Two channels as OpenImageIO names them by default (R, G): not a colour, not grey and alpha.
