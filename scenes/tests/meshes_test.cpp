@@ -274,8 +274,8 @@ std::string importError(const std::string& name, const std::string& contents) {
   return "";
 }
 
-// assimp 5.2 looped forever on the first and crashed on the second; the PLY reader refuses
-// them (ply_hostile_test.cpp has the rest).
+// Files that make assimp 5.2 loop forever (the first) and crash (the second) are refused
+// (ply_hostile_test.cpp has the rest).
 TEST(MeshImport, MalformedPlyFilesAreRefused) {
   const std::string header =
       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"

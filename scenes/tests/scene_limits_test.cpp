@@ -203,8 +203,8 @@ TEST(SceneLimits, ModelFilesCountAgainstTheMeshBudget) {
             std::string::npos);
 }
 
-// The ASCII PLY whose face index is out of range crashed `scene info` inside assimp; it is now
-// a scene error at the mesh's key.
+// An ASCII PLY whose face index is out of range (which crashes assimp's importer) is a scene
+// error at the mesh's key.
 TEST(SceneLimits, BadModelIsReportedAtItsKey) {
   const TempFolder folder;
   folder.write("bad.ply",
