@@ -25,7 +25,8 @@ endforeach()
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
-find_package(assimp CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 # Only the tests (BUILD_TESTING) need GoogleTest and glslangValidator, only the benchmarks
 # (TRUELIGHT_BUILD_BENCHMARKS) Google Benchmark: a build of the tool alone looks for none of them.
 if(BUILD_TESTING)

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
 
 #include "json_document.hpp"
+#include "truelight/scenes/input_file.hpp"
 #include "truelight/scenes/meshes.hpp"
 #include "truelight/scenes/texture_io.hpp"
 
@@ -128,6 +128,12 @@ glm::dvec3 unitDirection(const Node& node, const char* what) {
   return glm::normalize(v / largest);
 }
 
+// A reader's own failure (which the fuzzers look for, and none is known): still reported at the
+// key that names the file rather than as a bare library message.
+std::string unexpected(const std::filesystem::path& file, const std::exception& error) {
+  return file.string() + ": cannot be read (" + error.what() + ")";
+}
+
 std::filesystem::path resolvePath(const std::filesystem::path& folder, const Node& node) {
   const std::string text = node.string();
   if (text.empty()) node.fail("a file name must not be empty");
@@ -136,8 +142,12 @@ std::filesystem::path resolvePath(const std::filesystem::path& folder, const Nod
 
 class SceneReader {
  public:
-  SceneReader(std::filesystem::path folder, const LoadOptions& options)
-      : folder_(std::move(folder)), options_(options) {}
+  SceneReader(std::filesystem::path folder, const LoadOptions& options, const Limits& limits)
+      : folder_(std::move(folder)),
+        options_(options),
+        limits_(limits),
+        meshBudget_(limits),
+        textureBudget_(limits.textureBytes) {}
 
   void read(const Node& root, Scene& scene) {
     root.requireKeys({"format", "name", "meshes", "materials", "objects", "lights", "cameras"},
@@ -178,11 +188,17 @@ class SceneReader {
       texture.sampler.lodBias = numberOr(def, "lodBias", 0.0f, -16.0, 16.0);
       if (options_.loadImages) {
         try {
-          Image image = loadImage(texture.file);
-          texture.levels =
-              texture.sampler.mipmaps ? buildMipChain(image) : std::vector<Image>{std::move(image)};
+          Image image = loadImage(texture.file, textureBudget_, texture.sampler.mipmaps,
+                                  limits_.assetFileBytes);
+          if (texture.sampler.mipmaps) {
+            texture.levels = buildMipChain(std::move(image));
+          } else {
+            texture.levels.push_back(std::move(image));  // not {image}: that would copy it
+          }
         } catch (const AssetError& error) {
           def.at("file").fail(error.what());
+        } catch (const std::exception& error) {
+          def.at("file").fail(unexpected(texture.file, error));
         }
       }
       textures_.add(name);
@@ -218,9 +234,11 @@ class SceneReader {
       cubemap.name = name;
       if (options_.loadImages) {
         try {
-          cubemap.faces = loadCubemapFaces(files);
+          cubemap.faces = loadCubemapFaces(files, textureBudget_, limits_.assetFileBytes);
         } catch (const AssetError& error) {
           faces.fail(error.what());
+        } catch (const std::exception& error) {
+          faces.fail(unexpected(files[0].parent_path(), error));
         }
       }
       cubemaps_.add(name);
@@ -265,9 +283,11 @@ class SceneReader {
         const std::filesystem::path file = resolvePath(folder_, def.at("file"));
         if (options_.loadMeshFiles) {
           try {
-            mesh = importMesh(file);
+            mesh = importMesh(file, meshBudget_, limits_.assetFileBytes);
           } catch (const AssetError& error) {
             def.at("file").fail(error.what());
+          } catch (const std::exception& error) {
+            def.at("file").fail(unexpected(file, error));
           }
         }
       } else {
@@ -279,13 +299,12 @@ class SceneReader {
     }
   }
 
-  // Refuses a primitive that would take the scene past maxPrimitiveVertices.
+  // Refuses a primitive that would take the scene's meshes past their limits.
   void reserveVertices(const Node& def, MeshCounts counts) {
-    primitiveVertices_ += counts.vertices;
-    if (primitiveVertices_ > options_.maxPrimitiveVertices) {
-      def.fail("this primitive has " + std::to_string(counts.vertices) +
-               " vertices, which takes the scene's primitives past their limit of " +
-               std::to_string(options_.maxPrimitiveVertices) + " vertices in all");
+    try {
+      meshBudget_.take(counts.vertices, counts.triangles, "this primitive");
+    } catch (const AssetError& error) {
+      def.fail(error.what());
     }
   }
 
@@ -593,11 +612,13 @@ class SceneReader {
 
   std::filesystem::path folder_;
   LoadOptions options_;
+  Limits limits_;
+  MeshBudget meshBudget_;
+  TextureBudget textureBudget_;
   NameTable meshes_{"mesh"};
   NameTable materials_{"material"};
   NameTable textures_{"texture"};
   NameTable cubemaps_{"cubemap"};
-  std::size_t primitiveVertices_ = 0;
 };
 
 // The variant names in file order; each must be an object (a merge patch).
@@ -652,18 +673,23 @@ Scene loadSceneFromString(const std::string& text, const std::filesystem::path& 
   if (!document.is_object()) {
     throw SceneError(location, "", "the patched scene is not a JSON object");
   }
-  SceneReader(virtualPath.parent_path(), options).read(Node(document, "", location), scene);
+  const Limits limits = options.limits ? *options.limits : limitsFromEnvironment();
+  SceneReader(virtualPath.parent_path(), options, limits).read(Node(document, "", location), scene);
   return scene;
 }
 
 Scene loadScene(const std::filesystem::path& file, const std::string& variant,
                 const LoadOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string(), "", "cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(file.string(), "", "cannot read the file");
-  return loadSceneFromString(text.str(), file, variant, options);
+  LoadOptions resolved = options;
+  if (!resolved.limits) resolved.limits = limitsFromEnvironment();
+  std::string text;
+  try {
+    text = readInputFile(file,
+                         {"scene", resolved.limits->sceneFileBytes, "TRUELIGHT_MAX_SCENE_BYTES"});
+  } catch (const InputFileError& error) {
+    throw SceneError(file.string(), "", error.problem());
+  }
+  return loadSceneFromString(text, file, variant, resolved);
 }
 
 }  // namespace truelight::scenes
