@@ -28,6 +28,7 @@ include(TruelightFuzzing)
 
 enable_testing()
 
+add_subdirectory(files)
 add_subdirectory(shared_shading)
 add_subdirectory(images)
 add_subdirectory(scenes)

@@ -1,0 +1,35 @@
+// Reading an input file whole, within a limit: only a regular file is read (not a folder, a FIFO,
+// a device such as /dev/zero or a socket), and one larger than the limit is refused from its
+// size before anything is read; a file that grows while it is read is cut at the limit + 1 byte
+// and refused too.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace truelight::files {
+
+// An input file that cannot be used: the message names the file and the problem.
+class InputFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The limit for the JSON files truelight reads beside scenes (suites, thresholds, sweep
+// configurations, a sweep folder's results.json and charts.json): 4 MiB, or the environment's
+// TRUELIGHT_MAX_JSON_BYTES (a byte count, with an optional K, M or G suffix).
+inline constexpr std::size_t kDefaultMaxJsonBytes = std::size_t{4} << 20;
+std::size_t maxJsonBytes();
+
+// A byte count "1048576", "512K", "64M", "2G" (powers of 1024); throws std::invalid_argument.
+std::size_t parseByteCount(const std::string& text);
+
+// The content of `file`. `what` says what it is in messages ("the suite file"). Throws
+// InputFileError: "FILE: cannot read WHAT: reason", "FILE: WHAT is N bytes, over the limit of L
+// bytes (ENV_VAR)", "FILE: WHAT is not a regular file (a folder)".
+std::string readBoundedFile(const std::filesystem::path& file, std::size_t limit,
+                            const std::string& what);
+
+}  // namespace truelight::files

@@ -1,0 +1,27 @@
+// Strict JSON for truelight's own input files (suites, thresholds, sweep configurations): one
+// value and nothing after it, no duplicate key (nlohmann would keep the last one silently), no
+// nesting deeper than kMaxJsonDepth (merge patching and copying recurse), and every problem
+// reported as "FILE:LINE:COLUMN: /pointer: problem" (syntax) or "FILE: /pointer: problem".
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "truelight/files/bounded_read.hpp"
+
+namespace truelight::files {
+
+inline constexpr int kMaxJsonDepth = 64;
+
+nlohmann::json parseStrictJson(const std::string& text, const std::string& file);
+
+// readBoundedFile (within maxJsonBytes()) then parseStrictJson.
+nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::string& what);
+
+// RFC 6901: "~" -> "~0", "/" -> "~1".
+std::string pointerToken(std::string_view key);
+
+}  // namespace truelight::files

@@ -1,0 +1,173 @@
+#include "truelight/files/strict_json.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace truelight::files {
+
+namespace {
+
+using Json = nlohmann::json;
+
+// Builds the document as nlohmann's DOM parser does, but stops at the first duplicate key and at
+// nesting deeper than kMaxJsonDepth, remembering where.
+class StrictBuilder {
+ public:
+  using number_integer_t = Json::number_integer_t;
+  using number_unsigned_t = Json::number_unsigned_t;
+  using number_float_t = Json::number_float_t;
+  using string_t = Json::string_t;
+  using binary_t = Json::binary_t;
+
+  explicit StrictBuilder(Json& root) : root_(root) {}
+
+  bool null() { return add(Json(nullptr)); }
+  bool boolean(bool value) { return add(Json(value)); }
+  bool number_integer(number_integer_t value) { return add(Json(value)); }
+  bool number_unsigned(number_unsigned_t value) { return add(Json(value)); }
+  bool number_float(number_float_t value, const string_t& /*text*/) { return add(Json(value)); }
+  bool string(string_t& value) { return add(Json(std::move(value))); }
+  bool binary(binary_t& value) { return add(Json::binary(std::move(value))); }
+  bool start_object(std::size_t /*elements*/) { return open(Json::object()); }
+  bool start_array(std::size_t /*elements*/) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(string_t& name) {
+    Frame& frame = frames_.back();
+    if (frame.node->contains(name)) {
+      pointer_ = frame.pointer + "/" + pointerToken(name);
+      problem_ = "duplicate key \"" + name + "\" (JSON keeps only one: remove or rename one)";
+      return false;
+    }
+    frame.key = std::move(name);
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string& /*token*/,
+                   const nlohmann::detail::exception& error) {
+    position_ = position;
+    pointer_ = frames_.empty() ? std::string() : childPointer();
+    problem_ = stripPrefix(error.what());
+    syntax_ = true;
+    return false;
+  }
+
+  bool syntax() const { return syntax_; }
+  std::size_t position() const { return position_; }
+  const std::string& pointer() const { return pointer_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  struct Frame {
+    Json* node;
+    std::string pointer;
+    std::string key;
+  };
+
+  std::string childPointer() const {
+    const Frame& frame = frames_.back();
+    if (frame.node->is_array()) return frame.pointer + "/" + std::to_string(frame.node->size());
+    return frame.pointer + "/" + pointerToken(frame.key);
+  }
+
+  Json* add(Json value) {
+    if (frames_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Json& parent = *frames_.back().node;
+    if (parent.is_array()) {
+      parent.push_back(std::move(value));
+      return &parent.back();
+    }
+    Json& slot = parent[frames_.back().key];
+    slot = std::move(value);
+    return &slot;
+  }
+
+  bool open(Json container) {
+    std::string pointer = frames_.empty() ? std::string() : childPointer();
+    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+      pointer_ = pointer;
+      problem_ =
+          "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
+      return false;
+    }
+    Json* node = add(std::move(container));
+    frames_.push_back({node, std::move(pointer), {}});
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  // "[json.exception.parse_error.101] parse error at line 1, column 2: problem" -> "problem".
+  static std::string stripPrefix(std::string message) {
+    if (message.starts_with("[json.exception.")) {
+      const std::size_t end = message.find("] ");
+      if (end != std::string::npos) message.erase(0, end + 2);
+    }
+    if (message.starts_with("parse error at line ")) {
+      const std::size_t end = message.find(": ");
+      if (end != std::string::npos) message.erase(0, end + 2);
+    }
+    return message;
+  }
+
+  Json& root_;
+  std::vector<Frame> frames_;
+  bool syntax_ = false;
+  std::size_t position_ = 0;
+  std::string pointer_;
+  std::string problem_;
+};
+
+std::string lineColumn(const std::string& text, std::size_t position) {
+  position = std::min(position, text.size());
+  const std::size_t last = position == 0 ? 0 : position - 1;
+  std::size_t line = 1, lineStart = 0;
+  for (std::size_t i = 0; i < last; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(last - lineStart + 1);
+}
+
+}  // namespace
+
+std::string pointerToken(std::string_view key) {
+  std::string token;
+  for (const char c : key) {
+    if (c == '~') {
+      token += "~0";
+    } else if (c == '/') {
+      token += "~1";
+    } else {
+      token += c;
+    }
+  }
+  return token;
+}
+
+nlohmann::json parseStrictJson(const std::string& text, const std::string& file) {
+  Json root;
+  StrictBuilder builder(root);
+  if (Json::sax_parse(text, &builder)) return root;
+  const std::string pointer = builder.pointer().empty() ? "/" : builder.pointer();
+  if (builder.syntax()) {
+    throw InputFileError(file + ":" + lineColumn(text, builder.position()) + ": " + pointer + ": " +
+                         builder.problem());
+  }
+  throw InputFileError(file + ": " + pointer + ": " + builder.problem());
+}
+
+nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::string& what) {
+  return parseStrictJson(readBoundedFile(file, maxJsonBytes(), what), file.string());
+}
+
+}  // namespace truelight::files
