@@ -6,7 +6,7 @@ add_library(images STATIC
   src/plane_allocator.cpp
   src/render_layers.cpp)
 target_include_directories(images PUBLIC include)
-target_link_libraries(images PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR TBB::tbb
+target_link_libraries(images PRIVATE files OpenImageIO::OpenImageIO OpenEXR::OpenEXR TBB::tbb
                                      truelight_warnings)
 
 truelight_add_test(images_test LABEL cpu SOURCES tests/layered_image_test.cpp

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
+#include <cstdint>
 #include <future>
 #include <mutex>
 #include <optional>
+#include <string_view>
 #include <system_error>
 #include <thread>
 
@@ -16,11 +15,12 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
-#include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfTestFile.h>
 #include <OpenEXR/ImfThreading.h>
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
+
+#include "truelight/files/atomic_file.hpp"
 
 namespace truelight::images {
 
@@ -78,40 +78,75 @@ void useAllCoresForExr() {
   });
 }
 
-std::filesystem::path temporaryBeside(const std::filesystem::path& file) {
-  return file.parent_path() / ("." + file.filename().string() + ".tmp" + std::to_string(getpid()));
-}
+// OpenEXR's output stream over an AtomicFile: writes gathered into blocks of 1 MiB (OpenEXR
+// writes a line block's few header bytes and its data separately), and seeks (back to the line
+// offset table, at the end) served by positioned writes.
+class AtomicExrStream : public Imf::OStream {
+ public:
+  explicit AtomicExrStream(files::AtomicFile& file)
+      : Imf::OStream(file.temporaryPath().c_str()), file_(file) {}
 
-// Renames the finished `temporary` onto `file`; removes it and throws if that fails.
-void moveIntoPlace(const std::filesystem::path& temporary, const std::filesystem::path& file) {
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw ImageIoError(file.string() +
-                       ": cannot move the written file into place: " + ec.message());
+  void write(const char c[], int n) override {
+    if (buffer_.size() + static_cast<std::size_t>(n) > kBlock) flush();
+    if (static_cast<std::size_t>(n) >= kBlock) {
+      writeAt({c, static_cast<std::size_t>(n)}, position_);
+    } else {
+      if (buffer_.empty()) bufferStart_ = position_;
+      buffer_.append(c, static_cast<std::size_t>(n));
+    }
+    position_ += static_cast<std::uint64_t>(n);
   }
-}
+  std::uint64_t tellp() override { return position_; }
+  void seekp(std::uint64_t position) override {
+    flush();
+    position_ = position;
+  }
+  void flush() {
+    if (buffer_.empty()) return;
+    writeAt(buffer_, bufferStart_);
+    buffer_.clear();
+  }
+  // Whether a write failed: OpenEXR's destructor, which writes the offset table, reports none.
+  bool failed() const { return failed_; }
 
-[[noreturn]] void failWrite(const std::filesystem::path& temporary,
-                            const std::filesystem::path& file, const std::string& reason) {
-  std::error_code ignored;
-  std::filesystem::remove(temporary, ignored);
-  throw ImageIoError(file.string() + ": cannot write: " + reason);
-}
+ private:
+  void writeAt(std::string_view bytes, std::uint64_t offset) {
+    try {
+      file_.writeAt(bytes, offset);
+    } catch (...) {
+      failed_ = true;
+      throw;
+    }
+  }
 
-// Writes `pixels` (interleaved, of spec.format) to a temporary file beside `file`, then renames it.
-void writeAtomically(const std::filesystem::path& file, const char* format,
-                     const OIIO::ImageSpec& spec, const void* pixels) {
-  const std::filesystem::path temporary = temporaryBeside(file);
+  static constexpr std::size_t kBlock = std::size_t{1} << 20;
+  files::AtomicFile& file_;
+  std::string buffer_;
+  std::uint64_t bufferStart_ = 0;
+  std::uint64_t position_ = 0;
+  bool failed_ = false;
+};
+
+// Encodes `pixels` (interleaved, of spec.format) in memory, then writes the bytes through an
+// AtomicFile: the encoder never opens a file by name.
+void writeEncoded(const std::filesystem::path& file, const char* format,
+                  const OIIO::ImageSpec& spec, const void* pixels) {
   auto out = OIIO::ImageOutput::create(format);
   if (!out) throw ImageIoError(file.string() + ": no " + format + " writer: " + OIIO::geterror());
-  if (!out->open(temporary.string(), spec) || !out->write_image(spec.format, pixels) ||
-      !out->close()) {
-    failWrite(temporary, file, out->geterror());
+  if (!out->supports("ioproxy")) {
+    throw ImageIoError(file.string() + ": the " + format + " writer cannot write to memory");
   }
-  moveIntoPlace(temporary, file);
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  if (!out->set_ioproxy(&memory) || !out->open(file.filename().string(), spec) ||
+      !out->write_image(spec.format, pixels) || !out->close()) {
+    throw ImageIoError(file.string() + ": cannot encode: " + out->geterror());
+  }
+  try {
+    files::writeFileAtomically(file, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+  } catch (const files::FileWriteError& e) {
+    throw ImageIoError(e.what());
+  }
 }
 
 // The layer and channel of an EXR channel name: "raster.R" is ("raster", "R"); a channel without
@@ -209,23 +244,26 @@ void writeExr(const std::filesystem::path& file, const LayeredImage& image,
     frame.insert(name, Imf::Slice(Imf::FLOAT, plane, sizeof(float),
                                   sizeof(float) * static_cast<std::size_t>(image.width())));
   }
-  const std::filesystem::path temporary = temporaryBeside(file);
-  std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-  if (!stream) failWrite(temporary, file, std::strerror(errno));
   try {
-    Imf::StdOFStream exrStream(stream, temporary.c_str());
-    // The file's last part (the offsets of the line blocks) is written when `out` is destroyed,
-    // which reports no error: the stream's state, checked below, does.
-    Imf::OutputFile out(exrStream, header);
-    out.setFrameBuffer(frame);
-    out.writePixels(image.height());
+    files::AtomicFile out(file);
+    AtomicExrStream stream(out);
+    {
+      Imf::OutputFile exr(stream, header);
+      exr.setFrameBuffer(frame);
+      exr.writePixels(image.height());
+      // The destructor writes the line offset table (a seek back, then the table).
+    }
+    stream.flush();
+    if (stream.failed())
+      throw ImageIoError(file.string() + ": cannot write: the file is incomplete");
+    out.commit();
+  } catch (const ImageIoError&) {
+    throw;
+  } catch (const files::FileWriteError& e) {
+    throw ImageIoError(e.what());
   } catch (const std::exception& e) {
-    stream.close();
-    failWrite(temporary, file, e.what());
+    throw ImageIoError(file.string() + ": cannot write: " + e.what());
   }
-  stream.close();
-  if (!stream) failWrite(temporary, file, "the file could not be completed");
-  moveIntoPlace(temporary, file);
 }
 
 void writePngPreview(const std::filesystem::path& file, const LayeredImage& image,
@@ -252,7 +290,7 @@ void writePngPreview(const std::filesystem::path& file, const LayeredImage& imag
   // for 149 kB.
   spec.attribute("png:compressionLevel", 3);
   spec.attribute("png:filter", 8);
-  writeAtomically(file, "png", spec, bytes.data());
+  writeEncoded(file, "png", spec, bytes.data());
 }
 
 LayeredImage readImage(const std::filesystem::path& file) {

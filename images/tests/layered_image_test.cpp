@@ -14,6 +14,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "truelight/images/render_layers.hpp"
 
@@ -173,6 +174,51 @@ TEST_F(LayeredImageTest, FailureNamesTheFileAndLeavesNothingBehind) {
     EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
   }
   EXPECT_TRUE(std::filesystem::is_empty(dir_));
+}
+
+TEST_F(LayeredImageTest, ASymlinkAtAnOutputNameIsReplacedNotFollowed) {
+  const auto victim = dir_ / "victim.txt";
+  std::ofstream(victim) << "precious";
+  std::filesystem::create_symlink(victim, dir_ / "view.exr");
+  std::filesystem::create_symlink(victim, dir_ / "view.png");
+  // And where a fixed or guessable temporary name would be.
+  const std::string pid = std::to_string(getpid());
+  for (const char* name : {".view.exr.tmp", ".view.png.tmp", "view.exr.tmp", "view.png.tmp"}) {
+    std::filesystem::create_symlink(victim, dir_ / name);
+    std::filesystem::create_symlink(victim, dir_ / (name + pid));
+  }
+  LayeredImage image = sampleImage();
+  image.addLayer("color", {"R", "G", "B"});
+  writeExr(dir_ / "view.exr", image);
+  writePngPreview(dir_ / "view.png", image, "color");
+  std::ifstream in(victim);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "precious");
+  EXPECT_FALSE(std::filesystem::is_symlink(dir_ / "view.exr"));
+  EXPECT_FALSE(std::filesystem::is_symlink(dir_ / "view.png"));
+  EXPECT_EQ(readImage(dir_ / "view.exr").channelNames().size(), image.channelNames().size());
+  EXPECT_EQ(readImage(dir_ / "view.png").width(), 7);
+  // Nothing but the three files and the eight links: no temporary left.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_),
+                          std::filesystem::directory_iterator()),
+            11);
+}
+
+TEST_F(LayeredImageTest, AFailedWriteLeavesTheEarlierFileIntact) {
+  const auto file = dir_ / "views.exr";
+  writeExr(file, sampleImage());
+  const auto size = std::filesystem::file_size(file);
+  EXPECT_THROW(writeExr(file, LayeredImage(3, 3)), ImageIoError);  // no channel
+  std::filesystem::create_directory(dir_ / "taken.png");
+  LayeredImage image(2, 1);
+  image.addLayer("color", {"R", "G", "B"});
+  EXPECT_THROW(writePngPreview(dir_ / "taken.png", image, "color"), ImageIoError);
+  EXPECT_EQ(std::filesystem::file_size(file), size);
+  EXPECT_EQ(readImage(file).channelNames().size(), sampleImage().channelNames().size());
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_),
+                          std::filesystem::directory_iterator()),
+            2);
 }
 
 TEST_F(LayeredImageTest, RefusesDuplicateChannelsAndUnknownNames) {

@@ -45,14 +45,15 @@ class LayeredImage {
 enum class ExrCompression { kPiz, kZip, kZips, kRle, kNone };
 
 // Writes `image` as one 32-bit float EXR through OpenEXR, its line blocks compressed on every
-// core. The file is written under a temporary name in the same folder and renamed into place,
-// so a failure never leaves a half-written file.
+// core. The file is written through a files::AtomicFile (a private temporary in the same
+// folder, renamed into place): a failure or an interruption never leaves a half-written file,
+// and a symbolic link at the name is replaced, never followed.
 void writeExr(const std::filesystem::path& file, const LayeredImage& image,
               ExrCompression compression = ExrCompression::kPiz);
 
 // Writes the colour channels `layer.R/G/B[/A]` as an 8-bit PNG preview: the linear values
-// clamped to [0, 1], without sRGB encoding (textures are used as linear too). Written under a
-// temporary name and renamed, like writeExr.
+// clamped to [0, 1], without sRGB encoding (textures are used as linear too). Encoded in memory
+// and written through a files::AtomicFile, like writeExr.
 void writePngPreview(const std::filesystem::path& file, const LayeredImage& image,
                      const std::string& layer);
 
