@@ -3,16 +3,18 @@ add_library(reports STATIC
   src/compare.cpp
   src/diagnosis.cpp
   src/report.cpp
+  src/report_folder.cpp
   src/suite.cpp
   src/thresholds.cpp)
 target_include_directories(reports PUBLIC include)
-target_link_libraries(reports PUBLIC images PRIVATE TBB::tbb nlohmann_json::nlohmann_json
+target_link_libraries(reports PUBLIC images files PRIVATE TBB::tbb nlohmann_json::nlohmann_json
                                                    truelight_warnings)
 
 target_compile_definitions(reports PRIVATE TRUELIGHT_SUITE_DIR="${PROJECT_SOURCE_DIR}/tests/suite")
 
 truelight_add_test(reports_compare_test LABEL cpu SOURCES tests/compare_test.cpp
                    LIBS reports nlohmann_json::nlohmann_json)
+truelight_add_test(reports_ci_inputs_test LABEL cpu SOURCES tests/ci_inputs_test.cpp LIBS reports)
 truelight_add_test(reports_html_test LABEL cpu SOURCES tests/html_report_test.cpp LIBS reports)
 
 # The gate on the project's shaders (must pass with margin) and on every mutant (must fail, with
@@ -32,3 +34,6 @@ endforeach()
 add_test(NAME reports.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
                                   $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports.cli PROPERTIES LABELS cpu)
+
+# The suite and thresholds loaders' fuzz targets (built with TRUELIGHT_FUZZ=ON only).
+add_subdirectory(fuzz)

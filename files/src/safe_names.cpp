@@ -59,6 +59,16 @@ bool isSlug(std::string_view name) {
   return slug(name) == name;
 }
 
+bool isSafeStem(std::string_view name) {
+  if (name.empty() || name.size() > kMaxStemBytes || name[0] == '.' || name[0] == '-') {
+    return false;
+  }
+  for (const char c : name) {
+    if (!kept(c)) return false;
+  }
+  return true;
+}
+
 std::string UniqueStems::claim(const std::string& stem) {
   std::string name = stem;
   for (int n = 2; !taken_.insert(lower(name)).second; ++n) name = stem + "-" + std::to_string(n);

@@ -1,6 +1,7 @@
 #include "truelight/files/strict_json.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <vector>
 
 namespace truelight::files {
@@ -152,6 +153,65 @@ std::string pointerToken(std::string_view key) {
     }
   }
   return token;
+}
+
+namespace {
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string unknownKeyProblem(std::string_view key,
+                              std::initializer_list<std::string_view> allowed) {
+  std::string problem = "unknown key \"" + std::string(key) + "\"";
+  std::string_view best;
+  std::size_t bestDistance = 3;
+  if (key.size() <= 64) {
+    for (const std::string_view candidate : allowed) {
+      const std::size_t d = editDistance(key, candidate);
+      if (d < bestDistance) {
+        best = candidate;
+        bestDistance = d;
+      }
+    }
+  }
+  if (!best.empty()) problem += " (did you mean \"" + std::string(best) + "\"?)";
+  problem += "; allowed:";
+  bool first = true;
+  for (const std::string_view candidate : allowed) {
+    problem += (first ? " " : ", ") + std::string(candidate);
+    first = false;
+  }
+  return problem;
+}
+
+void refuseUnknownKeys(const nlohmann::json& object, const std::string& pointer,
+                       std::initializer_list<std::string_view> allowed, const std::string& file) {
+  if (!object.is_object()) {
+    throw InputFileError(file + ": " + (pointer.empty() ? "/" : pointer) + ": expected an object");
+  }
+  for (const auto& [key, value] : object.items()) {
+    (void)value;
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      throw InputFileError(file + ": " + pointer + "/" + pointerToken(key) + ": " +
+                           unknownKeyProblem(key, allowed));
+    }
+  }
 }
 
 nlohmann::json parseStrictJson(const std::string& text, const std::string& file) {

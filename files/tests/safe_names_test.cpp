@@ -62,6 +62,14 @@ TEST(Slug, NamesThatDifferKeepDifferentSlugs) {
   EXPECT_EQ(slug("a/b"), slug("a/b"));  // the same every run
 }
 
+TEST(Slug, SafeStemsAreSlugsJoined) {
+  EXPECT_TRUE(isSafeStem(slug(std::string(300, 'x')) + "-" + slug("/a") + "-" + slug("..")));
+  EXPECT_TRUE(isSafeStem("street-default-front-2"));
+  for (const char* bad : {"", ".x", "-x", "a/b", "a b", "a\x01"})
+    EXPECT_FALSE(isSafeStem(bad)) << bad;
+  EXPECT_FALSE(isSafeStem(std::string(kMaxStemBytes + 1, 'x')));
+}
+
 TEST(UniqueStems, TheSecondClaimGetsASuffix) {
   UniqueStems stems;
   EXPECT_EQ(stems.claim("view"), "view");

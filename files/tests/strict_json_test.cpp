@@ -44,5 +44,26 @@ TEST(StrictJson, DeepNestingIsRefused) {
   EXPECT_EQ(errorOf(ok), "no error");
 }
 
+TEST(StrictJson, UnknownKeysAreNamedWithTheNearestAllowedOne) {
+  const auto problem = [](const std::string& text) {
+    try {
+      refuseUnknownKeys(parseStrictJson(text, "s.json")["views"][0], "/views/0",
+                        {"scene", "variants", "cameras"}, "s.json");
+    } catch (const InputFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(problem(R"({"views": [{"scene": "a", "camera": ["x"]}]})"),
+            "s.json: /views/0/camera: unknown key \"camera\" (did you mean \"cameras\"?); "
+            "allowed: scene, variants, cameras");
+  EXPECT_NE(problem(R"({"views": [{"Scene": "a"}]})").find("did you mean \"scene\""),
+            std::string::npos);
+  EXPECT_EQ(problem(R"({"views": [{"colour": 1}]})"),
+            "s.json: /views/0/colour: unknown key \"colour\"; allowed: scene, variants, cameras");
+  EXPECT_EQ(problem(R"({"views": [{"scene": "a"}]})"), "no error");
+  EXPECT_EQ(problem(R"({"views": [[]]})"), "s.json: /views/0: expected an object");
+}
+
 }  // namespace
 }  // namespace truelight::files

@@ -1,17 +1,24 @@
 #include "truelight/reports/report.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
-#include <fstream>
 #include <future>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "truelight/files/atomic_file.hpp"
+#include "truelight/files/safe_names.hpp"
+#include "truelight/files/safe_text.hpp"
 #include "truelight/images/layered_image.hpp"
 
 namespace truelight::reports {
@@ -20,24 +27,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Writes text under a temporary name in the same folder, then renames it into place.
 void writeTextFile(const fs::path& file, const std::string& text) {
-  const fs::path temp = file.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw images::ImageIoError(file.string() + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, file, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw images::ImageIoError(file.string() + ": cannot rename into place: " + ec.message());
+  try {
+    files::writeFileAtomically(file, text);
+  } catch (const files::FileWriteError& e) {
+    throw images::ImageIoError(e.what());
   }
 }
 
@@ -120,29 +114,7 @@ nlohmann::json toJson(const ViewResult& v) {
 }
 
 std::string escape(const std::string& text) {
-  std::string out;
-  for (const char ch : text) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
+  return files::escapeMarkup(text);
 }
 
 std::string sci(double v) {
@@ -292,21 +264,49 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
 }  // namespace
 
 void prepareOutputDir(const fs::path& dir) {
+  checkOutputDir(dir);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     throw images::ImageIoError(dir.string() + ": cannot create the output folder" +
                                (ec ? ": " + ec.message() : std::string()));
   }
-  const fs::path probe = dir / ".truelight-write-probe";
-  {
-    std::ofstream out(probe);
-    if (!out) throw images::ImageIoError(dir.string() + ": the output folder cannot be written");
+  try {
+    files::AtomicFile probe(dir / ".truelight-write-probe");
+  } catch (const files::FileWriteError& e) {
+    throw images::ImageIoError(dir.string() + ": the output folder cannot be written: " + e.what());
   }
-  fs::remove(probe, ec);
+}
+
+void checkOutputDir(const fs::path& dir) {
+  // The folder itself, or the nearest of its parents that exists: the one that must be writable.
+  fs::path existing = dir.empty() ? fs::path(".") : dir;
+  std::error_code ec;
+  while (!fs::exists(fs::symlink_status(existing, ec)) && existing.has_relative_path() &&
+         existing.has_parent_path() && existing.parent_path() != existing) {
+    existing = existing.parent_path();
+  }
+  if (!fs::exists(existing, ec)) existing = ".";
+  if (!fs::is_directory(existing, ec)) {
+    throw images::ImageIoError(dir.string() + ": cannot create the output folder: " +
+                               existing.string() + " is not a folder");
+  }
+  if (access(existing.c_str(), W_OK | X_OK) != 0) {
+    throw images::ImageIoError(dir.string() + ": the output folder cannot be written: " +
+                               existing.string() + ": " + std::strerror(errno));
+  }
+}
+
+std::string viewStem(const std::string& scene, const std::string& variant,
+                     const std::string& camera) {
+  return files::slug(scene) + "-" + files::slug(variant) + "-" + files::slug(camera);
 }
 
 void writeViewFiles(const fs::path& dir, ViewResult& view) {
+  if (!files::isSafeStem(view.name)) {
+    throw std::invalid_argument("'" + files::forTerminal(view.name) +
+                                "' is not a file stem (reports::viewStem makes one)");
+  }
   view.exrFile = view.name + ".exr";
   view.rasterPng = view.name + "-raster.png";
   view.referencePng = view.name + "-reference.png";
@@ -346,10 +346,11 @@ std::string summaryLine(const ViewResult& v, const Thresholds& t) {
   const auto factor = [](double margin) {
     return margin >= 1.0 ? "x" + sci(margin) + " under" : "x" + sci(1.0 / margin) + " over";
   };
-  s << (c.pass ? "PASS " : "FAIL ") << v.scene << "/" << v.variant << "/" << v.camera
-    << "  stable max " << sci(c.stable.max) << " (" << factor(c.stableMargin) << " "
-    << sci(t.stableMaxError) << ")  unstable over tolerance " << sci(c.unstable.fractionOver)
-    << " (" << factor(c.unstableMargin) << " " << sci(t.unstableMaxFraction) << ")";
+  s << (c.pass ? "PASS " : "FAIL ") << files::forTerminal(v.scene) << "/"
+    << files::forTerminal(v.variant) << "/" << files::forTerminal(v.camera) << "  stable max "
+    << sci(c.stable.max) << " (" << factor(c.stableMargin) << " " << sci(t.stableMaxError)
+    << ")  unstable over tolerance " << sci(c.unstable.fractionOver) << " ("
+    << factor(c.unstableMargin) << " " << sci(t.unstableMaxFraction) << ")";
   return s.str();
 }
 
@@ -369,7 +370,9 @@ void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
     j["views"].push_back(toJson(v));
   }
   j["pass"] = pass;
-  writeTextFile(dir / "report.json", j.dump(2) + "\n");
+  // Names read from files may hold invalid UTF-8, which JSON cannot: replaced by U+FFFD.
+  writeTextFile(dir / "report.json",
+                j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   writeTextFile(dir / "junit.xml", junit(views, thresholds, title));
   writeTextFile(dir / "index.html", html(views, thresholds, title, sweep));
 }

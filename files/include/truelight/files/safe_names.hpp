@@ -25,6 +25,12 @@ std::string slug(std::string_view name);
 // Whether `name` is its own slug (a name that may be used as it is).
 bool isSlug(std::string_view name);
 
+// A file stem made of slugs (joined by '-', with a "-2" suffix...): at most kMaxStemBytes bytes,
+// the bytes a slug keeps only, not starting with '.' or '-'. With an extension of up to 40
+// bytes it stays within any file system's 255.
+inline constexpr std::size_t kMaxStemBytes = 210;
+bool isSafeStem(std::string_view name);
+
 // Stems that are unique in one output folder: the first claim of a stem returns it; a later
 // claim of the same stem, compared without case (as a case-insensitive file system would),
 // returns it with "-2", then "-3"...

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -23,5 +24,16 @@ nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::
 
 // RFC 6901: "~" -> "~0", "/" -> "~1".
 std::string pointerToken(std::string_view key);
+
+// The problem with a key that is not among `allowed`: 'unknown key "camera" (did you mean
+// "cameras"?); allowed: scene, variants, cameras'. The suggestion is the allowed key at the
+// fewest edits (at most 2, or the same but for case), where there is one.
+std::string unknownKeyProblem(std::string_view key,
+                              std::initializer_list<std::string_view> allowed);
+
+// Throws InputFileError "FILE: POINTER/KEY: <unknownKeyProblem>" for the first key of `object`
+// not in `allowed` (an object is required; pointer "" is the root).
+void refuseUnknownKeys(const nlohmann::json& object, const std::string& pointer,
+                       std::initializer_list<std::string_view> allowed, const std::string& file);
 
 }  // namespace truelight::files

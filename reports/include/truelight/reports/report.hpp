@@ -16,7 +16,9 @@ inline constexpr const char* kReportSchema = "truelight-report/2";
 
 struct ViewResult {
   std::string scene, variant, camera;
-  std::string name;  // file stem: scene-variant-camera
+  // The file stem: viewStem(scene, variant, camera), with "-2"... where another view of the same
+  // folder has it (ReportFolder); a files::isSafeStem, never a path.
+  std::string name;
   ViewComparison comparison;
   Diagnosis diagnosis;
   std::vector<std::string> objectNames;  // by object id, where known
@@ -39,22 +41,33 @@ struct SweepSection {
   std::vector<SweepChart> charts;
 };
 
-// Writes DIR/NAME.exr (every error layer) and DIR/NAME-{raster,reference,heat}.png, each under a
-// temporary name then renamed, and fills the file names of `view`.
+// The file stem of a view: files::slug of each name, joined by '-' (docs/SECURITY.md).
+std::string viewStem(const std::string& scene, const std::string& variant,
+                     const std::string& camera);
+
+// Writes DIR/NAME.exr (every error layer) and DIR/NAME-{raster,reference,heat}.png, each through
+// a files::AtomicFile, and fills the file names of `view`. NAME is view.name, which must be a
+// file stem (files::isSafeStem; std::invalid_argument otherwise).
 void writeViewFiles(const std::filesystem::path& dir, ViewResult& view);
 
-// Writes report.json, junit.xml and index.html into dir (temporary names, then renames);
-// index.html ends with the sweep's charts where `sweep` has any.
+// Writes report.json, junit.xml and index.html into dir (each through a files::AtomicFile);
+// index.html ends with the sweep's charts where `sweep` has any. Every name is escaped for its
+// format: invalid UTF-8 replaced in JSON; in XML and HTML, the characters XML 1.0 forbids
+// replaced and markup escaped (files::escapeMarkup).
 void writeReport(const std::filesystem::path& dir, const std::vector<ViewResult>& views,
                  const Thresholds& thresholds, const std::string& title,
                  const SweepSection& sweep = {});
 
-// A line per view for the terminal: PASS/FAIL, the name, the stable max error and its margin, the
-// unstable fraction over tolerance.
+// A line per view for the terminal: PASS/FAIL, the name (control characters written as \xNN),
+// the stable max error and its margin, the unstable fraction over tolerance.
 std::string summaryLine(const ViewResult& view, const Thresholds& thresholds);
 
 // Creates dir if needed and checks it can be written (a probe file); throws images::ImageIoError
 // naming the folder otherwise.
 void prepareOutputDir(const std::filesystem::path& dir);
+
+// Checks, creating nothing, that dir is a folder that can be written, or that the nearest of its
+// parents that exists is one (so that it can be made); throws images::ImageIoError otherwise.
+void checkOutputDir(const std::filesystem::path& dir);
 
 }  // namespace truelight::reports
