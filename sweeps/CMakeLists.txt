@@ -4,9 +4,10 @@ add_library(sweeps STATIC
   src/config.cpp
   src/image_error.cpp
   src/report_section.cpp
-  src/runner.cpp)
+  src/runner.cpp
+  src/sweep_inputs.cpp)
 target_include_directories(sweeps PUBLIC include)
-target_link_libraries(sweeps PUBLIC nlohmann_json::nlohmann_json reports scenes
+target_link_libraries(sweeps PUBLIC nlohmann_json::nlohmann_json reports scenes files
                              PRIVATE raster_gl rt_reference truelight_warnings)
 target_compile_definitions(sweeps PRIVATE TRUELIGHT_SWEEPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -19,3 +20,6 @@ add_test(NAME sweeps.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/sweep_end_to_end_test.sh
                  $<TARGET_FILE:truelight> ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(sweeps.end_to_end PROPERTIES LABELS gl TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The configuration reader's fuzz target (built with TRUELIGHT_FUZZ=ON only).
+add_subdirectory(fuzz)

@@ -18,6 +18,8 @@ import html
 import json
 import math
 import os
+import secrets
+import signal
 import sys
 
 import matplotlib
@@ -280,14 +282,61 @@ def draw(chart, points, out_dir):
         fig.text(0.5, 0.5, "no point measured", ha="center", fontsize=14)
     fig.tight_layout()
     for ext in ("svg", "png"):
-        fig.savefig(os.path.join(out_dir, f"{chart['name']}.{ext}"), dpi=DPI)
+        with atomic_file(os.path.join(out_dir, f"{chart['name']}.{ext}")) as f:
+            fig.savefig(f, format=ext, dpi=DPI)
     plt.close(fig)
 
 
+class atomic_file:
+    """A file written as truelight writes its own (truelight/files/atomic_file.hpp): into a
+    temporary of its own beside it, created with O_EXCL and O_NOFOLLOW (a file or a link already
+    at that name is never opened) and mode 0600, then given the umask's mode and renamed onto the
+    path; an exception removes the temporary."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def __enter__(self):
+        folder, name = os.path.split(self.path)
+        for _ in range(16):
+            self.temporary = os.path.join(folder, f".{name[:200]}.{secrets.token_hex(8)}.tmp")
+            try:
+                fd = os.open(self.temporary,
+                             os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW | os.O_CLOEXEC,
+                             0o600)
+                break
+            except FileExistsError:
+                continue
+        else:
+            raise FileExistsError(self.temporary)
+        self.file = os.fdopen(fd, "wb")
+        return self.file
+
+    def __exit__(self, kind, value, traceback):
+        try:
+            self.file.close()
+            if kind is None:
+                os.chmod(self.temporary, 0o666 & ~UMASK)
+                os.replace(self.temporary, self.path)
+                return False
+        finally:
+            if os.path.lexists(self.temporary):
+                os.unlink(self.temporary)
+        return False
+
+
+def read_umask():
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+UMASK = read_umask()
+
+
 def write_atomically(path, text):
-    with open(path + ".tmp", "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(path + ".tmp", path)
+    with atomic_file(path) as f:
+        f.write(text.encode("utf-8"))
 
 
 def chart_list(results):
@@ -348,4 +397,7 @@ def main(argv):
 
 
 if __name__ == "__main__":
+    # SIGTERM (truelight ending its children when it is interrupted) unwinds like Ctrl-C, so that
+    # the temporary being written is removed.
+    signal.signal(signal.SIGTERM, lambda number, frame: sys.exit(128 + number))
     sys.exit(main(sys.argv))

@@ -1,11 +1,12 @@
 #include "truelight/sweeps/config.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
+#include "truelight/files/strict_json.hpp"
 #include "truelight/reports/suite.hpp"
 #include "truelight/reports/thresholds.hpp"
 
@@ -30,10 +31,11 @@ class Reader {
 
   // Refuses keys the format does not have, so that a misspelt one is not silently ignored.
   void onlyKeys(const json& value, const std::string& pointer,
-                const std::set<std::string>& allowed) const {
-    for (const auto& [key, item] : value.items()) {
-      (void)item;
-      if (!allowed.count(key)) fail(pointer + "/" + key, "unknown key");
+                std::initializer_list<std::string_view> allowed) const {
+    try {
+      files::refuseUnknownKeys(value, pointer, allowed, file_);
+    } catch (const files::InputFileError& e) {
+      throw ConfigError(e.what());
     }
   }
 
@@ -94,6 +96,7 @@ Method readMethod(const Reader& r, const json& m, const std::string& at,
       {"name", "renderer", "shaders", "msaa", "fault", "spp", "hypothesis", "patch", "repeats"});
   Method method;
   method.name = r.string(m, at, "name");
+  if (method.name.empty()) r.fail(at + "/name", "expected a non-empty name");
   method.renderer = r.string(m, at, "renderer");
   if (method.renderer != "gl" && method.renderer != "rt") {
     r.fail(at + "/renderer", "expected \"gl\" or \"rt\"");
@@ -116,6 +119,7 @@ Parameter readParameter(const Reader& r, const json& p, const std::string& at) {
   r.onlyKeys(p, at, {"name", "unit", "values", "log", "size", "patch", "patches", "referenceAt"});
   Parameter parameter;
   parameter.name = r.string(p, at, "name");
+  if (parameter.name.empty()) r.fail(at + "/name", "expected a non-empty name");
   parameter.unit = r.string(p, at, "unit", "");
   if (!p.contains("values") || !p["values"].is_array() || p["values"].empty()) {
     r.fail(at + "/values", "expected a non-empty array of numbers");
@@ -144,9 +148,21 @@ Parameter readParameter(const Reader& r, const json& p, const std::string& at) {
     if (!p["patches"].is_array() || p["patches"].size() != parameter.values.size()) {
       r.fail(at + "/patches", "expected an array of one merge patch per value");
     }
-    for (const json& patch : p["patches"]) parameter.patches.push_back(patch);
+    for (std::size_t i = 0; i < p["patches"].size(); ++i) {
+      if (!p["patches"][i].is_object()) {
+        r.fail(at + "/patches/" + std::to_string(i), "expected an object (a merge patch)");
+      }
+      parameter.patches.push_back(p["patches"][i]);
+    }
+    if (p.contains("patch")) r.fail(at + "/patches", "give \"patch\" or \"patches\", not both");
   }
-  if (p.contains("referenceAt")) parameter.referenceAt = r.number(p, at, "referenceAt");
+  if (p.contains("referenceAt")) {
+    parameter.referenceAt = r.number(p, at, "referenceAt");
+    if (!parameter.patches.empty() && std::find(parameter.values.begin(), parameter.values.end(),
+                                                *parameter.referenceAt) == parameter.values.end()) {
+      r.fail(at + "/referenceAt", "must be one of the values (each value has its own patch)");
+    }
+  }
   return parameter;
 }
 
@@ -158,10 +174,12 @@ Chart readChart(const Reader& r, const json& c, const std::string& at,
               "repeats", "referenceSpp", "metric", "threshold", "patch", "parameter", "methods"});
   Chart chart;
   chart.name = r.string(c, at, "name");
-  for (char ch : chart.name) {
-    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') {
-      r.fail(at + "/name", "letters, digits, '-' and '_' only (it names files)");
-    }
+  const bool plain = std::all_of(chart.name.begin(), chart.name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_';
+  });
+  if (!plain || chart.name.empty() || chart.name.front() == '-' || chart.name.size() > 64) {
+    r.fail(at + "/name",
+           "1 to 64 letters, digits, '-' and '_', not starting with '-' (it names files)");
   }
   const std::string kind = r.string(c, at, "kind");
   if (kind == "speed-accuracy") {
@@ -197,6 +215,11 @@ Chart readChart(const Reader& r, const json& c, const std::string& at,
     r.fail(at + "/threshold", "the gate metric uses the configuration's thresholds file");
   }
   chart.threshold = r.number(c, at, "threshold", 0.05);
+  if (!(chart.threshold > 0.0 && chart.threshold < 1.0)) {
+    r.fail(at + "/threshold",
+           "expected a number greater than 0 and less than 1 (an error in "
+           "linear colour)");
+  }
   if (c.contains("patch")) {
     if (!c["patch"].is_object()) r.fail(at + "/patch", "expected an object (a merge patch)");
     chart.patch = c["patch"];
@@ -229,9 +252,9 @@ SweepConfig parseConfig(const std::string& text, const std::filesystem::path& fi
   const Reader r(file.string());
   json doc;
   try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ConfigError(file.string() + ": " + e.what());
+    doc = files::parseStrictJson(text, file.string());
+  } catch (const files::InputFileError& e) {
+    throw ConfigError(e.what());
   }
   r.object(doc, "");
   r.onlyKeys(doc, "", {"format", "description", "thresholds", "charts"});
@@ -253,21 +276,24 @@ SweepConfig parseConfig(const std::string& text, const std::filesystem::path& fi
   } catch (const std::invalid_argument& e) {
     r.fail("/thresholds", e.what());
   }
-  std::set<std::string> names;
+  std::set<std::string> names;  // lower case: the charts' files must differ on any file system
   for (std::size_t i = 0; i < doc["charts"].size(); ++i) {
     const std::string at = "/charts/" + std::to_string(i);
     config.charts.push_back(readChart(r, doc["charts"][i], at, base));
-    if (!names.insert(config.charts.back().name).second) r.fail(at + "/name", "duplicate name");
+    std::string lower = config.charts.back().name;
+    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (!names.insert(lower).second) r.fail(at + "/name", "duplicate name");
   }
   return config;
 }
 
 SweepConfig loadConfig(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file.string() + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseConfig(text.str(), file);
+  try {
+    return parseConfig(
+        files::readBoundedFile(file, files::maxJsonBytes(), "the sweep configuration"), file);
+  } catch (const files::InputFileError& e) {
+    throw ConfigError(e.what());
+  }
 }
 
 nlohmann::json patchFor(const Parameter& parameter, std::size_t index, double value) {

@@ -1,10 +1,13 @@
 #include "truelight/sweeps/report_section.hpp"
 
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "truelight/files/atomic_file.hpp"
+#include "truelight/files/safe_names.hpp"
+#include "truelight/files/safe_text.hpp"
+#include "truelight/files/strict_json.hpp"
 #include "truelight/sweeps/config.hpp"
 
 namespace truelight::sweeps {
@@ -14,16 +17,19 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// A sweep's chart files are a few hundred kilobytes; this bounds what a report copies.
+constexpr std::size_t kMaxChartBytes = std::size_t{16} << 20;
+
 json readJson(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(file, ec))) {
     throw SweepDirError(file.string() + ": cannot read it (is " + file.parent_path().string() +
                         " the --out folder of a finished `truelight sweep`?)");
   }
   try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw SweepDirError(file.string() + ": not JSON: " + e.what());
+    return files::readStrictJsonFile(file, "a sweep's file");
+  } catch (const files::InputFileError& e) {
+    throw SweepDirError(e.what());
   }
 }
 
@@ -38,30 +44,32 @@ std::string text(const json& object, const char* key, const fs::path& file, cons
 void checkChartFile(const fs::path& dir, const std::string& name, const std::string& at,
                     const char* magic) {
   const fs::path file = dir / name;
-  if (name.empty() || name.find('/') != std::string::npos || name.front() == '.') {
-    throw SweepDirError((dir / "charts.json").string() + ": " + at + ": '" + name +
-                        "' is not a file name in the folder");
+  if (!files::isSlug(name)) {
+    throw SweepDirError((dir / "charts.json").string() + ": " + at + ": '" +
+                        files::forTerminal(name) + "' is not a file name in the folder");
   }
-  std::ifstream in(file, std::ios::binary);
-  std::string head(256, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  if (!in && head.empty()) throw SweepDirError(file.string() + ": missing or empty chart");
+  std::string head;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(file, ec))) {
+    throw SweepDirError(file.string() + ": missing or empty chart");
+  }
+  try {
+    head = files::readBoundedFile(file, kMaxChartBytes, "a chart").substr(0, 256);
+  } catch (const files::InputFileError& e) {
+    throw SweepDirError(e.what());
+  }
+  if (head.empty()) throw SweepDirError(file.string() + ": missing or empty chart");
   if (head.find(magic) == std::string::npos) {
     throw SweepDirError(file.string() + ": not a chart image (run charts.py again)");
   }
 }
 
-// Copies `from` to `to` under a temporary name, then renames it into place.
+// Copies `from` to `to` through a files::AtomicFile.
 void copyFile(const fs::path& from, const fs::path& to) {
-  const fs::path temporary = to.string() + ".tmp";
-  std::error_code ec;
-  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing, ec);
-  if (!ec) fs::rename(temporary, to, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error(to.string() + ": cannot copy " + from.string() + ": " + ec.message());
+  try {
+    files::writeFileAtomically(to, files::readBoundedFile(from, kMaxChartBytes, "a sweep's file"));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(to.string() + ": cannot copy " + from.string() + ": " + e.what());
   }
 }
 

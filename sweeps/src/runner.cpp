@@ -3,13 +3,13 @@
 #include <epoxy/gl.h>
 #include <malloc.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -18,7 +18,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "truelight/files/atomic_file.hpp"
+#include "truelight/files/interrupt_cleanup.hpp"
+#include "truelight/files/strict_json.hpp"
 #include "truelight/images/render_layers.hpp"
+#include "truelight/raster_gl/block_layout.hpp"
 #include "truelight/raster_gl/egl_context.hpp"
 #include "truelight/raster_gl/framebuffer.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
@@ -131,12 +135,11 @@ long long triangleCount(const scenes::Scene& scene) {
 }
 
 json readJsonFile(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file.string() + ": cannot read the scene");
   try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw ConfigError(file.string() + ": " + e.what());
+    return files::parseStrictJson(files::readBoundedFile(file, std::size_t{64} << 20, "the scene"),
+                                  file.string());
+  } catch (const files::InputFileError& e) {
+    throw ConfigError(e.what());
   }
 }
 
@@ -289,15 +292,8 @@ std::filesystem::path sweepsSourceDir() {
 }
 
 void writeJsonAtomically(const std::filesystem::path& file, const json& results) {
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    if (!out) throw std::runtime_error(temporary.string() + ": cannot write");
-    out << results.dump(1) << "\n";
-    out.close();
-    if (!out) throw std::runtime_error(temporary.string() + ": write failed");
-  }
-  std::filesystem::rename(temporary, file);
+  files::writeFileAtomically(file,
+                             results.dump(1, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
@@ -411,6 +407,16 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
           // The configuration itself is wrong (a camera the scene lacks): exit 2, not a point.
           progress.finish();
           throw;
+        } catch (const raster_gl::ShaderError& e) {
+          // A method's shaders do not compile or link: bad input, exit 2 (the sweep's folder is
+          // left as it was), not a point that failed.
+          progress.finish();
+          throw ConfigError(config.file.string() + ": chart " + chart.name + ", method " +
+                            method.name + ": " + e.what());
+        } catch (const raster_gl::BlockLayoutError& e) {
+          progress.finish();
+          throw ConfigError(config.file.string() + ": chart " + chart.name + ", method " +
+                            method.name + ": " + e.what());
         } catch (const std::exception& e) {
           point["failure"] = e.what();
           ++summary.failed;
@@ -434,21 +440,30 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
 
 int writeCharts(const std::filesystem::path& dir) {
   const std::filesystem::path script = sweepsSourceDir() / "charts.py";
-  const auto quote = [](const std::string& s) {
-    std::string quoted = "'";
-    for (char c : s) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
-  };
   // Debian's python3-matplotlib is installed for the system's interpreter, which a pyenv or a
   // virtual environment earlier on PATH may hide; TRUELIGHT_PYTHON chooses another.
   const char* chosen = std::getenv("TRUELIGHT_PYTHON");
-  const std::string python = chosen && *chosen                             ? chosen
-                             : std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3"
-                                                                           : "python3";
-  const std::string command = quote(python) + " " + quote(script.string()) + " " +
-                              quote((dir / "results.json").string()) + " " + quote(dir.string());
-  const int status = std::system(command.c_str());
-  return status == 0 ? 0 : (WIFEXITED(status) ? WEXITSTATUS(status) : 1);
+  std::string python = chosen && *chosen ? chosen : "/usr/bin/python3";
+  if (python.find('/') == std::string::npos || !std::filesystem::exists(python)) {
+    // A bare name (or no /usr/bin/python3): looked up on PATH, as a shell would.
+    const std::string name = python.find('/') == std::string::npos ? python : "python3";
+    python.clear();
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "/usr/bin:/bin");
+    for (std::string d; std::getline(dirs, d, ':');) {
+      if (!d.empty() && access((std::filesystem::path(d) / name).c_str(), X_OK) == 0) {
+        python = (std::filesystem::path(d) / name).string();
+        break;
+      }
+    }
+    if (python.empty()) return 127;
+  }
+  // Started without a shell, its signals unblocked, and ended by the interrupt cleanup.
+  const pid_t child = files::startChildProcess(
+      {python, script.string(), (dir / "results.json").string(), dir.string()});
+  const int status = files::waitChildProcess(child);
+  return WIFEXITED(status) ? WEXITSTATUS(status)
+                           : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 }  // namespace truelight::sweeps

@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "../fuzz/fuzz_sweep_config.hpp"
 #include "truelight/sweeps/config.hpp"
 
 namespace truelight::sweeps {
@@ -64,8 +69,10 @@ TEST(SweepConfig, ErrorsNameTheFileAndThePointer) {
   EXPECT_EQ(message(bad), "sweep.json: /charts/0/methods/0/renderer: expected \"gl\" or \"rt\"");
   bad = kMinimal;
   bad.replace(bad.find("\"log\""), 5, "\"lg\"");
-  EXPECT_EQ(message(bad), "sweep.json: /charts/0/parameter/lg: unknown key");
-  EXPECT_NE(message("{").find("sweep.json: "), std::string::npos);
+  EXPECT_EQ(message(bad),
+            "sweep.json: /charts/0/parameter/lg: unknown key \"lg\" (did you mean \"log\"?); "
+            "allowed: name, unit, values, log, size, patch, patches, referenceAt");
+  EXPECT_NE(message("{").find("sweep.json:1:1: /: "), std::string::npos) << message("{");
 }
 
 TEST(SweepConfig, JudgesWithTheGatesThresholds) {
@@ -117,6 +124,24 @@ TEST(SweepConfig, TheProjectsConfigurationsLoad) {
       }
     }
   }
+}
+
+// The fuzz target's body over its seeds and every finding kept in sweeps/fuzz/corpus/, and the
+// project's configurations: each is accepted or refused with a ConfigError, never anything else.
+TEST(SweepConfigFuzzCorpus, EveryInputIsAcceptedOrRefusedCleanly) {
+  const std::filesystem::path root = TRUELIGHT_SOURCE_DIR;
+  int inputs = 0, accepted = 0;
+  for (const char* dir : {"sweeps/fuzz/corpus", "sweeps/configs"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(root / dir)) {
+      std::ifstream in(entry.path(), std::ios::binary);
+      const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      SCOPED_TRACE(entry.path().string());
+      EXPECT_NO_THROW(accepted += fuzzing::parseSweepConfigText(text) ? 1 : 0);
+      ++inputs;
+    }
+  }
+  EXPECT_GE(inputs, 4);
+  EXPECT_GE(accepted, 4);
 }
 
 }  // namespace

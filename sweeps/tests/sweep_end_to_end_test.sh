@@ -36,8 +36,8 @@ if [ $rc -ne 2 ] || ! grep -q "bad.json: /charts/0/kind: expected" "$out/bad.txt
 fi
 
 # Ctrl-C: a long sweep of quick points (the tiny shininess chart at 2000 values) interrupted
-# after a second stops after the point being measured, exits 130 and leaves a readable
-# results.json that says it is incomplete.
+# once it has measured a point stops after the point being measured, exits 130 and puts in place
+# a readable results.json that says it is incomplete.
 python3 - "$sweeps/configs/tiny.json" "$out/long.json" <<'PY' || exit 1
 import json, os, sys
 config = json.load(open(sys.argv[1]))
@@ -53,7 +53,13 @@ PY
 "$truelight" sweep "$out/long.json" --out "$out/interrupted" --no-charts --quiet \
   2>"$out/interrupted.txt" &
 pid=$!
-sleep 2
+# Measured in a staging folder beside --out (docs/SECURITY.md): interrupted once a point is there.
+for _ in $(seq 3000); do
+  python3 -c "import glob,json,sys; f=glob.glob(sys.argv[1]); sys.exit(0 if f and json.load(open(f[0]))['points'] else 1)" \
+    "$out/.interrupted.staging-*/results.json" 2>/dev/null && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.05
+done
 kill -INT "$pid"
 wait "$pid"
 rc=$?
