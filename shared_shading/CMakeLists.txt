@@ -19,6 +19,9 @@ truelight_add_test(shared_shading_test LABEL cpu
                            tests/glsl_source_test.cpp
                    LIBS shared_shading)
 
+# The include resolver's fuzz target and its always-run corpus test.
+add_subdirectory(fuzz)
+
 # Every .glsl must also be valid GLSL: flatten a shader of each stage that includes them all and
 # run glslangValidator (the reference front end) on it.
 set(TRUELIGHT_SHADING_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/tests)

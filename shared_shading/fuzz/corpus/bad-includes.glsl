@@ -1,0 +1,5 @@
+#version 450
+#include "/dev/zero"
+#include
+#include "unterminated
+#include ""

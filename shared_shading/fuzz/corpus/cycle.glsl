@@ -1,0 +1,8 @@
+#version 450
+#include "a.glsl"
+
+//@file
+#include "sub/b.glsl"
+
+//@file
+#include "../a.glsl"

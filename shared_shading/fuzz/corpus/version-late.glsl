@@ -1,0 +1,5 @@
+#include "a.glsl"
+#version 450
+
+//@file
+#version 450
