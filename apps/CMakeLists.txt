@@ -7,13 +7,36 @@ add_executable(truelight
   compare_command.cpp
   check_command.cpp
   gate_command.cpp
+  memory_budget.cpp
   scene_commands.cpp
+  soak.cpp
   sweep_command.cpp
   view_command.cpp)
-target_link_libraries(truelight PRIVATE scenes reports raster_gl rt_reference sweeps CLI11::CLI11
+target_link_libraries(truelight PRIVATE files scenes reports raster_gl rt_reference sweeps CLI11::CLI11
                                         truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
 
 add_test(NAME apps.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
                                $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(apps.cli PROPERTIES LABELS cpu)
+
+# Hostile input and interruptions (docs/SECURITY.md): bad input to every subcommand (exit 2,
+# nothing left behind), real signals to real processes (no temporary left, earlier outputs
+# intact), and scenes with hostile names (every file inside --out, the reports escaped).
+add_test(NAME apps.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_input_test.sh
+                                     $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.bad_input PROPERTIES LABELS cpu TIMEOUT 600)
+add_test(NAME apps.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/signals_test.sh
+                                   $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.signals PROPERTIES LABELS cpu TIMEOUT 900)
+add_test(NAME apps.planted_links
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/planted_links_test.sh
+                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.planted_links PROPERTIES LABELS cpu TIMEOUT 600)
+add_test(NAME apps.hostile_names
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/hostile_names_test.py
+                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.hostile_names PROPERTIES LABELS gl TIMEOUT 900)
+add_test(NAME apps.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/soak_test.sh
+                                $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.soak PROPERTIES LABELS gl TIMEOUT 600 SKIP_RETURN_CODE 77)

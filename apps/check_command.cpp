@@ -5,7 +5,11 @@
 #include <memory>
 
 #include "exit_codes.hpp"
+#include "memory_budget.hpp"
 #include "render_rt.hpp"
+#include "soak.hpp"
+#include "truelight/files/safe_text.hpp"
+#include "truelight/reports/report_folder.hpp"
 #include "truelight/reports/suite.hpp"
 #include "truelight/reports/thresholds.hpp"
 #include "truelight/rt_reference/hypothesis.hpp"
@@ -35,6 +39,7 @@ struct CheckOptions {
   std::string scene, variant = "default", camera, size = "640x360", out, thresholds, sweep;
   GlRenderSettings gl;
   bool noDiagnosis = false;
+  int soak = 0;  // --soak N: the view checked N times in one process (soak.hpp)
 };
 
 int findCamera(const scenes::Scene& scene, const std::string& name, const std::string& file) {
@@ -52,6 +57,8 @@ int runCheck(const CheckOptions& o) {
   CheckSettings settings;
   settings.gl = o.gl;
   std::tie(settings.width, settings.height) = parseImageSize(o.size);
+  checkMemoryBudget("check --size " + o.size, MemoryWork::kCheck, settings.width, settings.height,
+                    {o.gl.msaa, false});
   settings.thresholds = reports::loadThresholds(
       o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
                            : std::filesystem::path(o.thresholds));
@@ -59,13 +66,21 @@ int runCheck(const CheckOptions& o) {
   const ReportSweep sweep = readReportSweep(o.sweep);
   const scenes::Scene scene = scenes::loadScene(o.scene, o.variant);
   const int camera = findCamera(scene, o.camera, o.scene);
-  reports::prepareOutputDir(o.out);
-  const reports::ViewResult view = checkView(scene, camera, settings, o.out);
-  reports::writeReport(o.out, {view}, settings.thresholds, "truelight check " + scene.name,
-                       copyReportSweep(sweep, o.out));
+  // Made only once the view is rendered: a failure before leaves no folder behind.
+  const auto checkOnce = [&] {
+    reports::ReportFolder folder(o.out);
+    reports::ViewResult view = checkView(scene, camera, settings);
+    folder.writeView(view);
+    folder.writeReport({view}, settings.thresholds, "truelight check " + scene.name,
+                       copyReportSweep(sweep, folder.path()));
+    return view;
+  };
+  if (o.soak > 0) return runSoak(o.soak, [&] { checkOnce(); });
+  const reports::ViewResult view = checkOnce();
   std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
   if (!view.comparison.pass) std::cout << "  diagnosis: " << view.diagnosis.summary << "\n";
-  std::cout << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
+  std::cout << "report: "
+            << files::forTerminal((std::filesystem::path(o.out) / "index.html").string()) << "\n";
   return view.comparison.pass ? kExitSuccess : kExitComparisonFailed;
 }
 
@@ -86,8 +101,8 @@ reports::SweepSection copyReportSweep(const ReportSweep& sweep,
   return sweeps::copySweepSection(sweep.section, sweep.dir, reportDir);
 }
 
-reports::ViewResult checkView(const scenes::Scene& scene, int camera, const CheckSettings& settings,
-                              const std::filesystem::path& outDir) {
+reports::ViewResult checkView(const scenes::Scene& scene, int camera,
+                              const CheckSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   RenderRequest request;
   request.scene = scene;
@@ -101,7 +116,7 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
   view.scene = scene.name;
   view.variant = scene.variant;
   view.camera = scene.cameras[camera].name;
-  view.name = view.scene + "-" + view.variant + "-" + view.camera;
+  view.name = reports::viewStem(view.scene, view.variant, view.camera);
   for (const auto& object : scene.objects) view.objectNames.push_back(object.name);
   view.comparison = reports::compareViews(raster, reference, settings.thresholds);
   if (!view.comparison.pass) {
@@ -128,7 +143,6 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
                                        render, settings.thresholds);
   }
   view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  reports::writeViewFiles(outDir, view);
   return view;
 }
 
@@ -148,6 +162,11 @@ void addCheckCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--sweep", o->sweep,
                 "A finished `truelight sweep` folder whose charts the report shows (copied in)");
   c->add_flag("--no-diagnosis", o->noDiagnosis, "Do not render the hypotheses on failure");
+  c->add_option("--soak", o->soak,
+                "For tests: check the view N times in one process and report the growth of its "
+                "memory per iteration")
+      ->check(CLI::Range(1, 100000))
+      ->group("");
   addGlRenderOptions(*c, o->gl);
   c->callback([o, &run] { run = [o] { return runCheck(*o); }; });
 }

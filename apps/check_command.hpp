@@ -23,9 +23,10 @@ struct CheckSettings {
   bool diagnose = true;  // render the hypotheses when the view fails
 };
 
-// Renders, compares and (on failure) diagnoses one view, and writes its files into outDir.
-reports::ViewResult checkView(const scenes::Scene& scene, int camera, const CheckSettings& settings,
-                              const std::filesystem::path& outDir);
+// Renders, compares and (on failure) diagnoses one view; its name is its file stem
+// (reports::viewStem). Writes nothing: reports::ReportFolder::writeView does.
+reports::ViewResult checkView(const scenes::Scene& scene, int camera,
+                              const CheckSettings& settings);
 
 // The report's sweep section for --sweep DIR: none for an empty DIR; throws BadInput when DIR
 // holds no readable sweep (checked before anything is rendered or written).

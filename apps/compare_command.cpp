@@ -5,7 +5,10 @@
 #include <memory>
 
 #include "exit_codes.hpp"
+#include "truelight/files/safe_names.hpp"
+#include "truelight/files/safe_text.hpp"
 #include "truelight/reports/report.hpp"
+#include "truelight/reports/report_folder.hpp"
 #include "truelight/reports/suite.hpp"
 #include "truelight/reports/thresholds.hpp"
 
@@ -22,24 +25,25 @@ int runCompare(const CompareOptions& o) {
   const reports::Thresholds thresholds = reports::loadThresholds(
       o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
                            : std::filesystem::path(o.thresholds));
+  reports::ReportFolder folder(o.out);  // checked now, made once the comparison is done
   const auto [raster, reference] = images::readImages(o.raster, o.reference);
   reports::ViewResult view;
   // No scene here: the view is named after the two files.
   view.scene = "compare";
   view.variant = std::filesystem::path(o.raster).stem().string();
   view.camera = std::filesystem::path(o.reference).stem().string();
-  view.name = view.variant + "-vs-" + view.camera;
+  view.name = files::slug(view.variant) + "-vs-" + files::slug(view.camera);
   try {
     view.comparison = reports::compareViews(raster, reference, thresholds);
   } catch (const reports::BadImages& e) {
     throw images::ImageIoError(o.raster + " and " + o.reference + ": " + e.what());
   }
-  reports::prepareOutputDir(o.out);
   view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  reports::writeViewFiles(o.out, view);
-  reports::writeReport(o.out, {view}, thresholds, "truelight compare");
+  folder.writeView(view);
+  folder.writeReport({view}, thresholds, "truelight compare");
   std::cout << reports::summaryLine(view, thresholds) << "\n"
-            << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
+            << "report: "
+            << files::forTerminal((std::filesystem::path(o.out) / "index.html").string()) << "\n";
   return view.comparison.pass ? kExitSuccess : kExitComparisonFailed;
 }
 

@@ -4,10 +4,15 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <tuple>
 
 #include "check_command.hpp"
 #include "exit_codes.hpp"
+#include "memory_budget.hpp"
+#include "truelight/files/safe_text.hpp"
+#include "truelight/reports/report_folder.hpp"
 #include "truelight/reports/suite.hpp"
 #include "truelight/reports/thresholds.hpp"
 #include "truelight/scenes/scene_loader.hpp"
@@ -44,19 +49,31 @@ std::pair<int, int> parseShard(const std::string& text) {
 }
 
 // Every view of the suite, in suite order; cameras listed by the scene where the suite says all.
+// A view listed twice is refused: it would be judged twice and count twice.
 std::vector<View> expand(const reports::Suite& suite) {
   std::vector<View> views;
-  for (const reports::SuiteEntry& e : suite.entries) {
+  std::map<std::tuple<std::string, std::string, std::string>, std::string> seen;
+  for (std::size_t i = 0; i < suite.entries.size(); ++i) {
+    const reports::SuiteEntry& e = suite.entries[i];
+    const std::string at = suite.file.string() + ": /views/" + std::to_string(i);
     for (const std::string& variant : e.variants) {
       const scenes::Scene scene = scenes::loadScene(e.scene, variant);
       std::vector<std::string> cameras = e.cameras;
       if (cameras.empty()) {
         for (const scenes::Camera& c : scene.cameras) cameras.push_back(c.name);
       }
-      for (const std::string& camera : cameras) {
+      for (std::size_t c = 0; c < cameras.size(); ++c) {
+        const std::string& camera = cameras[c];
         if (scene.findCamera(camera) < 0) {
-          throw BadInput(suite.file.string() + ": " + e.scene.string() + " has no camera '" +
-                         camera + "'");
+          throw BadInput(at + "/cameras/" + std::to_string(c) + ": " + e.scene.string() +
+                         " has no camera '" + camera + "'");
+        }
+        const auto [first, isNew] = seen.emplace(
+            std::make_tuple(std::filesystem::weakly_canonical(e.scene).string(), variant, camera),
+            "/views/" + std::to_string(i));
+        if (!isNew) {
+          throw BadInput(at + ": " + e.scene.filename().string() + " " + variant + "/" + camera +
+                         " is checked by " + first->second + " already");
         }
         views.push_back({e.scene, variant, camera});
       }
@@ -77,7 +94,10 @@ int runGate(const GateOptions& o) {
   const auto [k, n] = parseShard(o.shard);
   CheckSettings settings;
   settings.gl = o.gl;
-  std::tie(settings.width, settings.height) = parseImageSize(o.size.empty() ? suite.size : o.size);
+  const std::string size = o.size.empty() ? suite.size : o.size;
+  std::tie(settings.width, settings.height) = parseImageSize(size);
+  checkMemoryBudget("gate --size " + size, MemoryWork::kCheck, settings.width, settings.height,
+                    {o.gl.msaa, false});
   try {
     settings.thresholds = reports::loadThresholds(
         o.thresholds.empty() ? suite.thresholds : std::filesystem::path(o.thresholds));
@@ -87,9 +107,14 @@ int runGate(const GateOptions& o) {
   settings.diagnose = !o.noDiagnosis;
   const ReportSweep sweep = readReportSweep(o.sweep);
   const std::vector<View> all = expand(suite);
-  const std::filesystem::path out =
-      o.out.empty() ? std::filesystem::path("truelight-gate") : std::filesystem::path(o.out);
-  reports::prepareOutputDir(out);
+  if (static_cast<std::size_t>(k) > all.size()) {
+    throw BadInput("--shard " + o.shard + ": " + suite.file.string() + " has " +
+                   std::to_string(all.size()) + " views, so shard " + std::to_string(k) +
+                   " would check none (K must be at most " + std::to_string(all.size()) + ")");
+  }
+  // Made only once the first view is rendered: a failure before leaves no folder behind.
+  reports::ReportFolder folder(o.out.empty() ? std::filesystem::path("truelight-gate")
+                                             : std::filesystem::path(o.out));
 
   std::vector<reports::ViewResult> results;
   int failures = 0, diagnosed = 0;
@@ -97,7 +122,8 @@ int runGate(const GateOptions& o) {
     if (static_cast<int>(i % n) != k - 1) continue;
     const scenes::Scene scene = scenes::loadScene(all[i].scene, all[i].variant);
     settings.diagnose = !o.noDiagnosis && (o.diagnoseLimit < 0 || diagnosed < o.diagnoseLimit);
-    reports::ViewResult view = checkView(scene, scene.findCamera(all[i].camera), settings, out);
+    reports::ViewResult view = checkView(scene, scene.findCamera(all[i].camera), settings);
+    folder.writeView(view);
     std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
     if (!view.comparison.pass) {
       ++failures;
@@ -107,14 +133,16 @@ int runGate(const GateOptions& o) {
     std::cout.flush();
     results.push_back(std::move(view));
   }
-  reports::writeReport(out, results, settings.thresholds,
-                       "truelight gate " + suite.file.filename().string(),
-                       copyReportSweep(sweep, out));
+  folder.make();
+  const reports::SweepSection section = copyReportSweep(sweep, folder.path());
+  folder.writeReport(results, settings.thresholds,
+                     "truelight gate " + suite.file.filename().string(), section);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << (failures == 0 ? "gate: PASS " : "gate: FAIL ") << results.size() - failures << "/"
             << results.size() << " views pass (shard " << k << "/" << n << ", " << seconds
-            << " s); report: " << (out / "index.html").string() << "\n";
+            << " s); report: " << files::forTerminal((folder.path() / "index.html").string())
+            << "\n";
   return failures == 0 ? kExitSuccess : kExitComparisonFailed;
 }
 

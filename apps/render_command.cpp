@@ -5,12 +5,16 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "exit_codes.hpp"
+#include "memory_budget.hpp"
 #include "render_gl.hpp"
 #include "render_rt.hpp"
+#include "truelight/files/safe_text.hpp"
 #include "truelight/images/layered_image.hpp"
 #include "truelight/images/render_layers.hpp"
+#include "truelight/reports/report.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 namespace truelight::apps {
@@ -44,10 +48,28 @@ struct RenderOptions {
   std::string out;
   GlRenderSettings gl;
   RtRenderSettings rt;
+  std::vector<const CLI::Option*> glOptions, rtOptions;  // each renderer's own
 };
 
+// An option of the other renderer is refused rather than ignored: `--renderer rt --msaa` would
+// otherwise render without what was asked for and say nothing.
+void refuseOtherRenderersOptions(const RenderOptions& options) {
+  const bool gl = options.renderer == "gl";
+  for (const CLI::Option* option : gl ? options.rtOptions : options.glOptions) {
+    if (option->count() > 0) {
+      throw BadInput(option->get_name() + " is an option of --renderer " + (gl ? "rt" : "gl") +
+                     ", not of --renderer " + options.renderer);
+    }
+  }
+}
+
 int runRender(const RenderOptions& options) {
+  refuseOtherRenderersOptions(options);
   const auto [width, height] = parseImageSize(options.size);
+  checkMemoryBudget("render --renderer " + options.renderer + " --size " + options.size,
+                    options.renderer == "gl" ? MemoryWork::kRenderGl : MemoryWork::kRenderRt, width,
+                    height, {options.gl.msaa, options.rt.samplesPerAxis > 1});
+  reports::checkOutputDir(options.out);
   RenderRequest request;
   request.scene = scenes::loadScene(options.scene, options.variant);
   request.width = width;
@@ -72,11 +94,13 @@ int runRender(const RenderOptions& options) {
     if (ec) throw BadInput(options.out + ": cannot create the output folder: " + ec.message());
   }
 
-  const std::string name = request.scene.name + "-" + request.scene.variant + "-" +
-                           request.scene.cameras[request.camera].name + "-" + options.renderer;
+  // The names are the scene's, not ours: made safe (files::slug, docs/SECURITY.md).
+  const std::string name = reports::viewStem(request.scene.name, request.scene.variant,
+                                             request.scene.cameras[request.camera].name) +
+                           "-" + options.renderer;
   images::writeExr(outDir / (name + ".exr"), image);
   images::writePngPreview(outDir / (name + ".png"), image, images::layers::kColor);
-  std::cout << (outDir / (name + ".exr")).string() << "\n";
+  std::cout << files::forTerminal((outDir / (name + ".exr")).string()) << "\n";
   return kExitSuccess;
 }
 
@@ -101,8 +125,17 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run) {
   render->add_option("--size", options->size, "The image size, WIDTHxHEIGHT")
       ->capture_default_str();
   render->add_option("--out", options->out, "The folder to write into")->required();
+  const auto added = [render](std::size_t before) {
+    const auto all = render->get_options();
+    return std::vector<const CLI::Option*>(all.begin() + static_cast<std::ptrdiff_t>(before),
+                                           all.end());
+  };
+  std::size_t before = render->get_options().size();
   addGlRenderOptions(*render, options->gl);
+  options->glOptions = added(before);
+  before = render->get_options().size();
   addRtRenderOptions(*render, options->rt);
+  options->rtOptions = added(before);
   render->callback([options, &run] { run = [options] { return runRender(*options); }; });
 }
 

@@ -1,13 +1,13 @@
 #include "scene_commands.hpp"
 
-#include <unistd.h>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "exit_codes.hpp"
+#include "truelight/files/atomic_file.hpp"
 #include "truelight/scenes/scene_info.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 #include "truelight/scenes/world_transform.hpp"
@@ -59,25 +59,10 @@ void writeWorldObj(const scenes::Scene& scene, std::ostream& out) {
 
 int runExportObj(const ExportObjOptions& options) {
   const scenes::Scene scene = scenes::loadScene(options.file, options.variant);
-  const std::filesystem::path target = options.out;
-  const std::filesystem::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
-  std::error_code ec;
-  {
-    std::ofstream out(temporary);
-    if (!out) throw std::runtime_error(options.out + ": cannot write");
-    out.precision(9);
-    writeWorldObj(scene, out);
-    if (!out.flush()) {
-      std::filesystem::remove(temporary, ec);
-      throw std::runtime_error(options.out + ": write failed");
-    }
-  }
-  std::filesystem::rename(temporary, target, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw std::runtime_error(options.out + ": cannot move the written file into place");
-  }
+  std::ostringstream obj;
+  obj.precision(9);
+  writeWorldObj(scene, obj);
+  files::writeFileAtomically(options.out, obj.str());
   return kExitSuccess;
 }
 

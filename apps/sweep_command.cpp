@@ -1,28 +1,24 @@
 #include "sweep_command.hpp"
 
 #include <atomic>
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "exit_codes.hpp"
+#include "memory_budget.hpp"
 #include "render_request.hpp"
+#include "truelight/files/atomic_file.hpp"
+#include "truelight/files/safe_text.hpp"
+#include "truelight/files/signal_handling.hpp"
+#include "truelight/files/staged_folder.hpp"
 #include "truelight/sweeps/config.hpp"
 #include "truelight/sweeps/runner.hpp"
+#include "truelight/sweeps/sweep_inputs.hpp"
 
 namespace truelight::apps {
 
 namespace {
-
-std::atomic<bool> gStop{false};
-
-// The first Ctrl-C stops after the point being measured (results.json then holds every point
-// measured so far); a second one ends the program at once.
-extern "C" void onInterrupt(int) {
-  gStop.store(true);
-  std::signal(SIGINT, SIG_DFL);
-}
 
 struct SweepOptions {
   std::string config;
@@ -31,36 +27,61 @@ struct SweepOptions {
   bool quiet = false;
 };
 
-int runSweepCommand(const SweepOptions& options) {
-  sweeps::SweepConfig config;
+// Everything checked before anything is measured or written: bad input is exit 2 with nothing
+// left behind.
+sweeps::SweepConfig checkedConfig(const SweepOptions& options) {
   try {
-    config = sweeps::loadConfig(options.config);
+    sweeps::SweepConfig config = sweeps::loadConfig(options.config);
+    sweeps::checkSweepOutFolder(options.out);
+    sweeps::checkSweepInputs(config);
+    const auto sizes = sweeps::largestImages(config);
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      bool msaa = false;
+      for (const sweeps::Method& m : config.charts[i].methods) msaa = msaa || m.msaa;
+      checkMemoryBudget("sweep " + options.config + ": /charts/" + std::to_string(i) + " at " +
+                            std::to_string(sizes[i].first) + "x" + std::to_string(sizes[i].second),
+                        MemoryWork::kCheck, sizes[i].first, sizes[i].second, {msaa, false});
+    }
+    return config;
   } catch (const sweeps::ConfigError& e) {
     throw BadInput(e.what());
   }
-  gStop.store(false);
-  std::signal(SIGINT, onInterrupt);
+}
+
+// The sweep is measured and charted in a staging folder beside --out, which then replaces --out
+// whole (files::StagedFolder): results.json and the charts never disagree, and a sweep that fails
+// or is ended by a signal leaves --out as it was. The first Ctrl-C stops after the point being
+// measured (the points so far are charted and put in place, exit 130); a second one, SIGTERM or
+// SIGHUP end the process at once, removing the staging folder.
+int runSweepCommand(const SweepOptions& options) {
+  const sweeps::SweepConfig config = checkedConfig(options);
+  files::StagedFolder staged(options.out);
+  static std::atomic<bool> stop{false};
+  stop.store(false);
   sweeps::RunOptions run;
-  run.out = options.out;
+  run.out = staged.path();
   run.progress = !options.quiet;
-  run.stop = &gStop;
+  run.stop = &stop;
   sweeps::RunSummary summary;
+  files::setInterruptHook(&stop);
   try {
     summary = sweeps::runSweep(config, run);
   } catch (const sweeps::ConfigError& e) {
-    std::signal(SIGINT, SIG_DFL);
+    files::setInterruptHook(nullptr);
     throw BadInput(e.what());
   }
-  std::signal(SIGINT, SIG_DFL);
+  files::setInterruptHook(nullptr);
   std::cerr << "truelight: " << summary.points << " of " << summary.planned << " points measured"
             << (summary.failed ? ", " + std::to_string(summary.failed) + " failed" : "") << " in "
             << summary.seconds << " s" << (summary.interrupted ? " (interrupted)" : "") << "\n";
-  if (!options.noCharts && sweeps::writeCharts(options.out) != 0) {
-    std::cerr << "truelight: charts.py failed; " << options.out
-              << "/results.json holds the points\n";
+  const int charts = options.noCharts ? 0 : sweeps::writeCharts(staged.path());
+  staged.commit();
+  if (charts != 0) {
+    std::cerr << "truelight: charts.py failed (exit " << charts << "); "
+              << files::forTerminal(options.out) << "/results.json holds the points\n";
     return kExitBadInput;
   }
-  std::cout << options.out << "/results.json\n";
+  std::cout << files::forTerminal(options.out) << "/results.json\n";
   return summary.interrupted ? 130 : kExitSuccess;
 }
 
@@ -72,10 +93,13 @@ void addSweepCommand(CLI::App& app, std::function<int()>& run) {
       "sweep",
       "Speed against accuracy and stability sweeps: every method of every chart of CONFIG at "
       "every value of its parameter, timed and compared with the reference; DIR/results.json, "
-      "SVG and PNG charts, DIR/index.html");
+      "SVG and PNG charts, DIR/index.html (DIR is replaced whole when the sweep ends)");
   sweep->add_option("CONFIG", options->config, "The sweep configuration (sweeps/configs/*.json)")
       ->required();
-  sweep->add_option("--out", options->out, "The folder to write into")->required();
+  sweep
+      ->add_option("--out", options->out,
+                   "The folder to write into: new, empty, or an earlier sweep's")
+      ->required();
   sweep->add_flag("--no-charts", options->noCharts, "Only results.json (no charts.py)");
   sweep->add_flag("--quiet", options->quiet, "No progress bar");
   sweep->callback([options, &run] { run = [options] { return runSweepCommand(*options); }; });

@@ -5,6 +5,7 @@
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -16,12 +17,48 @@
 #include "render_request.hpp"
 #include "scene_commands.hpp"
 #include "sweep_command.hpp"
+#include "truelight/files/atomic_file.hpp"
+#include "truelight/files/bounded_read.hpp"
+#include "truelight/files/safe_text.hpp"
+#include "truelight/files/signal_handling.hpp"
 #include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 #include "view_command.hpp"
 
+namespace {
+
+// CLI11 says "A subcommand is required" for `truelight frobnicate`, and prints the top-level help
+// with exit 0 for `truelight frobnicate --help`: the first word that is not an option must name
+// a subcommand, at every level that has subcommands.
+void refuseUnknownSubcommand(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* level = &app;
+  for (int i = 1; i < argc && !level->get_subcommands({}).empty(); ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') return;
+    const CLI::App* next = nullptr;
+    std::string names;
+    for (const CLI::App* sub : level->get_subcommands({})) {
+      if (sub->check_name(word)) next = sub;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (next == nullptr) {
+      const std::string where =
+          level == &app ? std::string("truelight") : "truelight " + level->get_name();
+      throw truelight::apps::BadInput(where + ": unknown subcommand '" +
+                                      truelight::files::forTerminal(word) +
+                                      "' (subcommands: " + names + "; --help lists them)");
+    }
+    level = next;
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // First, before any thread exists: SIGINT, SIGTERM and SIGHUP remove the command's temporary
+  // files and end it with 130, 143 or 129 (truelight/files/signal_handling.hpp).
+  truelight::files::handleTerminationSignals();
   using namespace truelight::apps;
   CLI::App app{
       "truelight: tells a rasterizer's author, pixel by pixel, whether its lighting is "
@@ -33,7 +70,10 @@ int main(int argc, char** argv) {
       "  0  success\n"
       "  1  the comparison failed: the lighting is wrong\n"
       "  2  bad input: a malformed scene, a missing file, a bad option\n"
-      "  3  the environment cannot render (no EGL display, no OpenGL 4.5)\n");
+      "  3  the environment cannot render (no EGL display, no OpenGL 4.5)\n"
+      "  129, 130, 143  ended by SIGHUP, SIGINT, SIGTERM (its temporary files removed)\n"
+      "Limits (docs/SECURITY.md): TRUELIGHT_MEMORY_LIMIT (default: half the machine's memory),\n"
+      "TRUELIGHT_MAX_JSON_BYTES (suites, thresholds, sweep configurations; default 4M).\n");
 
   std::function<int()> run;
   addSceneCommands(app, run);
@@ -44,6 +84,12 @@ int main(int argc, char** argv) {
   addViewCommand(app, run);
   addSweepCommand(app, run);
 
+  try {
+    refuseUnknownSubcommand(app, argc, argv);
+  } catch (const BadInput& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -62,6 +108,12 @@ int main(int argc, char** argv) {
     std::cerr << "truelight: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const truelight::images::ImageIoError& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const truelight::files::InputFileError& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const truelight::files::FileWriteError& e) {
     std::cerr << "truelight: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
