@@ -64,14 +64,26 @@ std::size_t parseByteCount(const std::string& text) {
   return static_cast<std::size_t>(value) << shift;
 }
 
-std::size_t maxJsonBytes() {
-  const char* value = std::getenv("TRUELIGHT_MAX_JSON_BYTES");
-  if (value == nullptr || *value == '\0') return kDefaultMaxJsonBytes;
+namespace {
+
+std::size_t limitFromEnvironment(const char* variable, std::size_t fallback) {
+  const char* value = std::getenv(variable);
+  if (value == nullptr || *value == '\0') return fallback;
   try {
     return parseByteCount(value);
   } catch (const std::invalid_argument& e) {
-    throw InputFileError(std::string("TRUELIGHT_MAX_JSON_BYTES ") + e.what());
+    throw InputFileError(std::string(variable) + " " + e.what());
   }
+}
+
+}  // namespace
+
+std::size_t maxJsonBytes() {
+  return limitFromEnvironment("TRUELIGHT_MAX_JSON_BYTES", kDefaultMaxJsonBytes);
+}
+
+std::size_t maxResultsBytes() {
+  return limitFromEnvironment("TRUELIGHT_MAX_RESULTS_BYTES", kDefaultMaxResultsBytes);
 }
 
 std::string readBoundedFile(const std::filesystem::path& file, std::size_t limit,

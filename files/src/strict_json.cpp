@@ -227,7 +227,12 @@ nlohmann::json parseStrictJson(const std::string& text, const std::string& file)
 }
 
 nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::string& what) {
-  return parseStrictJson(readBoundedFile(file, maxJsonBytes(), what), file.string());
+  return readStrictJsonFile(file, what, maxJsonBytes());
+}
+
+nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::string& what,
+                                  std::size_t limit) {
+  return parseStrictJson(readBoundedFile(file, limit, what), file.string());
 }
 
 }  // namespace truelight::files

@@ -69,6 +69,10 @@ TEST(BoundedRead, ByteCountsAndTheEnvironmentsLimit) {
   setenv("TRUELIGHT_MAX_JSON_BYTES", "lots", 1);
   EXPECT_THROW(maxJsonBytes(), InputFileError);
   unsetenv("TRUELIGHT_MAX_JSON_BYTES");
+  EXPECT_EQ(maxResultsBytes(), kDefaultMaxResultsBytes);
+  setenv("TRUELIGHT_MAX_RESULTS_BYTES", "1G", 1);
+  EXPECT_EQ(maxResultsBytes(), std::size_t{1} << 30);
+  unsetenv("TRUELIGHT_MAX_RESULTS_BYTES");
 }
 
 }  // namespace

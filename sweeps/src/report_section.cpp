@@ -27,7 +27,7 @@ json readJson(const fs::path& file) {
                         " the --out folder of a finished `truelight sweep`?)");
   }
   try {
-    return files::readStrictJsonFile(file, "a sweep's file");
+    return files::readStrictJsonFile(file, "a sweep's file", files::maxResultsBytes());
   } catch (const files::InputFileError& e) {
     throw SweepDirError(e.what());
   }
@@ -64,10 +64,10 @@ void checkChartFile(const fs::path& dir, const std::string& name, const std::str
   }
 }
 
-// Copies `from` to `to` through a files::AtomicFile.
-void copyFile(const fs::path& from, const fs::path& to) {
+// Copies `from` (at most `limit` bytes) to `to` through a files::AtomicFile.
+void copyFile(const fs::path& from, const fs::path& to, std::size_t limit) {
   try {
-    files::writeFileAtomically(to, files::readBoundedFile(from, kMaxChartBytes, "a sweep's file"));
+    files::writeFileAtomically(to, files::readBoundedFile(from, limit, "a sweep's file"));
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(to.string() + ": cannot copy " + from.string() + ": " + e.what());
   }
@@ -138,11 +138,11 @@ reports::SweepSection copySweepSection(const reports::SweepSection& section, con
   if (ec) throw std::runtime_error(target.string() + ": cannot create: " + ec.message());
   reports::SweepSection copied = section;
   const auto relative = [&](const std::string& name) { return subdir + "/" + name; };
-  copyFile(dir / section.results, target / section.results);
+  copyFile(dir / section.results, target / section.results, files::maxResultsBytes());
   copied.results = relative(section.results);
   for (reports::SweepChart& chart : copied.charts) {
     for (std::string* file : {&chart.png, &chart.svg}) {
-      copyFile(dir / *file, target / *file);
+      copyFile(dir / *file, target / *file, kMaxChartBytes);
       *file = relative(*file);
     }
   }

@@ -199,7 +199,8 @@ void checkSweepOutFolder(const fs::path& dir) {
   if (fs::is_empty(dir, ec)) return;
   const fs::path results = dir / "results.json";
   try {
-    const json j = files::readStrictJsonFile(results, "an earlier sweep's results");
+    const json j =
+        files::readStrictJsonFile(results, "an earlier sweep's results", files::maxResultsBytes());
     if (j.is_object() && j.value("format", "") == kResultsFormat) return;
   } catch (const files::InputFileError&) {
   }

@@ -18,10 +18,15 @@ class InputFileError : public std::runtime_error {
 };
 
 // The limit for the JSON files truelight reads beside scenes (suites, thresholds, sweep
-// configurations, a sweep folder's results.json and charts.json): 4 MiB, or the environment's
-// TRUELIGHT_MAX_JSON_BYTES (a byte count, with an optional K, M or G suffix).
+// configurations): 4 MiB, or the environment's TRUELIGHT_MAX_JSON_BYTES (a byte count, with an
+// optional K, M or G suffix).
 inline constexpr std::size_t kDefaultMaxJsonBytes = std::size_t{4} << 20;
 std::size_t maxJsonBytes();
+
+// The limit for a sweep folder's results.json and charts.json (a sweep of thousands of points
+// writes megabytes): 64 MiB, or TRUELIGHT_MAX_RESULTS_BYTES.
+inline constexpr std::size_t kDefaultMaxResultsBytes = std::size_t{64} << 20;
+std::size_t maxResultsBytes();
 
 // A byte count "1048576", "512K", "64M", "2G" (powers of 1024); throws std::invalid_argument.
 std::size_t parseByteCount(const std::string& text);

@@ -19,8 +19,10 @@ inline constexpr int kMaxJsonDepth = 64;
 
 nlohmann::json parseStrictJson(const std::string& text, const std::string& file);
 
-// readBoundedFile (within maxJsonBytes()) then parseStrictJson.
+// readBoundedFile (within `limit`, by default maxJsonBytes()) then parseStrictJson.
 nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::string& what);
+nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::string& what,
+                                  std::size_t limit);
 
 // RFC 6901: "~" -> "~0", "/" -> "~1".
 std::string pointerToken(std::string_view key);
