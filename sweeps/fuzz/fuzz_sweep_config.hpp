@@ -13,6 +13,10 @@
 
 namespace truelight::sweeps::fuzzing {
 
+// A bound on the patches built per chart, so that an input of ten thousand values spends the
+// fuzzer's time on reading, not on copying documents.
+inline constexpr std::size_t kMaxPatchedPoints = 64;
+
 // Whether the text was accepted. Its relative paths resolve in a folder that does not exist.
 inline bool parseSweepConfigText(const std::string& text) {
   try {
@@ -22,7 +26,7 @@ inline bool parseSweepConfigText(const std::string& text) {
     for (const Chart& chart : config.charts) {
       const Parameter& p = chart.parameter;
       const std::size_t values = p.name.empty() ? 1 : p.values.size();
-      for (std::size_t i = 0; i < values; ++i) {
+      for (std::size_t i = 0; i < values && i * chart.methods.size() < kMaxPatchedPoints; ++i) {
         const nlohmann::json patch =
             p.name.empty() ? nlohmann::json() : patchFor(p, i, p.values[i]);
         for (const Method& m : chart.methods) {
