@@ -35,6 +35,7 @@ if(BUILD_TESTING)
 endif()
 
 add_subdirectory(data_dir)
+add_subdirectory(files)
 add_subdirectory(shared_shading)
 add_subdirectory(images)
 add_subdirectory(scenes)

@@ -5,6 +5,7 @@
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -18,12 +19,48 @@
 #include "scene_commands.hpp"
 #include "sweep_command.hpp"
 #include "truelight/data_dir/data_dir.hpp"
+#include "truelight/files/atomic_file.hpp"
+#include "truelight/files/bounded_read.hpp"
+#include "truelight/files/safe_text.hpp"
+#include "truelight/files/signal_handling.hpp"
 #include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 #include "view_command.hpp"
 
+namespace {
+
+// CLI11 says "A subcommand is required" for `truelight frobnicate`, and prints the top-level help
+// with exit 0 for `truelight frobnicate --help`: the first word that is not an option must name
+// a subcommand, at every level that has subcommands.
+void refuseUnknownSubcommand(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* level = &app;
+  for (int i = 1; i < argc && !level->get_subcommands({}).empty(); ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') return;
+    const CLI::App* next = nullptr;
+    std::string names;
+    for (const CLI::App* sub : level->get_subcommands({})) {
+      if (sub->check_name(word)) next = sub;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (next == nullptr) {
+      const std::string where =
+          level == &app ? std::string("truelight") : "truelight " + level->get_name();
+      throw truelight::apps::BadInput(where + ": unknown subcommand '" +
+                                      truelight::files::forTerminal(word) +
+                                      "' (subcommands: " + names + "; --help lists them)");
+    }
+    level = next;
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // First, before any thread exists: SIGINT, SIGTERM and SIGHUP remove the command's temporary
+  // files and end it with 130, 143 or 129 (truelight/files/signal_handling.hpp).
+  truelight::files::handleTerminationSignals();
   using namespace truelight::apps;
   CLI::App app{
       "truelight: tells a rasterizer's author, pixel by pixel, whether its lighting is "
@@ -32,10 +69,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment,
                               kExitInterrupted}) +
+             "  129, 130, 143  ended by SIGHUP, SIGINT, SIGTERM (its temporary files removed)\n"
              "\nFiles:\n"
              "  truelight reads its shaders, scenes, gate suite and sweep configurations from\n"
              "  ../share/truelight beside its executable, or from the folder named by\n"
-             "  TRUELIGHT_DATA_DIR.\n");
+             "  TRUELIGHT_DATA_DIR.\n"
+             "Limits (docs/SECURITY.md): TRUELIGHT_MEMORY_LIMIT (default: half the machine's\n"
+             "memory), TRUELIGHT_MAX_JSON_BYTES (suites, thresholds, sweep configurations; default\n"
+             "4M).\n");
 
   std::function<int()> run;
   addSceneCommands(app, run);
@@ -47,6 +88,12 @@ int main(int argc, char** argv) {
   addViewCommand(app, run);
   addSweepCommand(app, run);
 
+  try {
+    refuseUnknownSubcommand(app, argc, argv);
+  } catch (const BadInput& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,6 +115,12 @@ int main(int argc, char** argv) {
     std::cerr << "truelight: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const truelight::images::ImageIoError& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const truelight::files::InputFileError& e) {
+    std::cerr << "truelight: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const truelight::files::FileWriteError& e) {
     std::cerr << "truelight: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
