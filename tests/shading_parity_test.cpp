@@ -51,7 +51,7 @@ namespace {
 namespace fs = std::filesystem;
 using raster_gl::EglContext;
 
-static_assert(sizeof(ParityCase) == 80, "ParityCase must match its std430 layout");
+static_assert(sizeof(ParityCase) == 112, "ParityCase must match its std430 layout");
 
 constexpr float kAbs = 2e-6f;
 constexpr float kRel = 4e-6f;
@@ -117,8 +117,10 @@ class Random {
 };
 
 ParityCase makeCase(int kind, vec3 a, vec3 b, vec3 c, vec4 d, ivec4 extra = ivec4(0)) {
-  return ParityCase{vec4(a, 0.0f), vec4(b, 0.0f), vec4(c, 0.0f), d,
-                    ivec4(kind, extra.y, extra.z, extra.w)};
+  // The default readings, lit from the front.
+  return ParityCase{
+      vec4(a, 0.0f), vec4(b, 0.0f),    vec4(c, 0.0f), d, ivec4(kind, extra.y, extra.z, extra.w),
+      ivec4(0),      ivec4(0, 0, 1, 0)};
 }
 
 std::vector<float> shininessLadder() {  // 1 .. 10000, log-spaced
@@ -159,7 +161,9 @@ void addSpecularCases(std::vector<Case>& cases, Random& random) {
       for (vec3 O : observers) {
         for (float shininess : shininessLadder()) {
           Case c;
-          c.pc = makeCase(PARITY_SPECULAR, N, L, O, vec4(shininess, 0, 0, 0));
+          const int model = static_cast<int>(cases.size() % 2);  // the ungated term's model
+          c.pc =
+              makeCase(PARITY_SPECULAR, N, L, O, vec4(shininess, 0, 0, 0), ivec4(0, model, 0, 0));
           c.sensitivity = shininess;
           c.nearThreshold = std::abs(dot(N, L)) < kThresholdEps;
           cases.push_back(c);
@@ -250,17 +254,27 @@ void addNormalizeCases(std::vector<Case>& cases, Random& random) {
 // Marks a fragment case near a discontinuity: N.L = 0 for any light, the OpenGL cone edge, a
 // cel edge of the sun's factors. Uses the shared functions (C++ build) for the intermediates.
 bool fragmentNearThreshold(const ParityCase& pc, const TestLighting& lighting) {
-  vec3 N = surfaceNormal(vec3(pc.b));
+  ShadingConfig cfg = defaultShadingConfig();
+  cfg.twoSided = pc.facing.y;
+  vec3 N = surfaceNormal(facingNormal(vec3(pc.b), pc.facing.z != 0, cfg));
   vec3 O = observerDirection(vec3(pc.a));
   int celLevels = pc.mode.w;
   float shininess = pc.d.x;
   vec3 sunL = safeNormalize(-lighting.sun.direction, vec3(0.0f));
   if (std::abs(dot(N, sunL)) < kThresholdEps) return true;
+  float lambert = lambertFactor(N, sunL);
   float spec = specularFactor(pc.mode.y, N, sunL, O, shininess);
   float specEps = kThresholdEps + spec * shininess * kCos * 4.0f;
-  if (nearCelEdge(lambertFactor(N, sunL), celLevels, kThresholdEps) ||
-      nearCelEdge(spec, celLevels, specEps)) {
+  const int celTerms = pc.reading.y;
+  if (celTerms != CEL_SUN_DIFFUSE_COLOR && nearCelEdge(lambert, celLevels, kThresholdEps)) {
     return true;
+  }
+  if (celTerms == CEL_SUN_DIFFUSE_SPECULAR && nearCelEdge(spec, celLevels, specEps)) return true;
+  if (celTerms == CEL_SUN_DIFFUSE_COLOR) {
+    const vec3 colour = lambert * lighting.sun.diffuse * lighting.material.diffuse;
+    for (int k = 0; k < 3; ++k) {
+      if (nearCelEdge(colour[k], celLevels, kThresholdEps)) return true;
+    }
   }
   for (int i = 0; i < int(pc.d.y); ++i) {
     const SpotLight& spot = lighting.spots[i];
@@ -304,6 +318,17 @@ void addFragmentCases(std::vector<Case>& cases, Random& random, const TestLighti
     c.pc.c = tex;
     c.sensitivity = shininess + (nSpots > 0 ? maxExponent : 0.0f);
     c.slope = nSpots > 0 && config.z == SPOT_DIRECT3D ? slope : 0.0f;
+    c.nearThreshold = fragmentNearThreshold(c.pc, lighting);
+    cases.push_back(c);
+  }
+  // The same kind of fragments under every accepted reading (docs/READINGS.md), the faces
+  // front and back: the readings' index arithmetic walks all their combinations.
+  const std::size_t first = cases.size() - 6000;
+  for (int i = 0; i < 3072; ++i) {
+    Case c = cases[first + static_cast<std::size_t>(i)];
+    c.pc.reading = ivec4(i % 2, (i / 2) % 3, (i / 6) % 4, (i / 24) % 4);
+    c.pc.facing = ivec4((i / 96) % 2, (i / 192) % 2, (i / 384) % 2, 0);
+    c.pc.mode.w = (i / 768) % 2 == 0 ? kDefaultCelLevels : c.pc.mode.w;
     c.nearThreshold = fragmentNearThreshold(c.pc, lighting);
     cases.push_back(c);
   }
@@ -409,9 +434,10 @@ std::string describe(const ParityCase& pc) {
   char text[512];
   std::snprintf(text, sizeof text,
                 "%s a=(%.9g %.9g %.9g) b=(%.9g %.9g %.9g) c=(%.9g %.9g %.9g %.9g) "
-                "d=(%.9g %.9g) mode=(%d %d %d)",
+                "d=(%.9g %.9g) mode=(%d %d %d) reading=(%d %d %d %d) facing=(%d %d %d)",
                 kindName(pc.mode.x), pc.a.x, pc.a.y, pc.a.z, pc.b.x, pc.b.y, pc.b.z, pc.c.x, pc.c.y,
-                pc.c.z, pc.c.w, pc.d.x, pc.d.y, pc.mode.y, pc.mode.z, pc.mode.w);
+                pc.c.z, pc.c.w, pc.d.x, pc.d.y, pc.mode.y, pc.mode.z, pc.mode.w, pc.reading.x,
+                pc.reading.y, pc.reading.z, pc.reading.w, pc.facing.x, pc.facing.y, pc.facing.z);
   return text;
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace truelight::shading {
@@ -169,8 +170,13 @@ TEST(Guards, NothingIsNanOrInfiniteForDegenerateInputs) {
         }
         mat.shininess = 10000.0f;
         sun.direction = L;
-        for (ShadingConfig cfg : {ShadingConfig{SPECULAR_PHONG, SPOT_OPENGL, 4},
-                                  ShadingConfig{SPECULAR_BLINN, SPOT_DIRECT3D, 0}}) {
+        // The default readings, and every one changed (docs/READINGS.md).
+        for (ShadingConfig cfg : {ShadingConfig{SPECULAR_PHONG, SPOT_OPENGL, 4,
+                                                SPECULAR_GATE_LAMBERT, CEL_SUN_DIFFUSE_SPECULAR,
+                                                SPOT_AMBIENT_CONE, TINT_AMBIENT_DIFFUSE, 0, 0},
+                                  ShadingConfig{SPECULAR_BLINN, SPOT_DIRECT3D, 0, SPECULAR_GATE_OWN,
+                                                CEL_SUN_DIFFUSE_COLOR, SPOT_AMBIENT_UNSCALED,
+                                                TINT_DIFFUSE_SPECULAR, 1, 1}}) {
           vec4 color = shadeFragment(mat, vec4(1.0f), O, N, sun, spots, 2, vec3(0.05f), cfg);
           ASSERT_TRUE(finite(color)) << "N " << N.x << "," << N.y << "," << N.z;
         }
@@ -264,6 +270,123 @@ TEST(LightTerms, CelBandsOnlyTheSun) {
   cfg.celLevels = 0;
   LightTerms smooth = directionalLightContribution(mat, N, N, sun, cfg);
   EXPECT_NEAR(smooth.diffuse.x, std::cos(glm::radians(50.0f)), kEps);
+}
+
+// ---- Readings (docs/READINGS.md): each branch of ShadingConfig against a hand-worked value --
+
+// L 100 degrees from N (N.L = -0.17), O towards the mirror of L about the plane where N.L = 0:
+// the light is behind the surface, yet Phong's R.O and Blinn's B.N are > 0.
+TEST(Readings, SpecularGateOwnKeepsTheTermBehindTheSurface) {
+  const vec3 N(0, 1, 0), L = fromUp(100.0f), O = fromUp(-60.0f);
+  ShadingConfig cfg = defaultShadingConfig();
+  for (int model : {SPECULAR_PHONG, SPECULAR_BLINN}) {
+    cfg.specularModel = model;
+    cfg.specularGate = SPECULAR_GATE_LAMBERT;
+    EXPECT_EQ(specularFactorUnder(cfg, N, L, O, 2.0f), 0.0f) << model;
+    cfg.specularGate = SPECULAR_GATE_OWN;
+    // R = reflect(-L, N) at -100 degrees from up, 40 degrees from O; B at 20 degrees from up.
+    const float cosine =
+        model == SPECULAR_PHONG ? std::cos(glm::radians(40.0f)) : std::cos(glm::radians(20.0f));
+    EXPECT_NEAR(specularFactorUnder(cfg, N, L, O, 2.0f), cosine * cosine, kEps) << model;
+  }
+  // Where its own dot product is <= 0 the term is 0 under either gate.
+  EXPECT_EQ(specularFactorUnder(cfg, N, fromUp(100.0f), fromUp(100.0f), 2.0f), 0.0f);
+}
+
+TEST(Readings, SpecularFactorUnderTheDefaultGateIsSpecularFactor) {
+  const vec3 N0(0, 1, 0);
+  std::mt19937 engine(27u);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const auto direction = [&] { return safeNormalize(vec3(u(engine), u(engine), u(engine)), N0); };
+  ShadingConfig cfg = defaultShadingConfig();
+  for (int i = 0; i < 1000; ++i) {
+    const vec3 N = direction(), L = direction(), O = direction();
+    for (int model : {SPECULAR_PHONG, SPECULAR_BLINN}) {
+      cfg.specularModel = model;
+      ASSERT_EQ(specularFactorUnder(cfg, N, L, O, 7.0f), specularFactor(model, N, L, O, 7.0f));
+    }
+  }
+}
+
+// The sun at N.L = 0.643 with a highlight R.O = 0.643 (shininess 1), 4 bands: each reading of
+// the cel bands.
+TEST(Readings, CelTermsBandWhatTheyName) {
+  Material mat{vec3(0.0f), vec3(0.0f), vec3(0.9f, 0.5f, 0.3f), vec3(1.0f), 1.0f};
+  DirectionalLight sun{vec3(0.0f), vec3(1.0f), vec3(1.0f), -fromUp(50.0f)};
+  const vec3 N(0, 1, 0);  // O = N: R.O = N.L
+  const float c = std::cos(glm::radians(50.0f));
+  ShadingConfig cfg = defaultShadingConfig();
+  LightTerms t = directionalLightContribution(mat, N, N, sun, cfg);
+  EXPECT_NEAR(t.diffuse.x, 0.5f * 0.9f, kEps);
+  EXPECT_NEAR(t.specular.x, 0.5f, kEps);
+  cfg.celTerms = CEL_SUN_DIFFUSE;
+  t = directionalLightContribution(mat, N, N, sun, cfg);
+  EXPECT_NEAR(t.diffuse.x, 0.5f * 0.9f, kEps);
+  EXPECT_NEAR(t.specular.x, c, kEps);
+  // The colour banded: floor(4 * 0.643 * kd) / 4 = 0.5, 0.25, 0 for kd = 0.9, 0.5, 0.3.
+  cfg.celTerms = CEL_SUN_DIFFUSE_COLOR;
+  t = directionalLightContribution(mat, N, N, sun, cfg);
+  EXPECT_EQ(t.diffuse, vec3(0.5f, 0.25f, 0.0f));
+  EXPECT_NEAR(t.specular.x, c, kEps);
+}
+
+// A spot 8.5 units above the point (attenuation 0.5), the point 20 degrees off its axis
+// (exponent 2: f = cos^2 20) or outside its 10-degree cone (f = 0).
+TEST(Readings, SpotAmbientWeights) {
+  Material mat{vec3(0.0f), vec3(0.5f), vec3(0.0f), vec3(0.0f), 1.0f};
+  const ShadingConfig base = defaultShadingConfig();
+  const vec3 point(0, 0, 0), N(0, 1, 0);
+  const float f = std::cos(glm::radians(20.0f)) * std::cos(glm::radians(20.0f));
+  for (float angle : {30.0f, 10.0f}) {
+    // Straight down from 8.5 units along fromUp(20): the point 20 degrees off its axis.
+    SpotLight spot{vec3(0.4f),     vec3(0.0f), vec3(0.0f), 8.5f * fromUp(20.0f),
+                   vec3(0, -1, 0), 2.0f,       angle};
+    const float cone = angle > 20.0f ? f : 0.0f;
+    const float expected[] = {cone, 1.0f, cone * 0.5f, 0.5f};
+    for (int reading : {SPOT_AMBIENT_CONE, SPOT_AMBIENT_UNSCALED, SPOT_AMBIENT_CONE_ATTENUATED,
+                        SPOT_AMBIENT_ATTENUATED}) {
+      ShadingConfig cfg = base;
+      cfg.spotAmbient = reading;
+      const LightTerms t = spotLightContribution(mat, point, N, N, spot, cfg);
+      EXPECT_NEAR(t.ambient.x, 0.4f * 0.5f * expected[reading], kEps) << angle << " " << reading;
+    }
+  }
+}
+
+TEST(Readings, TextureTintAndClampedTerms) {
+  Material mat{vec3(0.1f), vec3(1.0f), vec3(1.0f), vec3(1.0f), 1.0f};
+  LightTerms terms;
+  terms.ambient = vec3(0.2f);
+  terms.diffuse = vec3(0.4f);
+  terms.specular = vec3(1.5f);
+  const vec4 tex(0.5f, 0.5f, 0.5f, 0.25f);
+  ShadingConfig cfg = defaultShadingConfig();
+  EXPECT_EQ(composeColorUnder(mat, terms, tex, cfg), composeColor(mat, terms, tex));
+  const float expected[] = {0.1f + 0.3f + 1.5f, 0.1f + 0.2f + 0.2f + 1.5f, 0.1f + 0.3f + 0.75f,
+                            0.1f + 0.2f + 0.2f + 0.75f};
+  for (int tint :
+       {TINT_AMBIENT_DIFFUSE, TINT_DIFFUSE, TINT_AMBIENT_DIFFUSE_SPECULAR, TINT_DIFFUSE_SPECULAR}) {
+    cfg.textureTint = tint;
+    const vec4 c = composeColorUnder(mat, terms, tex, cfg);
+    EXPECT_NEAR(c.r, expected[tint], kEps) << tint;
+    EXPECT_EQ(c.a, 0.25f);
+  }
+  cfg.textureTint = TINT_AMBIENT_DIFFUSE;
+  cfg.clampTerms = 1;
+  EXPECT_NEAR(composeColorUnder(mat, terms, tex, cfg).r, 0.1f + 0.3f + 1.0f, kEps);
+  // Each light's terms are clamped too.
+  DirectionalLight sun{vec3(2.0f), vec3(0.0f), vec3(0.0f), vec3(0, -1, 0)};
+  EXPECT_EQ(directionalLightContribution(mat, vec3(0, 1, 0), vec3(0, 1, 0), sun, cfg).ambient,
+            vec3(1.0f));
+}
+
+TEST(Readings, TwoSidedReversesOnlyBackFaces) {
+  ShadingConfig cfg = defaultShadingConfig();
+  const vec3 n(0.0f, 2.0f, 0.0f);
+  EXPECT_EQ(facingNormal(n, false, cfg), n);
+  cfg.twoSided = 1;
+  EXPECT_EQ(facingNormal(n, true, cfg), n);
+  EXPECT_EQ(facingNormal(n, false, cfg), -n);
 }
 
 }  // namespace

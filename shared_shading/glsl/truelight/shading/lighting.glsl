@@ -14,6 +14,27 @@ SHADING_CONST(int, SPECULAR_BLINN, 1);
 SHADING_CONST(int, SPOT_OPENGL, 0);
 SHADING_CONST(int, SPOT_DIRECT3D, 1);
 SHADING_CONST(int, kDefaultCelLevels, 4);
+// The accepted readings of the points the TP2 statement leaves open (docs/READINGS.md). Each is
+// a member of ShadingConfig; 0 is the reference's default everywhere.
+// Which specular terms are 0: where N.L <= 0 (the course's example) or only where the model's own
+// dot product is <= 0.
+SHADING_CONST(int, SPECULAR_GATE_LAMBERT, 0);
+SHADING_CONST(int, SPECULAR_GATE_OWN, 1);
+// What the cel bands quantize: the sun's diffuse and specular factors, its diffuse factor only,
+// or its diffuse colour channel by channel (the course's example bands its reflected diffuse).
+SHADING_CONST(int, CEL_SUN_DIFFUSE_SPECULAR, 0);
+SHADING_CONST(int, CEL_SUN_DIFFUSE, 1);
+SHADING_CONST(int, CEL_SUN_DIFFUSE_COLOR, 2);
+// What scales a spot's ambient term: its cone factor f, nothing, f and the attenuation a, or a.
+SHADING_CONST(int, SPOT_AMBIENT_CONE, 0);
+SHADING_CONST(int, SPOT_AMBIENT_UNSCALED, 1);
+SHADING_CONST(int, SPOT_AMBIENT_CONE_ATTENUATED, 2);
+SHADING_CONST(int, SPOT_AMBIENT_ATTENUATED, 3);
+// Which terms the texture multiplies (the diffuse one always).
+SHADING_CONST(int, TINT_AMBIENT_DIFFUSE, 0);
+SHADING_CONST(int, TINT_DIFFUSE, 1);
+SHADING_CONST(int, TINT_AMBIENT_DIFFUSE_SPECULAR, 2);
+SHADING_CONST(int, TINT_DIFFUSE_SPECULAR, 3);
 SHADING_CONST(float, kAttenuationStart, 7.0f);
 SHADING_CONST(float, kAttenuationEnd, 10.0f);
 // A vector whose largest component is below this has no usable direction. Far above the
@@ -23,11 +44,18 @@ SHADING_CONST(float, kTinyComponent, 1e-30f);
 SHADING_CONST(float, kMinSmoothWidth, 1e-6f);
 SHADING_CONST(float, kLargestFloat, 3.402823466e38f);
 
-// Plain struct (not a block): which variant of each model to evaluate.
+// Plain struct (not a block): which variant of each model to evaluate, and which accepted
+// reading of each open point (docs/READINGS.md).
 struct ShadingConfig {
   int specularModel;  // SPECULAR_PHONG or SPECULAR_BLINN
   int spotModel;      // SPOT_OPENGL or SPOT_DIRECT3D
-  int celLevels;      // bands of the sun's diffuse and specular factors; <= 0: no banding
+  int celLevels;      // bands of the sun's terms that celTerms names; <= 0: no banding
+  int specularGate;   // SPECULAR_GATE_*
+  int celTerms;       // CEL_SUN_*
+  int spotAmbient;    // SPOT_AMBIENT_*
+  int textureTint;    // TINT_*
+  int clampTerms;     // 1: each light's terms, and their sums, clamped to [0, 1]; 0: not
+  int twoSided;       // 1: back faces lit with their normal reversed (facingNormal); 0: not
 };
 
 // What lights send towards the eye, split so that a per-vertex (Gouraud) variant can interpolate
@@ -43,6 +71,12 @@ SHADING_FN ShadingConfig defaultShadingConfig() {
   cfg.specularModel = SPECULAR_PHONG;
   cfg.spotModel = SPOT_OPENGL;
   cfg.celLevels = kDefaultCelLevels;
+  cfg.specularGate = SPECULAR_GATE_LAMBERT;
+  cfg.celTerms = CEL_SUN_DIFFUSE_SPECULAR;
+  cfg.spotAmbient = SPOT_AMBIENT_CONE;
+  cfg.textureTint = TINT_AMBIENT_DIFFUSE;
+  cfg.clampTerms = 0;
+  cfg.twoSided = 0;
   return cfg;
 }
 
@@ -111,29 +145,47 @@ SHADING_FN vec3 observerDirection(IN(vec3) positionView) {
   return safeNormalize(-positionView, vec3(0.0f, 0.0f, 1.0f));
 }
 
+// The normal a fragment is lit with: under two-sided lighting (cfg.twoSided, the course's
+// example: gl_FrontFacing ? normal : -normal) a back face's normal reversed; otherwise as given.
+SHADING_FN vec3 facingNormal(IN(vec3) normalView, bool frontFacing, IN(ShadingConfig) cfg) {
+  if (cfg.twoSided != 0 && !frontFacing) {
+    return -normalView;
+  }
+  return normalView;
+}
+
 // ---- Reflection models (N, L, O unit; L: point -> light, O: point -> eye) --------------------
 
 SHADING_FN float lambertFactor(IN(vec3) N, IN(vec3) L) {
   return max(dot(N, L), 0.0f);
 }
 
-// (R . O)^shininess with R = reflect(-L, N); 0 when the light is behind the surface.
+// The annex's dot products: Phong's R . O with R = reflect(-L, N), Blinn's B . N with
+// B = normalize(L + O) (0 when L = -O: no bisector).
+SHADING_FN float phongCosine(IN(vec3) N, IN(vec3) L, IN(vec3) O) {
+  vec3 R = reflect(-L, N);
+  return dot(R, O);
+}
+
+SHADING_FN float blinnCosine(IN(vec3) N, IN(vec3) L, IN(vec3) O) {
+  vec3 B = safeNormalize(L + O, vec3(0.0f));
+  return dot(B, N);
+}
+
+// (R . O)^shininess; 0 when the light is behind the surface.
 SHADING_FN float phongFactor(IN(vec3) N, IN(vec3) L, IN(vec3) O, float shininess) {
   if (dot(N, L) <= 0.0f) {
     return 0.0f;
   }
-  vec3 R = reflect(-L, N);
-  return safePow(clamp(dot(R, O), 0.0f, 1.0f), shininess);
+  return safePow(clamp(phongCosine(N, L, O), 0.0f, 1.0f), shininess);
 }
 
-// (B . N)^shininess with B = normalize(L + O); 0 when the light is behind the surface, and when
-// L = -O (no bisector).
+// (B . N)^shininess; 0 when the light is behind the surface, and when L = -O.
 SHADING_FN float blinnFactor(IN(vec3) N, IN(vec3) L, IN(vec3) O, float shininess) {
   if (dot(N, L) <= 0.0f) {
     return 0.0f;
   }
-  vec3 B = safeNormalize(L + O, vec3(0.0f));
-  return safePow(clamp(dot(B, N), 0.0f, 1.0f), shininess);
+  return safePow(clamp(blinnCosine(N, L, O), 0.0f, 1.0f), shininess);
 }
 
 SHADING_FN float specularFactor(int model, IN(vec3) N, IN(vec3) L, IN(vec3) O, float shininess) {
@@ -141,6 +193,18 @@ SHADING_FN float specularFactor(int model, IN(vec3) N, IN(vec3) L, IN(vec3) O, f
     return blinnFactor(N, L, O, shininess);
   }
   return phongFactor(N, L, O, shininess);
+}
+
+// The specular factor of cfg's model under its gate: SPECULAR_GATE_OWN keeps the term where
+// N.L <= 0 as long as the model's own dot product is > 0.
+SHADING_FN float specularFactorUnder(IN(ShadingConfig) cfg, IN(vec3) N, IN(vec3) L, IN(vec3) O,
+                                     float shininess) {
+  if (cfg.specularGate == SPECULAR_GATE_OWN) {
+    float cosine =
+        cfg.specularModel == SPECULAR_BLINN ? blinnCosine(N, L, O) : phongCosine(N, L, O);
+    return safePow(clamp(cosine, 0.0f, 1.0f), shininess);
+  }
+  return specularFactor(cfg.specularModel, N, L, O, shininess);
 }
 
 // ---- Spots (L: unit, point -> light; spotDir: unit, = -(view-space spot direction)) ----------
@@ -190,22 +254,70 @@ SHADING_FN float celQuantize(float x, int levels) {
   return floor(x * float(levels)) / float(levels);
 }
 
+// celQuantize channel by channel (cel bands on a colour: CEL_SUN_DIFFUSE_COLOR).
+SHADING_FN vec3 celQuantizeColor(IN(vec3) c, int levels) {
+  return vec3(celQuantize(c.x, levels), celQuantize(c.y, levels), celQuantize(c.z, levels));
+}
+
+// A spot's ambient weight under cfg.spotAmbient, from its cone factor and its attenuation.
+SHADING_FN float spotAmbientWeight(int reading, float coneFactor, float attenuation) {
+  if (reading == SPOT_AMBIENT_UNSCALED) {
+    return 1.0f;
+  }
+  if (reading == SPOT_AMBIENT_CONE_ATTENUATED) {
+    return coneFactor * attenuation;
+  }
+  if (reading == SPOT_AMBIENT_ATTENUATED) {
+    return attenuation;
+  }
+  return coneFactor;
+}
+
+// The terms clamped to [0, 1] where cfg.clampTerms asks (the course's example clamps each
+// reflection); as given otherwise.
+SHADING_FN LightTerms clampedTermsUnder(IN(ShadingConfig) cfg, IN(LightTerms) terms) {
+  if (cfg.clampTerms == 0) {
+    return terms;
+  }
+  LightTerms clamped;
+  clamped.ambient = clamp(terms.ambient, 0.0f, 1.0f);
+  clamped.diffuse = clamp(terms.diffuse, 0.0f, 1.0f);
+  clamped.specular = clamp(terms.specular, 0.0f, 1.0f);
+  return clamped;
+}
+
+SHADING_FN bool textureTintsAmbient(IN(ShadingConfig) cfg) {
+  return cfg.textureTint == TINT_AMBIENT_DIFFUSE ||
+         cfg.textureTint == TINT_AMBIENT_DIFFUSE_SPECULAR;
+}
+
+SHADING_FN bool textureTintsSpecular(IN(ShadingConfig) cfg) {
+  return cfg.textureTint == TINT_AMBIENT_DIFFUSE_SPECULAR ||
+         cfg.textureTint == TINT_DIFFUSE_SPECULAR;
+}
+
 // ---- Per-light contributions ----------------------------------------------------------------
 
 // sun.direction: view space, the way the light travels (L = -direction). Cel bands apply to the
-// sun's diffuse and specular factors only (cfg.celLevels <= 0 gives the unbanded lighting).
+// sun only, to the terms cfg.celTerms names (cfg.celLevels <= 0 gives the unbanded lighting).
 SHADING_FN LightTerms directionalLightContribution(IN(Material) mat, IN(vec3) N, IN(vec3) O,
                                                    IN(DirectionalLight) sun,
                                                    IN(ShadingConfig) cfg) {
   vec3 L = safeNormalize(-sun.direction, vec3(0.0f));
-  float diffuseFactor = celQuantize(lambertFactor(N, L), cfg.celLevels);
+  float lambert = lambertFactor(N, L);
+  float spec = specularFactorUnder(cfg, N, L, O, mat.shininess);
+  float diffuseFactor =
+      cfg.celTerms == CEL_SUN_DIFFUSE_COLOR ? lambert : celQuantize(lambert, cfg.celLevels);
   float specFactor =
-      celQuantize(specularFactor(cfg.specularModel, N, L, O, mat.shininess), cfg.celLevels);
+      cfg.celTerms == CEL_SUN_DIFFUSE_SPECULAR ? celQuantize(spec, cfg.celLevels) : spec;
   LightTerms terms;
   terms.ambient = sun.ambient * mat.ambient;
   terms.diffuse = diffuseFactor * sun.diffuse * mat.diffuse;
+  if (cfg.celTerms == CEL_SUN_DIFFUSE_COLOR) {
+    terms.diffuse = celQuantizeColor(terms.diffuse, cfg.celLevels);
+  }
   terms.specular = specFactor * sun.specular * mat.specular;
-  return terms;
+  return clampedTermsUnder(cfg, terms);
 }
 
 // A spot's cone, the same at every point it lights: its axis as the annex's spotDir
@@ -225,8 +337,9 @@ SHADING_FN SpotCone spotCone(IN(SpotLight) spot) {
 }
 
 // spot.position, spot.direction: view space; spot.direction is where the spot points, so the
-// annex's spotDir = -direction. The spot factor scales all three terms (ambient included), the
-// distance attenuation the diffuse and specular ones. A point exactly at the spot gets nothing.
+// annex's spotDir = -direction. The spot factor scales all three terms (the ambient one as
+// cfg.spotAmbient says: by default by the spot factor alone), the distance attenuation the
+// diffuse and specular ones. A point exactly at the spot gets no diffuse or specular light.
 // `cone` is spotCone(spot).
 // Where coneFactor * attenuation is 0 (beyond the attenuation's end, outside the cone) the
 // diffuse and specular terms are 0 without their factors: the same values, since the factors
@@ -241,16 +354,17 @@ SHADING_FN LightTerms spotLightContributionInCone(IN(Material) mat, IN(vec3) pos
   float attenuation = distanceAttenuation(length(toLight));
   float reach = coneFactor * attenuation;
   LightTerms terms;
-  terms.ambient = coneFactor * spot.ambient * mat.ambient;
+  terms.ambient =
+      spotAmbientWeight(cfg.spotAmbient, coneFactor, attenuation) * spot.ambient * mat.ambient;
   terms.diffuse = vec3(0.0f);
   terms.specular = vec3(0.0f);
   if (reach > 0.0f) {
     float diffuseFactor = lambertFactor(N, L);
-    float specFactor = specularFactor(cfg.specularModel, N, L, O, mat.shininess);
+    float specFactor = specularFactorUnder(cfg, N, L, O, mat.shininess);
     terms.diffuse = (reach * diffuseFactor) * spot.diffuse * mat.diffuse;
     terms.specular = (reach * specFactor) * spot.specular * mat.specular;
   }
-  return terms;
+  return clampedTermsUnder(cfg, terms);
 }
 
 SHADING_FN LightTerms spotLightContribution(IN(Material) mat, IN(vec3) positionView, IN(vec3) N,
@@ -292,11 +406,26 @@ SHADING_FN vec4 composeColor(IN(Material) mat, IN(LightTerms) terms, IN(vec4) te
   return vec4(rgb, texColor.a);
 }
 
+// composeColor under cfg's readings: the summed terms clamped to [0, 1] (cfg.clampTerms), the
+// texture on the terms cfg.textureTint names. The default is composeColor itself.
+SHADING_FN vec4 composeColorUnder(IN(Material) mat, IN(LightTerms) terms, IN(vec4) texColor,
+                                  IN(ShadingConfig) cfg) {
+  LightTerms t = clampedTermsUnder(cfg, terms);
+  if (cfg.textureTint == TINT_AMBIENT_DIFFUSE) {
+    return composeColor(mat, t, texColor);
+  }
+  vec3 tex = vec3(texColor);
+  vec3 ambientTint = textureTintsAmbient(cfg) ? tex : vec3(1.0f);
+  vec3 specularTint = textureTintsSpecular(cfg) ? tex : vec3(1.0f);
+  vec3 rgb = mat.emission + t.ambient * ambientTint + t.diffuse * tex + t.specular * specularTint;
+  return vec4(rgb, texColor.a);
+}
+
 SHADING_FN vec4 shadeFragment(IN(Material) mat, IN(vec4) texColor, IN(vec3) positionView,
                               IN(vec3) normalView, IN(DirectionalLight) sunView,
                               IN_ARRAY(SpotLight, spotsView, kMaxSpotLights), int nSpots,
                               IN(vec3) globalAmbient, IN(ShadingConfig) cfg) {
   LightTerms terms = accumulateLighting(mat, positionView, normalView, sunView, spotsView, nSpots,
                                         globalAmbient, cfg);
-  return composeColor(mat, terms, texColor);
+  return composeColorUnder(mat, terms, texColor, cfg);
 }
