@@ -2,11 +2,13 @@
 add_library(rt_reference STATIC
   src/camera_model.cpp
   src/embree_device.cpp
+  src/fragment_readings.cpp
   src/hypothesis.cpp
   src/light_rig.cpp
   src/packet_tracer.cpp
   src/primary_visibility.cpp
   src/ray_scene.cpp
+  src/readings.cpp
   src/reference_renderer.cpp
   src/screen_plane.cpp
   src/spot_cull.cpp
@@ -80,5 +82,6 @@ truelight_add_test(rt_reference_test LABEL cpu
   SOURCES tests/camera_model_test.cpp tests/primary_visibility_test.cpp
           tests/hypothesis_test.cpp tests/reference_renderer_test.cpp tests/spot_cull_test.cpp
           tests/screen_plane_test.cpp tests/texture_sampler_test.cpp
-          tests/packet_tracer_test.cpp tests/tile_cover_test.cpp tests/uniform_neighbourhoods_test.cpp
+          tests/packet_tracer_test.cpp tests/readings_test.cpp tests/tile_cover_test.cpp
+          tests/uniform_neighbourhoods_test.cpp
   LIBS rt_reference)

@@ -21,6 +21,7 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include "fragment_readings.hpp"
 #include "truelight/images/plane_allocator.hpp"
 #include "truelight/images/render_layers.hpp"
 #include "truelight/rt_reference/camera_model.hpp"
@@ -28,6 +29,7 @@
 #include "truelight/rt_reference/light_rig.hpp"
 #include "truelight/rt_reference/packet_tracer.hpp"
 #include "truelight/rt_reference/ray_scene.hpp"
+#include "truelight/rt_reference/readings.hpp"
 #include "truelight/rt_reference/screen_plane.hpp"
 #include "truelight/rt_reference/spot_cull.hpp"
 #include "truelight/rt_reference/texture_sampler.hpp"
@@ -131,6 +133,11 @@ struct Frame {
   bool sunOn = false;   // any colour (ambient included) non-zero
   bool sunLit = false;  // diffuse or specular non-zero
   bool sunSpecular = false;
+  // A spot-ambient reading under which a spot lights outside its cone: no spot is culled.
+  bool spotsEverywhere = false;
+  // Whether shading needs each triangle's facing (two-sided lighting, the readings layers).
+  bool needFacing = false;
+  ReadingLights readingLights;  // where the readings layers are written
   std::vector<SurfaceLook> opaqueLooks;
   std::vector<SurfaceLook> glassLooks;
   // Per texture of the scene, per level: what bounds a LINEAR lookup's move (TexelBounds).
@@ -288,6 +295,9 @@ struct TriangleData {
   ScreenPlane plane;
   glm::dvec3 normalViewVertex[3];
   glm::dvec2 uv[3];
+  // Whether GL sees the triangle's front (counter-clockwise on screen); set where
+  // Frame::needFacing.
+  bool frontFacing = true;
   // For the precision of GL's interpolated texture coordinates: the largest 1 / w (view depth)
   // of the vertices, and per component the largest |uv| / w.
   double maxInverseDepth = 0.0;
@@ -362,6 +372,12 @@ class TriangleCache {
         if (length > 0.0) d.normalViewVertex[k] /= length;
       }
       d.uv[k] = glm::dvec2(v.uv);
+    }
+    if (f.needFacing) {
+      // Counter-clockwise seen from the eye: the winding's normal points towards it.
+      const glm::dvec3 p0 = d.tri.position(0);
+      d.frontFacing =
+          glm::dot(glm::cross(d.tri.position(1) - p0, d.tri.position(2) - p0), f.eye - p0) > 0.0;
     }
     d.maxInverseDepth = 0.0;
     d.maxUvOverDepth = glm::dvec2(0.0);
@@ -678,8 +694,7 @@ double powerBound(const sh::Material& mat, const glm::vec3& lightSpecular) {
 // `bound`: powerBound of the light and the material, above kPowerTolerance.
 bool powerIllConditioned(const Frame& f, const sh::Material& mat, double bound, const glm::vec3& N,
                          const glm::vec3& L, const glm::vec3& O) {
-  return bound * sh::specularFactor(f.config.specularModel, N, L, O, mat.shininess) >
-         kPowerTolerance;
+  return bound * sh::specularFactorUnder(f.config, N, L, O, mat.shininess) > kPowerTolerance;
 }
 
 // The spots that may reach any of `points` (view space; a packet's opaque fragments), in scene
@@ -689,6 +704,10 @@ bool powerIllConditioned(const Frame& f, const sh::Material& mat, double bound, 
 void spotsNear(const Frame& f, const glm::dvec3* points, int count, SpotCandidates& out) {
   out.count = 0;
   if (count == 0) return;
+  if (f.spotsEverywhere) {
+    out = f.allSpots;
+    return;
+  }
   glm::dvec3 low = points[0], high = points[0];
   bool finite = true;
   for (int i = 0; i < count; ++i) {
@@ -732,7 +751,9 @@ void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::Materia
   for (int n = 0; n < candidates.count; ++n) {
     const int i = candidates.index[n];
     const glm::dvec3 toLight = f.rig.spotPositionView[i] - positionView;
-    if (!candidates.inside[n] && !f.spotBalls[i].reachesAt(toLight)) continue;
+    if (!candidates.inside[n] && !f.spotsEverywhere && !f.spotBalls[i].reachesAt(toLight)) {
+      continue;
+    }
     // The distance d = glm::length(toLight) is the square root of d2, bit for bit; d > 0 exactly
     // where d2 > 0. It and the unit L are computed only where a test needs them (their square
     // root and division were a long wait for every spot of every fragment).
@@ -795,9 +816,18 @@ unsigned sunMask(const Frame& f, const sh::Material& mat, const glm::vec3& N, co
   const glm::vec3& L = f.sunToLight;
   if (levels > 0) {
     const double specTolerance = kCelTolerance * (1.0 + 0.01 * mat.shininess);
-    if (nearBand(sh::lambertFactor(N, L), levels, kCelTolerance) ||
-        nearBand(sh::specularFactor(f.config.specularModel, N, L, O, mat.shininess), levels,
-                 specTolerance)) {
+    const float lambert = sh::lambertFactor(N, L);
+    bool nearEdge = false;
+    if (f.config.celTerms == sh::CEL_SUN_DIFFUSE_COLOR) {
+      // The bands are on the diffuse colour, channel by channel.
+      const glm::vec3 colour = lambert * f.rig.sun.diffuse * mat.diffuse;
+      for (int c = 0; c < 3; ++c) nearEdge = nearEdge || nearBand(colour[c], levels, kCelTolerance);
+    } else {
+      nearEdge = nearBand(lambert, levels, kCelTolerance);
+    }
+    if (nearEdge || (f.config.celTerms == sh::CEL_SUN_DIFFUSE_SPECULAR &&
+                     nearBand(sh::specularFactorUnder(f.config, N, L, O, mat.shininess), levels,
+                              specTolerance))) {
       bits |= mask::kCelBand;
     }
   }
@@ -926,6 +956,7 @@ void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTe
 
 struct Shaded {
   glm::dvec4 color[3];  // nominal, least and greatest over the LOD range (per channel)
+  ReadingValues* readings = nullptr;  // where the readings layers are written: this one's
   glm::dvec3 lighting{0.0};
   glm::dvec3 positionView{0.0};
   glm::dvec3 normalView{0.0};
@@ -933,10 +964,14 @@ struct Shaded {
   unsigned mask = 0;
 };
 
-glm::dvec4 compose(const sh::Material& mat, const sh::LightTerms& terms, const glm::dvec4& tex) {
-  const glm::vec4 texture(static_cast<float>(tex.r), static_cast<float>(tex.g),
-                          static_cast<float>(tex.b), static_cast<float>(tex.a));
-  return glm::dvec4(sh::composeColor(mat, terms, texture));
+glm::vec4 toFloat(const glm::dvec4& v) {
+  return {static_cast<float>(v.r), static_cast<float>(v.g), static_cast<float>(v.b),
+          static_cast<float>(v.a)};
+}
+
+glm::dvec4 compose(const Frame& f, const sh::Material& mat, const sh::LightTerms& terms,
+                   const glm::dvec4& tex) {
+  return glm::dvec4(sh::composeColorUnder(mat, terms, toFloat(tex), f.config));
 }
 
 sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
@@ -950,6 +985,29 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
   out.diffuse = mix(&sh::LightTerms::diffuse);
   out.specular = mix(&sh::LightTerms::specular);
   return out;
+}
+
+// The readings layers of a fragment lit with litNormal and the frame's terms.
+void readingsOf(const Frame& f, const SurfaceLook& look, const TriangleData& t,
+                const SpotCandidates& spots, const glm::dvec3& positionView,
+                const glm::dvec3& litNormal, const TextureLookup& tex, const sh::LightTerms& terms,
+                Shaded& out) {
+  const glm::vec3 p = toFloat(positionView), n = toFloat(litNormal);
+  ReachingSpots reaching;
+  unsigned ignored = 0;
+  spotsAt(f, spots, look.material, positionView, sh::surfaceNormal(n), sh::observerDirection(p),
+          false, reaching, ignored);
+  ShadedFragment fragment;
+  fragment.material = &look.material;
+  fragment.position = p;
+  fragment.normal = n;
+  fragment.frontFacing = t.frontFacing;
+  fragment.texel = toFloat(tex.color[0]);
+  fragment.reaching = reaching.index;
+  fragment.reachingCount = reaching.count;
+  fragment.terms = terms;
+  fragment.color = compose(f, look.material, terms, tex.color[0]);
+  fragmentReadings(f.readingLights, f.config, fragment, *out.readings);
 }
 
 // The fragment of t.tri with barycentrics b at `point` (surfacePoint); `spots`: those that may
@@ -986,16 +1044,20 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
     unbanded = mixTerms(vertexUnbanded, b);
     if (full) out.mask |= lightingBits(f, look.material, positionView, normalView);
   } else {
-    lightPoint(f, spots, look.material, positionView, positionWorld, normalView, full, terms,
+    // Two-sided lighting (a reading): a back face lit with its normal reversed.
+    const glm::dvec3 litNormal =
+        f.config.twoSided != 0 && !t.frontFacing ? -normalView : normalView;
+    lightPoint(f, spots, look.material, positionView, positionWorld, litNormal, full, terms,
                unbanded, out.mask, range);
+    if (out.readings) readingsOf(f, look, t, spots, positionView, litNormal, tex, terms, out);
   }
   // The same inputs give the same colour: composed once where the LOD range's ends are the
   // nominal texel (bit for bit; untextured fragments, levels that agree).
-  out.color[0] = compose(look.material, terms, tex.color[0]);
+  out.color[0] = compose(f, look.material, terms, tex.color[0]);
   for (int i = 1; i < 3; ++i) {
     out.color[i] = std::memcmp(&tex.color[i], &tex.color[0], sizeof(glm::dvec4)) == 0
                        ? out.color[0]
-                       : compose(look.material, terms, tex.color[i]);
+                       : compose(f, look.material, terms, tex.color[i]);
   }
   if (range.active) {
     // Either side of a terminator, anywhere in the LOD range: composeColor is linear in the
@@ -1004,7 +1066,7 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
     // footprint's spread, where a corner mixing the terms' ends would reach that much further).
     for (const sh::LightTerms* lighting : {&range.low, &range.high}) {
       for (const glm::dvec4* texel : {&tex.color[1], &tex.color[2]}) {
-        const glm::dvec4 c = compose(look.material, *lighting, *texel);
+        const glm::dvec4 c = compose(f, look.material, *lighting, *texel);
         out.color[1] = glm::min(out.color[1], c);
         out.color[2] = glm::max(out.color[2], c);
       }
@@ -1013,7 +1075,7 @@ sh::LightTerms mixTerms(const sh::LightTerms (&t)[3], const glm::dvec3& b) {
   // Without bands that matter the unbanded terms are the banded ones (lightPoint copies them,
   // per fragment or per vertex), and so is their colour.
   out.lighting =
-      glm::dvec3(f.bandsMatter ? compose(look.material, unbanded, tex.color[0]) : out.color[0]);
+      glm::dvec3(f.bandsMatter ? compose(f, look.material, unbanded, tex.color[0]) : out.color[0]);
 }
 
 glm::dvec4 blend(const glm::dvec4& src, const glm::dvec4& dst) {
@@ -1073,8 +1135,14 @@ glm::dvec4 skyColor(const Frame& f, const glm::dvec3& direction, unsigned& bits,
   return sampleCubemap(cube, c);
 }
 
+glm::dvec3 rgbOf(const glm::dvec4& c) {
+  return {c.r, c.g, c.b};
+}
+
+// `glassReadings`: room for the fragments' readings layers (kMaxCollectedHits), or none.
 void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, const HitList& hits,
-                double depth, double sx, double sy, bool full, PixelResult& r) {
+                double depth, double sx, double sy, bool full, ReadingValues* glassReadings,
+                PixelResult& r) {
   std::array<GlassFragment, kMaxCollectedHits> fragments;
   int count = 0;
   for (int k = 0; k < hits.count; ++k) {
@@ -1097,6 +1165,8 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
       continue;
     }
     g.rank = f.glassLooks[g.tri.surfaceIndex].drawRank;
+    g.shaded.readings = glassReadings ? &glassReadings[count] : nullptr;
+    if (glassReadings) glassReadings[count].active = false;
     const SurfaceLook& look = f.glassLooks[g.tri.surfaceIndex];
     shade(f, look, cache.get(f, f.glass, g.tri.surfaceIndex, g.tri.triangle, look), g.b,
           surfacePoint(f, g.tri, g.b), sx, sy, full, f.allSpots, g.shaded);
@@ -1125,9 +1195,20 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
   });
   double current = depth;
   double nearestDrawn = std::numeric_limits<double>::infinity();
+  // The readings layers, and what an 8-bit framebuffer holds: each fragment clamped on its way in,
+  // the blend of clamped values.
+  const glm::dvec3 kBlack(0.0), kWhite(1.0);
+  glm::dvec3 clampedBlend = glm::clamp(rgbOf(r.color[0]), kBlack, kWhite);
+  bool blended = false;
   for (int k = 0; k < count; ++k) {
     const GlassFragment& g = fragments[order[k]];
     if (!(g.t < current)) continue;
+    if (r.readings) {
+      const glm::dvec4& src = g.shaded.color[0];
+      blendReadings(*g.shaded.readings, rgbOf(src), src.a, rgbOf(r.color[0]), *r.readings);
+      clampedBlend = src.a * glm::clamp(rgbOf(src), kBlack, kWhite) + (1.0 - src.a) * clampedBlend;
+      blended = true;
+    }
     for (int i = 0; i < 3; ++i) r.color[i] = blend(g.shaded.color[i], r.color[i]);
     if (f.settings.glassDepthWrites) current = g.t;
     // Blending is on for the colour target only: the auxiliary targets take the fragment as is.
@@ -1142,6 +1223,12 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
       r.ids.glassSurface = g.tri.surfaceIndex;
       r.ids.glassTriangle = g.tri.triangle;
     }
+  }
+  if (blended) {
+    ReadingValues& v = *r.readings;
+    v.local[static_cast<int>(LocalReading::ClampedBlend)] = clampedBlend - rgbOf(r.color[0]);
+    v.low = glm::min(v.low, clampedBlend);
+    v.high = glm::max(v.high, clampedBlend);
   }
 }
 
@@ -1212,6 +1299,9 @@ bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays, ClearBox&
 struct Worker {
   TriangleCache cache;
   ClearBox clearBox;  // fightWindowsClear's last
+  // The readings layers of a packet's pixels and of one pixel's glass fragments (empty where the
+  // frame writes none).
+  std::vector<ReadingValues> readings, glassReadings;
   std::array<HitList, kPacketSize> glassHits;
   SegmentPacket rays;
   SegmentPacket fightRays;
@@ -1231,6 +1321,12 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
     rays[i].active = x < camera.width() && y < camera.height();
   }
   for (PixelResult& r : out) reset(r);
+  if (full && !worker.readings.empty()) {
+    for (int i = 0; i < kPacketSize; ++i) {
+      out[i].readings = &worker.readings[i];
+      out[i].readings->active = false;
+    }
+  }
 
   std::array<SurfaceHit, kPacketSize> opaqueHits, shellHits;
   std::array<bool, kPacketSize> fights{};
@@ -1335,6 +1431,7 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
           r.mask |= mask::kDepth;
         }
         for (glm::dvec4& c : r.color) c = kOutlineColor;
+        if (r.readings) r.readings->active = false;
         // The edge shader writes the outlined object's id and zero surface values.
         r.object = shell.surface->object;
         r.positionView = r.normalView = r.lighting = glm::dvec3(0.0);
@@ -1364,7 +1461,8 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       throw UnsupportedScene("more than " + std::to_string(kMaxCollectedHits) +
                              " glass surfaces along one ray: not modelled");
     }
-    shadeGlass(f, cache, rays[i], glassHits[i], depth[i], sampleX[i], sampleY[i], full, out[i]);
+    shadeGlass(f, cache, rays[i], glassHits[i], depth[i], sampleX[i], sampleY[i], full,
+               out[i].readings ? worker.glassReadings.data() : nullptr, out[i]);
   }
 }
 
@@ -1439,6 +1537,21 @@ void validate(const scenes::Scene& scene, int camera, const ReferenceSettings& s
   if (camera < 0 || camera >= static_cast<int>(std::max<std::size_t>(scene.cameras.size(), 1))) {
     throw std::invalid_argument("camera index " + std::to_string(camera) + " is not one of the " +
                                 std::to_string(scene.cameras.size()) + " cameras of the scene");
+  }
+  const auto inRange = [](int value, int last) { return value >= 0 && value <= last; };
+  if (!inRange(settings.specularGate, 1) || !inRange(settings.celTerms, 2) ||
+      !inRange(settings.spotAmbient, kSpotAmbientReadings - 1) ||
+      !inRange(settings.textureTint, kTextureTintReadings - 1)) {
+    throw std::invalid_argument("a reading out of range (specular gate " +
+                                std::to_string(settings.specularGate) + ", cel terms " +
+                                std::to_string(settings.celTerms) + ", spot ambient " +
+                                std::to_string(settings.spotAmbient) + ", texture tint " +
+                                std::to_string(settings.textureTint) + ")");
+  }
+  if (settings.readingLayers && settings.hypothesis.kind != Hypothesis::None) {
+    throw std::invalid_argument(
+        "the readings layers are of the correct frame: not with --hypothesis " +
+        hypothesisName(settings.hypothesis));
   }
   if (settings.samplesPerAxis < 1 || settings.samplesPerAxis > kMaxSamplesPerAxis) {
     throw std::invalid_argument("--spp " + std::to_string(settings.samplesPerAxis) +
@@ -1990,6 +2103,44 @@ void forEachPixelOf(int x0, int y0, int width, int height, const Put& put) {
   }
 }
 
+// The frame's layers: the reference's (render_layers.hpp), and the readings layers where asked.
+images::LayeredImage referenceImage(int width, int height, const ReferenceSettings& settings) {
+  images::LayeredImage image =
+      layers::makeReferenceImage(width, height, settings.samplesPerAxis > 1);
+  if (settings.readingLayers) {
+    for (const std::string& layer : readingLayerNames()) image.addLayer(layer, {"R", "G", "B"});
+  }
+  return image;
+}
+
+// The readings layers' planes in readingLayerNames' order, R, G, B each (none without them).
+std::vector<float*> readingPlanesOf(images::LayeredImage& image,
+                                    const ReferenceSettings& settings) {
+  std::vector<float*> planes;
+  if (!settings.readingLayers) return planes;
+  for (const std::string& layer : readingLayerNames()) {
+    for (const char* c : {"R", "G", "B"}) planes.push_back(plane(image, layer.c_str(), c));
+  }
+  return planes;
+}
+
+// A pixel's readings layers; one that no reading changes has zero deltas and the bounds its colour.
+void writeReadings(const PixelResult& r, std::size_t index, const std::vector<float*>& planes) {
+  ReadingValues still;
+  if (!r.readings->active) clearReadings(rgbOf(r.color[0]), still);
+  const ReadingValues& v = r.readings->active ? *r.readings : still;
+  std::size_t k = 0;
+  const auto put = [&](const glm::dvec3& c) {
+    for (int channel = 0; channel < 3; ++channel) {
+      planes[k++][index] = static_cast<float>(c[channel]);
+    }
+  };
+  for (const glm::dvec3& d : v.delta) put(d);
+  for (const glm::dvec3& d : v.local) put(d);
+  put(v.low);
+  put(v.high);
+}
+
 // Per texture, per level: the greatest minus the least texel, channel by channel, and under
 // LINEAR filtering the neighbourhood spread table of the levels small enough.
 std::vector<std::vector<TexelBounds>> texelBoundsOf(const scenes::Scene& scene) {
@@ -2096,6 +2247,15 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   if (settings.hypothesis.kind == Hypothesis::CelLevels) {
     f.config.celLevels = settings.hypothesis.celLevels;
   }
+  f.config.specularGate = settings.specularGate;
+  f.config.celTerms = settings.celTerms;
+  f.config.spotAmbient = settings.spotAmbient;
+  f.config.textureTint = settings.textureTint;
+  f.config.clampTerms = settings.clampTerms ? 1 : 0;
+  f.config.twoSided = settings.twoSided ? 1 : 0;
+  f.spotsEverywhere = settings.spotAmbient == sh::SPOT_AMBIENT_UNSCALED ||
+                      settings.spotAmbient == sh::SPOT_AMBIENT_ATTENUATED;
+  f.needFacing = settings.twoSided || settings.readingLayers;
   f.unbanded = f.config;
   f.unbanded.celLevels = 0;
   const sh::DirectionalLight& sun = f.rig.sun;
@@ -2126,13 +2286,16 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   rankGlass(f, f.glassLooks);
   f.shellTiles.emplace(shells, camera, kTileW, kTileH);
   f.glassTiles.emplace(glass, camera, kTileW, kTileH);
+  f.readingLights = {&f.rig.sun,  f.sunOn,         f.rig.spots,
+                     f.spotCones, f.rig.spotCount, f.rig.globalAmbient};
 
   const bool supersampled = settings.samplesPerAxis > 1;
   if (image.width() != width || image.height() != height ||
-      image.channelNames() != layers::makeReferenceImage(1, 1, supersampled).channelNames()) {
-    image = layers::makeReferenceImage(width, height, supersampled);
+      image.channelNames() != referenceImage(1, 1, settings).channelNames()) {
+    image = referenceImage(width, height, settings);
   }
   const Planes planes = planesOf(image, supersampled);
+  const std::vector<float*> readingPlanes = readingPlanesOf(image, settings);
   // Every pixel's ids are written below: a thread's buffer is kept from frame to frame (22 MB at
   // 1280x720, whose page faults were a measurable part of the frame).
   // (A reference: inside the tasks below the name of a thread_local is the worker's own.)
@@ -2146,6 +2309,10 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
     _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
     std::array<PixelResult, kPacketSize> results, samples;
     Worker worker;
+    if (settings.readingLayers) {
+      worker.readings.resize(kPacketSize);
+      worker.glassReadings.resize(kMaxCollectedHits);
+    }
     StripWriter strip(planes, width, height);
     std::array<glm::dvec4, kPacketSize> sum;
     for (int ty = r.begin(); ty != r.end(); ++ty) {
@@ -2154,6 +2321,11 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
         const int x0 = tx * kTileW;
         renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
         strip.collect(x0, y0, results);
+        if (!readingPlanes.empty()) {
+          forEachPixelOf(x0, y0, width, height, [&](int i, std::size_t index) {
+            writeReadings(results[i], index, readingPlanes);
+          });
+        }
         forEachPixelOf(x0, y0, width, height,
                        [&](int i, std::size_t index) { pixels[index] = results[i].ids; });
         if (!supersampled) continue;

@@ -44,6 +44,17 @@ struct ReferenceSettings {
   int spotModel = 0;      // shading::SPOT_OPENGL
   int celLevels = 4;      // shading::kDefaultCelLevels
   bool glassDepthWrites = true;
+  // The accepted reading the frame is shaded under (docs/READINGS.md; shading::ShadingConfig's
+  // members of the same names, 0 the reference's default).
+  int specularGate = 0;  // shading::SPECULAR_GATE_*
+  int celTerms = 0;      // shading::CEL_SUN_*
+  int spotAmbient = 0;   // shading::SPOT_AMBIENT_*
+  int textureTint = 0;   // shading::TINT_*
+  bool clampTerms = false;
+  bool twoSided = false;
+  // Also write the readings layers (readings.hpp): the frame under the other linear and local
+  // readings. Not with a hypothesis.
+  bool readingLayers = false;
 };
 
 inline constexpr int kMaxSamplesPerAxis = 16;

@@ -328,12 +328,37 @@ struct SpotCone {
   float cosDelta;
 };
 
+// Where a spot reaches a point: the unit direction to it (point -> spot), its cone factor and its
+// distance attenuation.
+struct SpotReach {
+  vec3 L;
+  float coneFactor;
+  float attenuation;
+};
+
 SHADING_FN SpotCone spotCone(IN(SpotLight) spot) {
   SpotCone cone;
   cone.axis = safeNormalize(-spot.direction, vec3(0.0f));
   // cos(90 degrees) rounds to -4e-8 in float: clamp so a 90-degree cone stops at the plane.
   cone.cosDelta = max(cos(radians(spot.openingAngle)), 0.0f);
   return cone;
+}
+
+SHADING_FN SpotReach spotReachAt(IN(vec3) positionView, IN(SpotLight) spot, IN(SpotCone) cone,
+                                 IN(ShadingConfig) cfg) {
+  vec3 toLight = spot.position - positionView;
+  SpotReach r;
+  r.L = safeNormalize(toLight, vec3(0.0f));
+  r.coneFactor = spotFactor(cfg.spotModel, r.L, cone.axis, cone.cosDelta, spot.exponent);
+  r.attenuation = distanceAttenuation(length(toLight));
+  return r;
+}
+
+// A spot's ambient term where it reaches as r says (before clampedTermsUnder).
+SHADING_FN vec3 spotAmbientTerm(IN(Material) mat, IN(SpotLight) spot, IN(SpotReach) r,
+                                IN(ShadingConfig) cfg) {
+  return spotAmbientWeight(cfg.spotAmbient, r.coneFactor, r.attenuation) * spot.ambient *
+         mat.ambient;
 }
 
 // spot.position, spot.direction: view space; spot.direction is where the spot points, so the
@@ -348,19 +373,15 @@ SHADING_FN SpotCone spotCone(IN(SpotLight) spot) {
 SHADING_FN LightTerms spotLightContributionInCone(IN(Material) mat, IN(vec3) positionView,
                                                   IN(vec3) N, IN(vec3) O, IN(SpotLight) spot,
                                                   IN(SpotCone) cone, IN(ShadingConfig) cfg) {
-  vec3 toLight = spot.position - positionView;
-  vec3 L = safeNormalize(toLight, vec3(0.0f));
-  float coneFactor = spotFactor(cfg.spotModel, L, cone.axis, cone.cosDelta, spot.exponent);
-  float attenuation = distanceAttenuation(length(toLight));
-  float reach = coneFactor * attenuation;
+  SpotReach r = spotReachAt(positionView, spot, cone, cfg);
+  float reach = r.coneFactor * r.attenuation;
   LightTerms terms;
-  terms.ambient =
-      spotAmbientWeight(cfg.spotAmbient, coneFactor, attenuation) * spot.ambient * mat.ambient;
+  terms.ambient = spotAmbientTerm(mat, spot, r, cfg);
   terms.diffuse = vec3(0.0f);
   terms.specular = vec3(0.0f);
   if (reach > 0.0f) {
-    float diffuseFactor = lambertFactor(N, L);
-    float specFactor = specularFactorUnder(cfg, N, L, O, mat.shininess);
+    float diffuseFactor = lambertFactor(N, r.L);
+    float specFactor = specularFactorUnder(cfg, N, r.L, O, mat.shininess);
     terms.diffuse = (reach * diffuseFactor) * spot.diffuse * mat.diffuse;
     terms.specular = (reach * specFactor) * spot.specular * mat.specular;
   }

@@ -1,0 +1,157 @@
+#include "fragment_readings.hpp"
+
+#include <algorithm>
+
+namespace truelight::rt {
+
+namespace {
+
+namespace sh = shading;
+
+glm::dvec3 rgb(const glm::vec4& c) {
+  return {c.r, c.g, c.b};
+}
+
+double largest(const sh::LightTerms& t) {
+  const glm::vec3 m = glm::max(glm::max(t.ambient, t.diffuse), t.specular);
+  return std::max({m.x, m.y, m.z});
+}
+
+// The frame's sum of light terms (accumulateLighting's order: the global ambient, the sun, the
+// spots in scene order) with the unit normal N, under cfg.
+sh::LightTerms lightsUnder(const ReadingLights& lights, const sh::ShadingConfig& cfg,
+                           const ShadedFragment& frag, const glm::vec3& N, const glm::vec3& O) {
+  const sh::Material& mat = *frag.material;
+  sh::LightTerms sum = sh::noLight();
+  sum.ambient = lights.globalAmbient * mat.ambient;
+  if (lights.sunOn) {
+    sum = sh::addLightTerms(sum, sh::directionalLightContribution(mat, N, O, *lights.sun, cfg));
+  }
+  for (int k = 0; k < frag.reachingCount; ++k) {
+    const int i = frag.reaching[k];
+    sum = sh::addLightTerms(
+        sum, sh::spotLightContributionInCone(mat, frag.position, N, O, lights.spots[i],
+                                             lights.cones[i], cfg));
+  }
+  return sum;
+}
+
+// Whether the specular gate can change anything with the unit normal N: a light with specular
+// colour meets the surface from behind (N.L <= 0), where only one of the gates keeps its term.
+bool gateMayMatter(const ReadingLights& lights, const ShadedFragment& frag, const glm::vec3& N) {
+  const glm::vec3 none(0.0f);
+  if (lights.sunOn && lights.sun->specular != none &&
+      glm::dot(N, sh::safeNormalize(-lights.sun->direction, none)) <= 0.0f) {
+    return true;
+  }
+  for (int k = 0; k < frag.reachingCount; ++k) {
+    const sh::SpotLight& spot = lights.spots[frag.reaching[k]];
+    if (spot.specular != none &&
+        glm::dot(N, sh::safeNormalize(spot.position - frag.position, none)) <= 0.0f) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The linear readings: what the spot-ambient readings add to the frame's ambient term (every spot
+// of the rig: under two of them a spot lights outside its cone), then the colour of each
+// combination with a texture tint.
+void linearDeltas(const ReadingLights& lights, const sh::ShadingConfig& frame,
+                  const ShadedFragment& frag, ReadingValues& out) {
+  const sh::Material& mat = *frag.material;
+  glm::vec3 ambient[kSpotAmbientReadings] = {};
+  for (int i = 0; i < lights.spotCount; ++i) {
+    const sh::SpotReach reach =
+        sh::spotReachAt(frag.position, lights.spots[i], lights.cones[i], frame);
+    for (int w = 0; w < kSpotAmbientReadings; ++w) {
+      sh::ShadingConfig cfg = frame;
+      cfg.spotAmbient = w;
+      sh::LightTerms t = sh::noLight();
+      t.ambient = sh::spotAmbientTerm(mat, lights.spots[i], reach, cfg);
+      ambient[w] += sh::clampedTermsUnder(cfg, t).ambient;
+    }
+  }
+  const int own = linearReadingIndex({frame.spotAmbient, frame.textureTint});
+  for (int k = 0; k < kLinearReadingCount; ++k) {
+    if (k == own) {
+      out.delta[k] = glm::dvec3(0.0);
+      continue;
+    }
+    const LinearReading reading = linearReading(k);
+    sh::ShadingConfig cfg = frame;
+    cfg.spotAmbient = reading.spotAmbient;
+    cfg.textureTint = reading.textureTint;
+    sh::LightTerms terms = frag.terms;
+    terms.ambient += ambient[reading.spotAmbient] - ambient[frame.spotAmbient];
+    out.delta[k] = rgb(sh::composeColorUnder(mat, terms, frag.texel, cfg)) - glm::dvec3(frag.color);
+  }
+}
+
+}  // namespace
+
+void clearReadings(const glm::dvec3& color, ReadingValues& pixel) {
+  pixel.active = true;
+  for (glm::dvec3& d : pixel.delta) d = glm::dvec3(0.0);
+  for (glm::dvec3& d : pixel.local) d = glm::dvec3(0.0);
+  pixel.low = pixel.high = color;
+}
+
+// The local readings: the frame's colour with each combination of two-sided lighting (a back
+// face only), the other specular gate (where it can matter) and the other clamping (where a term
+// is above 1) changed; the bounds over all of them, and each reading changed alone.
+void fragmentReadings(const ReadingLights& lights, const sh::ShadingConfig& frame,
+                      const ShadedFragment& frag, ReadingValues& out) {
+  clearReadings(glm::dvec3(frag.color), out);
+  linearDeltas(lights, frame, frag, out);
+  const sh::Material& mat = *frag.material;
+  const glm::vec3 O = sh::observerDirection(frag.position);
+  const int sides = frag.frontFacing ? 1 : 2;
+  for (int side = 0; side < sides; ++side) {
+    const glm::vec3 N = sh::surfaceNormal(side == 0 ? frag.normal : -frag.normal);
+    const bool gateMatters = gateMayMatter(lights, frag, N);
+    for (int gate = 0; gate < 2; ++gate) {
+      if (gate == 1 && !gateMatters) continue;
+      sh::ShadingConfig cfg = frame;
+      cfg.specularGate = gate == 0 ? frame.specularGate : 1 - frame.specularGate;
+      cfg.clampTerms = 0;
+      const bool nominal = side == 0 && gate == 0;
+      const sh::LightTerms unclamped =
+          nominal && frame.clampTerms == 0 ? frag.terms : lightsUnder(lights, cfg, frag, N, O);
+      for (int clamped = 0; clamped < 2; ++clamped) {
+        if (clamped == 1 && largest(unclamped) <= 1.0f) continue;
+        cfg.clampTerms = clamped;
+        const bool sameClamp = clamped == frame.clampTerms;
+        if (nominal && sameClamp) continue;  // the frame's own colour
+        const sh::LightTerms terms =
+            clamped == 0 ? unclamped : lightsUnder(lights, cfg, frag, N, O);
+        const glm::dvec3 c = rgb(sh::composeColorUnder(mat, terms, frag.texel, cfg));
+        out.low = glm::min(out.low, c);
+        out.high = glm::max(out.high, c);
+        const glm::dvec3 delta = c - glm::dvec3(frag.color);
+        if (side == 1 && gate == 0 && sameClamp) {
+          out.local[static_cast<int>(LocalReading::TwoSided)] = delta;
+        } else if (side == 0 && gate == 1 && sameClamp) {
+          out.local[static_cast<int>(LocalReading::SpecularGate)] = delta;
+        } else if (nominal && !sameClamp) {
+          out.local[static_cast<int>(LocalReading::ClampedTerms)] = delta;
+        }
+      }
+    }
+  }
+}
+
+void blendReadings(const ReadingValues& fragment, const glm::dvec3& fragmentColor, double alpha,
+                   const glm::dvec3& pixelColor, ReadingValues& pixel) {
+  if (!pixel.active) clearReadings(pixelColor, pixel);
+  ReadingValues still;
+  if (!fragment.active) clearReadings(fragmentColor, still);
+  const ReadingValues& src = fragment.active ? fragment : still;
+  const auto mix = [&](const glm::dvec3& s, glm::dvec3& d) { d = alpha * s + (1.0 - alpha) * d; };
+  for (int k = 0; k < kLinearReadingCount; ++k) mix(src.delta[k], pixel.delta[k]);
+  for (int k = 0; k < kLocalReadingCount; ++k) mix(src.local[k], pixel.local[k]);
+  mix(src.low, pixel.low);
+  mix(src.high, pixel.high);
+}
+
+}  // namespace truelight::rt
