@@ -52,6 +52,23 @@ void BM_ReferenceFrameReused(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceFrameReused)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// The reused frame with the readings layers (rt_reference/readings.hpp), as check and gate
+// render each family of accepted readings.
+void BM_ReferenceFrameReadings(benchmark::State& state) {
+  const scenes::Scene& scene = streetScene();
+  const int camera = scene.findCamera("overview");
+  rt::ReferenceSettings settings;
+  settings.readingLayers = true;
+  const rt::ReferenceRenderer renderer(scene, settings);
+  images::LayeredImage image(1, 1);
+  renderer.render(camera, 1280, 720, image);
+  for (auto _ : state) {
+    renderer.render(camera, 1280, 720, image);
+    benchmark::DoNotOptimize(image.channelNames().data());
+  }
+}
+BENCHMARK(BM_ReferenceFrameReadings)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 // The three Embree scenes (opaque, shells, glass) of the frame.
 void BM_ReferenceBuild(benchmark::State& state) {
   const scenes::Scene& scene = streetScene();

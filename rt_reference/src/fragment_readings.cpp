@@ -55,15 +55,27 @@ bool gateMayMatter(const ReadingLights& lights, const ShadedFragment& frag, cons
 }
 
 // The linear readings: what the spot-ambient readings add to the frame's ambient term (every spot
-// of the rig: under two of them a spot lights outside its cone), then the colour of each
-// combination with a texture tint.
+// of the rig with ambient light: under two of them a spot lights outside its cone), then the
+// colour of each combination with a texture tint. A spot the frame left out (its cull) has a
+// cone factor of exactly 0 there; only its attenuation is computed, as spotReachAt computes it.
 void linearDeltas(const ReadingLights& lights, const sh::ShadingConfig& frame,
                   const ShadedFragment& frag, ReadingValues& out) {
   const sh::Material& mat = *frag.material;
   glm::vec3 ambient[kSpotAmbientReadings] = {};
+  int next = 0;  // into frag.reaching, in scene order as the rig
   for (int i = 0; i < lights.spotCount; ++i) {
-    const sh::SpotReach reach =
-        sh::spotReachAt(frag.position, lights.spots[i], lights.cones[i], frame);
+    const bool reaching = next < frag.reachingCount && frag.reaching[next] == i;
+    next += reaching ? 1 : 0;
+    if (lights.spots[i].ambient == glm::vec3(0.0f)) continue;
+    sh::SpotReach reach;
+    if (reaching) {
+      reach = sh::spotReachAt(frag.position, lights.spots[i], lights.cones[i], frame);
+    } else {
+      reach.L = glm::vec3(0.0f);
+      reach.coneFactor = 0.0f;
+      reach.attenuation =
+          sh::distanceAttenuation(glm::length(lights.spots[i].position - frag.position));
+    }
     for (int w = 0; w < kSpotAmbientReadings; ++w) {
       sh::ShadingConfig cfg = frame;
       cfg.spotAmbient = w;
@@ -98,14 +110,16 @@ void clearReadings(const glm::dvec3& color, ReadingValues& pixel) {
 }
 
 // The local readings: the frame's colour with each combination of two-sided lighting (a back
-// face only), the other specular gate (where it can matter) and the other clamping (where a term
-// is above 1) changed; the bounds over all of them, and each reading changed alone.
+// face only), the other specular gate (where it can matter) and the clamping levels (where a
+// term is above 1) changed; the bounds over all of them, and each reading changed alone (the
+// clamping to the course example's, each light's terms, or to none where the frame clamps).
 void fragmentReadings(const ReadingLights& lights, const sh::ShadingConfig& frame,
                       const ShadedFragment& frag, ReadingValues& out) {
   clearReadings(glm::dvec3(frag.color), out);
   linearDeltas(lights, frame, frag, out);
   const sh::Material& mat = *frag.material;
   const glm::vec3 O = sh::observerDirection(frag.position);
+  const int otherClamp = frame.clampTerms == sh::CLAMP_NONE ? sh::CLAMP_EACH_LIGHT : sh::CLAMP_NONE;
   const int sides = frag.frontFacing ? 1 : 2;
   for (int side = 0; side < sides; ++side) {
     const glm::vec3 N = sh::surfaceNormal(side == 0 ? frag.normal : -frag.normal);
@@ -114,26 +128,33 @@ void fragmentReadings(const ReadingLights& lights, const sh::ShadingConfig& fram
       if (gate == 1 && !gateMatters) continue;
       sh::ShadingConfig cfg = frame;
       cfg.specularGate = gate == 0 ? frame.specularGate : 1 - frame.specularGate;
-      cfg.clampTerms = 0;
+      cfg.clampTerms = sh::CLAMP_NONE;
       const bool nominal = side == 0 && gate == 0;
-      const sh::LightTerms unclamped =
-          nominal && frame.clampTerms == 0 ? frag.terms : lightsUnder(lights, cfg, frag, N, O);
-      for (int clamped = 0; clamped < 2; ++clamped) {
-        if (clamped == 1 && largest(unclamped) <= 1.0f) continue;
-        cfg.clampTerms = clamped;
-        const bool sameClamp = clamped == frame.clampTerms;
-        if (nominal && sameClamp) continue;  // the frame's own colour
-        const sh::LightTerms terms =
-            clamped == 0 ? unclamped : lightsUnder(lights, cfg, frag, N, O);
+      const sh::LightTerms unclamped = nominal && frame.clampTerms == sh::CLAMP_NONE
+                                           ? frag.terms
+                                           : lightsUnder(lights, cfg, frag, N, O);
+      // Clamping changes nothing where no sum of terms is above 1 (each light's terms are <= it).
+      const bool clampMatters = largest(unclamped) > 1.0f;
+      sh::LightTerms eachLight = unclamped;
+      if (clampMatters) {
+        cfg.clampTerms = sh::CLAMP_EACH_LIGHT;
+        eachLight = lightsUnder(lights, cfg, frag, N, O);
+      }
+      for (int level = sh::CLAMP_NONE; level <= sh::CLAMP_EACH_LIGHT_AND_SUMS; ++level) {
+        if (level != sh::CLAMP_NONE && !clampMatters) break;
+        if (nominal && level == frame.clampTerms) continue;  // the frame's own colour
+        cfg.clampTerms = level;
+        const sh::LightTerms& terms = level == sh::CLAMP_NONE ? unclamped : eachLight;
         const glm::dvec3 c = rgb(sh::composeColorUnder(mat, terms, frag.texel, cfg));
         out.low = glm::min(out.low, c);
         out.high = glm::max(out.high, c);
         const glm::dvec3 delta = c - glm::dvec3(frag.color);
-        if (side == 1 && gate == 0 && sameClamp) {
+        const bool frameClamp = level == frame.clampTerms;
+        if (side == 1 && gate == 0 && frameClamp) {
           out.local[static_cast<int>(LocalReading::TwoSided)] = delta;
-        } else if (side == 0 && gate == 1 && sameClamp) {
+        } else if (side == 0 && gate == 1 && frameClamp) {
           out.local[static_cast<int>(LocalReading::SpecularGate)] = delta;
-        } else if (nominal && !sameClamp) {
+        } else if (nominal && level == otherClamp) {
           out.local[static_cast<int>(LocalReading::ClampedTerms)] = delta;
         }
       }

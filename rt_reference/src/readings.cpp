@@ -97,7 +97,7 @@ std::string localReadingName(LocalReading reading, bool on) {
     case LocalReading::SpecularGate:
       return on ? "specular gated by its own dot product only" : "specular gated by N.L";
     case LocalReading::ClampedTerms:
-      return on ? "terms clamped to [0, 1]" : "terms unclamped";
+      return on ? "each light's terms clamped to [0, 1]" : "terms unclamped";
     case LocalReading::ClampedBlend:
       return on ? "colour clamped before blending" : "colour unclamped before blending";
   }

@@ -1540,10 +1540,12 @@ void validate(const scenes::Scene& scene, int camera, const ReferenceSettings& s
   }
   const auto inRange = [](int value, int last) { return value >= 0 && value <= last; };
   if (!inRange(settings.specularGate, 1) || !inRange(settings.celTerms, 2) ||
+      !inRange(settings.clampTerms, 2) ||
       !inRange(settings.spotAmbient, kSpotAmbientReadings - 1) ||
       !inRange(settings.textureTint, kTextureTintReadings - 1)) {
     throw std::invalid_argument("a reading out of range (specular gate " +
-                                std::to_string(settings.specularGate) + ", cel terms " +
+                                std::to_string(settings.specularGate) + ", clamped terms " +
+                                std::to_string(settings.clampTerms) + ", cel terms " +
                                 std::to_string(settings.celTerms) + ", spot ambient " +
                                 std::to_string(settings.spotAmbient) + ", texture tint " +
                                 std::to_string(settings.textureTint) + ")");
@@ -2124,22 +2126,72 @@ std::vector<float*> readingPlanesOf(images::LayeredImage& image,
   return planes;
 }
 
-// A pixel's readings layers; one that no reading changes has zero deltas and the bounds its colour.
-void writeReadings(const PixelResult& r, std::size_t index, const std::vector<float*>& planes) {
-  ReadingValues still;
-  if (!r.readings->active) clearReadings(rgbOf(r.color[0]), still);
-  const ReadingValues& v = r.readings->active ? *r.readings : still;
+// A pixel's readings layers through put(k, value), k in readingPlanesOf's order; one that no
+// reading changes has zero deltas and the bounds its colour.
+template <class Put>
+void readingValues(const PixelResult& r, const Put& put) {
+  const ReadingValues& v = *r.readings;
   std::size_t k = 0;
-  const auto put = [&](const glm::dvec3& c) {
-    for (int channel = 0; channel < 3; ++channel) {
-      planes[k++][index] = static_cast<float>(c[channel]);
-    }
+  const auto rgb = [&](const glm::dvec3& c) {
+    for (int channel = 0; channel < 3; ++channel) put(k++, static_cast<float>(c[channel]));
   };
-  for (const glm::dvec3& d : v.delta) put(d);
-  for (const glm::dvec3& d : v.local) put(d);
-  put(v.low);
-  put(v.high);
+  if (!v.active) {
+    for (int i = 0; i < 3 * (kLinearReadingCount + kLocalReadingCount); ++i) put(k++, 0.0f);
+    rgb(rgbOf(r.color[0]));
+    rgb(rgbOf(r.color[0]));
+    return;
+  }
+  for (const glm::dvec3& d : v.delta) rgb(d);
+  for (const glm::dvec3& d : v.local) rgb(d);
+  rgb(v.low);
+  rgb(v.high);
 }
+
+// The readings layers' values gathered strip by strip, as StripWriter gathers the others, and
+// written into their planes row by row: stored pixel by pixel, each into 63 planes, they took
+// longer than the rest of the frame.
+class ReadingStripWriter {
+ public:
+  ReadingStripWriter(const std::vector<float*>& planes, int width, int height)
+      : planes_(planes),
+        width_(width),
+        height_(height),
+        strip_(planes.size() * kTileH * kRowStride) {}
+
+  void collect(int x0, int y0, const std::array<PixelResult, kPacketSize>& results) {
+    const int slot = (x0 / kTileW) % kStripPackets;
+    for (int i = 0; i < kPacketSize; ++i) {
+      const std::size_t row = static_cast<std::size_t>(i / kTileW);
+      const std::size_t column = static_cast<std::size_t>(slot * kTileW + i % kTileW);
+      readingValues(results[i], [&](std::size_t k, float v) {
+        strip_[(k * kTileH + row) * kRowStride + column] = v;
+      });
+    }
+    if (slot == kStripPackets - 1 || x0 + kTileW >= width_) flush(x0 - slot * kTileW, y0);
+  }
+
+ private:
+  static constexpr int kStripPackets = 16;
+  static constexpr int kStripWidth = kStripPackets * kTileW;
+  // A row of the strip is 4 floats longer than its pixels: planes 1 KB apart would map a
+  // pixel's 63 values onto 4 of the first-level cache's 64 sets (measured: the frame 3.2x the
+  // frame without the readings layers, 2.3x with the padding).
+  static constexpr std::size_t kRowStride = kStripWidth + 4;
+
+  void flush(int x0, int y0) {
+    const int columns = std::min(kStripWidth, width_ - x0), rows = std::min(kTileH, height_ - y0);
+    for (std::size_t k = 0; k < planes_.size(); ++k) {
+      for (int y = 0; y < rows; ++y) {
+        std::copy_n(&strip_[(k * kTileH + static_cast<std::size_t>(y)) * kRowStride], columns,
+                    planes_[k] + static_cast<std::size_t>(y0 + y) * width_ + x0);
+      }
+    }
+  }
+
+  const std::vector<float*>& planes_;
+  int width_, height_;
+  std::vector<float> strip_;
+};
 
 // Per texture, per level: the greatest minus the least texel, channel by channel, and under
 // LINEAR filtering the neighbourhood spread table of the levels small enough.
@@ -2251,7 +2303,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   f.config.celTerms = settings.celTerms;
   f.config.spotAmbient = settings.spotAmbient;
   f.config.textureTint = settings.textureTint;
-  f.config.clampTerms = settings.clampTerms ? 1 : 0;
+  f.config.clampTerms = settings.clampTerms;
   f.config.twoSided = settings.twoSided ? 1 : 0;
   f.spotsEverywhere = settings.spotAmbient == sh::SPOT_AMBIENT_UNSCALED ||
                       settings.spotAmbient == sh::SPOT_AMBIENT_ATTENUATED;
@@ -2314,6 +2366,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
       worker.glassReadings.resize(kMaxCollectedHits);
     }
     StripWriter strip(planes, width, height);
+    ReadingStripWriter readingStrip(readingPlanes, width, height);
     std::array<glm::dvec4, kPacketSize> sum;
     for (int ty = r.begin(); ty != r.end(); ++ty) {
       const int y0 = ty * kTileH;
@@ -2321,11 +2374,7 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
         const int x0 = tx * kTileW;
         renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
         strip.collect(x0, y0, results);
-        if (!readingPlanes.empty()) {
-          forEachPixelOf(x0, y0, width, height, [&](int i, std::size_t index) {
-            writeReadings(results[i], index, readingPlanes);
-          });
-        }
+        if (!readingPlanes.empty()) readingStrip.collect(x0, y0, results);
         forEachPixelOf(x0, y0, width, height,
                        [&](int i, std::size_t index) { pixels[index] = results[i].ids; });
         if (!supersampled) continue;

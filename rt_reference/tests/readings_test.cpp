@@ -186,7 +186,7 @@ ReferenceSettings localReading(LocalReading reading) {
   ReferenceSettings settings;
   settings.twoSided = reading == LocalReading::TwoSided;
   settings.specularGate = reading == LocalReading::SpecularGate ? sh::SPECULAR_GATE_OWN : 0;
-  settings.clampTerms = reading == LocalReading::ClampedTerms;
+  settings.clampTerms = reading == LocalReading::ClampedTerms ? sh::CLAMP_EACH_LIGHT : 0;
   return settings;
 }
 
@@ -210,15 +210,16 @@ TEST(ReadingLayers, EachLocalReadingGivesItsRender) {
   }
 }
 
-// The bounds hold the frame rendered under every combination of the local readings.
+// The bounds hold the frame rendered under every combination of the local readings (the three
+// clamping levels).
 TEST(ReadingLayers, BoundsHoldEveryCombinationOfLocalReadings) {
   for (const View& v : views()) {
     const images::LayeredImage frame = render(v, withLayers());
-    for (int combination = 1; combination < 8; ++combination) {
+    for (int combination = 1; combination < 12; ++combination) {
       ReferenceSettings settings;
       settings.twoSided = (combination & 1) != 0;
       settings.specularGate = (combination & 2) != 0 ? sh::SPECULAR_GATE_OWN : 0;
-      settings.clampTerms = (combination & 4) != 0;
+      settings.clampTerms = combination / 4;
       const images::LayeredImage under = render(v, settings);
       long long outside = 0;
       for (std::size_t i = 0; i < static_cast<std::size_t>(kWidth) * kHeight; ++i) {

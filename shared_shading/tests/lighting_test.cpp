@@ -171,12 +171,13 @@ TEST(Guards, NothingIsNanOrInfiniteForDegenerateInputs) {
         mat.shininess = 10000.0f;
         sun.direction = L;
         // The default readings, and every one changed (docs/READINGS.md).
-        for (ShadingConfig cfg : {ShadingConfig{SPECULAR_PHONG, SPOT_OPENGL, 4,
-                                                SPECULAR_GATE_LAMBERT, CEL_SUN_DIFFUSE_SPECULAR,
-                                                SPOT_AMBIENT_CONE, TINT_AMBIENT_DIFFUSE, 0, 0},
-                                  ShadingConfig{SPECULAR_BLINN, SPOT_DIRECT3D, 0, SPECULAR_GATE_OWN,
-                                                CEL_SUN_DIFFUSE_COLOR, SPOT_AMBIENT_UNSCALED,
-                                                TINT_DIFFUSE_SPECULAR, 1, 1}}) {
+        for (ShadingConfig cfg :
+             {ShadingConfig{SPECULAR_PHONG, SPOT_OPENGL, 4, SPECULAR_GATE_LAMBERT,
+                            CEL_SUN_DIFFUSE_SPECULAR, SPOT_AMBIENT_CONE, TINT_AMBIENT_DIFFUSE, 0,
+                            0},
+              ShadingConfig{SPECULAR_BLINN, SPOT_DIRECT3D, 0, SPECULAR_GATE_OWN,
+                            CEL_SUN_DIFFUSE_COLOR, SPOT_AMBIENT_UNSCALED, TINT_DIFFUSE_SPECULAR,
+                            CLAMP_EACH_LIGHT_AND_SUMS, 1}}) {
           vec4 color = shadeFragment(mat, vec4(1.0f), O, N, sun, spots, 2, vec3(0.05f), cfg);
           ASSERT_TRUE(finite(color)) << "N " << N.x << "," << N.y << "," << N.z;
         }
@@ -372,12 +373,16 @@ TEST(Readings, TextureTintAndClampedTerms) {
     EXPECT_EQ(c.a, 0.25f);
   }
   cfg.textureTint = TINT_AMBIENT_DIFFUSE;
-  cfg.clampTerms = 1;
-  EXPECT_NEAR(composeColorUnder(mat, terms, tex, cfg).r, 0.1f + 0.3f + 1.0f, kEps);
-  // Each light's terms are clamped too.
+  // Each light's terms clamped (the course's example), then their sums too.
   DirectionalLight sun{vec3(2.0f), vec3(0.0f), vec3(0.0f), vec3(0, -1, 0)};
-  EXPECT_EQ(directionalLightContribution(mat, vec3(0, 1, 0), vec3(0, 1, 0), sun, cfg).ambient,
-            vec3(1.0f));
+  const vec3 up(0, 1, 0);
+  EXPECT_EQ(directionalLightContribution(mat, up, up, sun, cfg).ambient, vec3(2.0f));
+  cfg.clampTerms = CLAMP_EACH_LIGHT;
+  EXPECT_EQ(directionalLightContribution(mat, up, up, sun, cfg).ambient, vec3(1.0f));
+  EXPECT_NEAR(composeColorUnder(mat, terms, tex, cfg).r, 0.1f + 0.3f + 1.5f, kEps);
+  cfg.clampTerms = CLAMP_EACH_LIGHT_AND_SUMS;
+  EXPECT_EQ(directionalLightContribution(mat, up, up, sun, cfg).ambient, vec3(1.0f));
+  EXPECT_NEAR(composeColorUnder(mat, terms, tex, cfg).r, 0.1f + 0.3f + 1.0f, kEps);
 }
 
 TEST(Readings, TwoSidedReversesOnlyBackFaces) {

@@ -50,7 +50,7 @@ struct ReferenceSettings {
   int celTerms = 0;      // shading::CEL_SUN_*
   int spotAmbient = 0;   // shading::SPOT_AMBIENT_*
   int textureTint = 0;   // shading::TINT_*
-  bool clampTerms = false;
+  int clampTerms = 0;    // shading::CLAMP_*
   bool twoSided = false;
   // Also write the readings layers (readings.hpp): the frame under the other linear and local
   // readings. Not with a hypothesis.

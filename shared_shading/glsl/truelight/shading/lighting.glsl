@@ -35,6 +35,11 @@ SHADING_CONST(int, TINT_AMBIENT_DIFFUSE, 0);
 SHADING_CONST(int, TINT_DIFFUSE, 1);
 SHADING_CONST(int, TINT_AMBIENT_DIFFUSE_SPECULAR, 2);
 SHADING_CONST(int, TINT_DIFFUSE_SPECULAR, 3);
+// Which terms are clamped to [0, 1]: none, each light's (the course's example clamps each
+// reflection), or each light's and their sums.
+SHADING_CONST(int, CLAMP_NONE, 0);
+SHADING_CONST(int, CLAMP_EACH_LIGHT, 1);
+SHADING_CONST(int, CLAMP_EACH_LIGHT_AND_SUMS, 2);
 SHADING_CONST(float, kAttenuationStart, 7.0f);
 SHADING_CONST(float, kAttenuationEnd, 10.0f);
 // A vector whose largest component is below this has no usable direction. Far above the
@@ -54,7 +59,7 @@ struct ShadingConfig {
   int celTerms;       // CEL_SUN_*
   int spotAmbient;    // SPOT_AMBIENT_*
   int textureTint;    // TINT_*
-  int clampTerms;     // 1: each light's terms, and their sums, clamped to [0, 1]; 0: not
+  int clampTerms;     // CLAMP_*
   int twoSided;       // 1: back faces lit with their normal reversed (facingNormal); 0: not
 };
 
@@ -75,7 +80,7 @@ SHADING_FN ShadingConfig defaultShadingConfig() {
   cfg.celTerms = CEL_SUN_DIFFUSE_SPECULAR;
   cfg.spotAmbient = SPOT_AMBIENT_CONE;
   cfg.textureTint = TINT_AMBIENT_DIFFUSE;
-  cfg.clampTerms = 0;
+  cfg.clampTerms = CLAMP_NONE;
   cfg.twoSided = 0;
   return cfg;
 }
@@ -273,10 +278,9 @@ SHADING_FN float spotAmbientWeight(int reading, float coneFactor, float attenuat
   return coneFactor;
 }
 
-// The terms clamped to [0, 1] where cfg.clampTerms asks (the course's example clamps each
-// reflection); as given otherwise.
+// One light's terms clamped to [0, 1] where cfg.clampTerms asks; as given otherwise.
 SHADING_FN LightTerms clampedTermsUnder(IN(ShadingConfig) cfg, IN(LightTerms) terms) {
-  if (cfg.clampTerms == 0) {
+  if (cfg.clampTerms == CLAMP_NONE) {
     return terms;
   }
   LightTerms clamped;
@@ -427,11 +431,15 @@ SHADING_FN vec4 composeColor(IN(Material) mat, IN(LightTerms) terms, IN(vec4) te
   return vec4(rgb, texColor.a);
 }
 
-// composeColor under cfg's readings: the summed terms clamped to [0, 1] (cfg.clampTerms), the
-// texture on the terms cfg.textureTint names. The default is composeColor itself.
+// composeColor under cfg's readings: the summed terms clamped to [0, 1] under
+// CLAMP_EACH_LIGHT_AND_SUMS, the texture on the terms cfg.textureTint names. The default is
+// composeColor itself.
 SHADING_FN vec4 composeColorUnder(IN(Material) mat, IN(LightTerms) terms, IN(vec4) texColor,
                                   IN(ShadingConfig) cfg) {
-  LightTerms t = clampedTermsUnder(cfg, terms);
+  LightTerms t = terms;
+  if (cfg.clampTerms == CLAMP_EACH_LIGHT_AND_SUMS) {
+    t = clampedTermsUnder(cfg, terms);
+  }
   if (cfg.textureTint == TINT_AMBIENT_DIFFUSE) {
     return composeColor(mat, t, texColor);
   }
