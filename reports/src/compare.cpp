@@ -1,6 +1,7 @@
 #include "truelight/reports/compare.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include <tbb/parallel_for.h>
@@ -36,32 +37,77 @@ std::string channelOf(const char* layer, const std::string& c) {
   return std::string(layer) + "." + c;
 }
 
-// The reference's accepted colour interval per pixel and channel: its colour, widened to the
-// LOD range layers where it has them (a GL implementation may sample anywhere in between).
+// A reading's layer's plane for channel c (R, G or B), or none; throws BadImages where the
+// reference has no such layer.
+const float* readingPlane(const images::LayeredImage& reference, const std::string& layer, int c) {
+  if (layer.empty()) return nullptr;
+  const std::string name = layer + "." + kRgb[c];
+  if (!reference.hasChannel(name)) {
+    throw BadImages("the reference has no layer " + layer +
+                    " (a reading's layer: rendered with the readings layers?)");
+  }
+  return reference.channel(name).data();
+}
+
+// What the reference accepts at a pixel, channel by channel: its colour widened to its LOD
+// range layers (a GL implementation may sample anywhere in between) and to the reading's bounds,
+// moved by the reading's delta, then clamped to [0, 1] as an 8-bit framebuffer stores it.
+struct IntervalSources {
+  const float* color[3] = {};
+  const float* lodMin[3] = {};
+  const float* lodMax[3] = {};
+  const float* boundsMin[3] = {};
+  const float* boundsMax[3] = {};
+  const float* delta[3] = {};
+
+  IntervalSources(const images::LayeredImage& reference, const ReadingView& reading) {
+    const bool lod = reference.hasChannel(channelOf(images::layers::kColorLodMin, "R")) &&
+                     reference.hasChannel(channelOf(images::layers::kColorLodMax, "R"));
+    for (int c = 0; c < 3; ++c) {
+      color[c] = reference.channel(channelOf(images::layers::kColor, kRgb[c])).data();
+      if (lod) {
+        lodMin[c] = reference.channel(channelOf(images::layers::kColorLodMin, kRgb[c])).data();
+        lodMax[c] = reference.channel(channelOf(images::layers::kColorLodMax, kRgb[c])).data();
+      }
+      boundsMin[c] = readingPlane(reference, reading.boundsMin, c);
+      boundsMax[c] = readingPlane(reference, reading.boundsMax, c);
+      delta[c] = readingPlane(reference, reading.delta, c);
+    }
+  }
+
+  void at(int c, std::size_t q, float& lo, float& hi) const {
+    lo = hi = color[c][q];
+    if (lodMin[c]) {
+      lo = std::min({lo, lodMin[c][q], lodMax[c][q]});
+      hi = std::max({hi, lodMin[c][q], lodMax[c][q]});
+    }
+    if (boundsMin[c]) lo = std::min(lo, boundsMin[c][q]);
+    if (boundsMax[c]) hi = std::max(hi, boundsMax[c][q]);
+    if (delta[c]) {
+      lo += delta[c][q];
+      hi += delta[c][q];
+    }
+    lo = std::clamp(lo, 0.0f, 1.0f);
+    hi = std::clamp(hi, 0.0f, 1.0f);
+  }
+};
+
+// The reference's accepted colour interval per pixel and channel (IntervalSources::at).
 struct Intervals {
   std::array<images::Plane, 3> lo, hi;
 };
 
-Intervals referenceIntervals(const images::LayeredImage& reference) {
+Intervals referenceIntervals(const images::LayeredImage& reference, const ReadingView& reading) {
   Intervals out;
-  const bool lod = reference.hasChannel(channelOf(images::layers::kColorLodMin, "R")) &&
-                   reference.hasChannel(channelOf(images::layers::kColorLodMax, "R"));
+  const IntervalSources sources(reference, reading);
   const int w = reference.width();
+  const std::size_t n = static_cast<std::size_t>(w) * reference.height();
   for (int c = 0; c < 3; ++c) {
-    const auto& ref = reference.channel(channelOf(images::layers::kColor, kRgb[c]));
-    if (!lod) {
-      out.lo[c] = ref;
-      out.hi[c] = ref;
-      continue;
-    }
-    out.lo[c].resize(ref.size());
-    out.hi[c].resize(ref.size());
-    const auto& a = reference.channel(channelOf(images::layers::kColorLodMin, kRgb[c]));
-    const auto& b = reference.channel(channelOf(images::layers::kColorLodMax, kRgb[c]));
+    out.lo[c].resize(n);
+    out.hi[c].resize(n);
     forEachRowBlock(reference.height(), [&](int, int y0, int y1) {
       for (std::size_t i = std::size_t(y0) * w; i < std::size_t(y1) * w; ++i) {
-        out.lo[c][i] = std::min({ref[i], a[i], b[i]});
-        out.hi[c][i] = std::max({ref[i], a[i], b[i]});
+        sources.at(c, i, out.lo[c][i], out.hi[c][i]);
       }
     });
   }
@@ -75,15 +121,26 @@ struct Rgb {
     for (int k = 0; k < 3; ++k)
       c[k] = image.channel(channelOf(images::layers::kColor, kRgb[k])).data();
   }
+  explicit Rgb(const std::array<images::Plane, 4>& planes) {
+    for (int k = 0; k < 3; ++k) c[k] = planes[k].data();
+  }
 };
 
-float distanceToInterval(const Rgb& raster, std::size_t p, const Intervals& iv, std::size_t q) {
-  float worst = 0.0f;
+// The raster's colour as the framebuffer stores it; no finite value for a non-finite one.
+bool storedColor(const Rgb& raster, std::size_t p, float (&v)[3]) {
   for (int k = 0; k < 3; ++k) {
-    const float v = raster.c[k][p];
-    if (!std::isfinite(v)) return kNonFiniteError;
-    worst = std::max({worst, iv.lo[k][q] - v, v - iv.hi[k][q]});
+    v[k] = raster.c[k][p];
+    if (!std::isfinite(v[k])) return false;
+    v[k] = std::clamp(v[k], 0.0f, 1.0f);
   }
+  return true;
+}
+
+float distanceToInterval(const Rgb& raster, std::size_t p, const Intervals& iv, std::size_t q) {
+  float v[3];
+  if (!storedColor(raster, p, v)) return kNonFiniteError;
+  float worst = 0.0f;
+  for (int k = 0; k < 3; ++k) worst = std::max({worst, iv.lo[k][q] - v[k], v[k] - iv.hi[k][q]});
   return worst;
 }
 
@@ -164,15 +221,31 @@ struct Accumulator {
   }
 };
 
+// The reference's colour under the reading: its colour plus the reading's delta (RGBA; alpha as
+// it is).
+std::array<images::Plane, 4> colorUnder(const images::LayeredImage& reference,
+                                        const ReadingView& reading) {
+  std::array<images::Plane, 4> out;
+  for (int c = 0; c < 4; ++c) {
+    out[c] = reference.channel(channelOf(images::layers::kColor, c < 3 ? kRgb[c] : "A"));
+    const float* delta = c < 3 ? readingPlane(reference, reading.delta, c) : nullptr;
+    if (!delta) continue;
+    for (std::size_t i = 0; i < out[c].size(); ++i) out[c][i] += delta[i];
+  }
+  return out;
+}
+
 void addErrorLayers(ViewComparison& out, const images::LayeredImage& raster,
-                    const images::LayeredImage& reference, const float* mask) {
+                    const std::array<images::Plane, 4>& referenceColor, const float* mask) {
   images::LayeredImage& L = out.layers;
   const std::size_t n = static_cast<std::size_t>(out.width) * out.height;
   L.addLayer("raster", {"R", "G", "B", "A"});
   L.addLayer("reference", {"R", "G", "B", "A"});
-  for (const std::string c : {"R", "G", "B", "A"}) {
-    L.channel("raster." + c) = raster.channel(channelOf(images::layers::kColor, c));
-    L.channel("reference." + c) = reference.channel(channelOf(images::layers::kColor, c));
+  const char* rgba[4] = {"R", "G", "B", "A"};
+  for (int c = 0; c < 4; ++c) {
+    L.channel(std::string("raster.") + rgba[c]) =
+        raster.channel(channelOf(images::layers::kColor, rgba[c]));
+    L.channel(std::string("reference.") + rgba[c]) = referenceColor[c];
   }
   L.addLayer("diff", {"R", "G", "B"});
   L.addLayer("absdiff", {"R", "G", "B"});
@@ -400,10 +473,11 @@ std::array<float, 3> heatColor(float error) {
 }
 
 std::vector<float> neighbourhoodError(const images::LayeredImage& raster,
-                                      const images::LayeredImage& candidate) {
+                                      const images::LayeredImage& candidate,
+                                      const ReadingView& reading) {
   checkComparable(raster, candidate);
   const int w = raster.width(), h = raster.height();
-  const Intervals iv = referenceIntervals(candidate);
+  const Intervals iv = referenceIntervals(candidate, reading);
   const Rgb r(raster);
   std::vector<float> out(static_cast<std::size_t>(w) * h);
   forEachRowBlock(h, [&](int, int y0, int y1) {
@@ -415,8 +489,59 @@ std::vector<float> neighbourhoodError(const images::LayeredImage& raster,
   return out;
 }
 
+// The reference's mask where it has one (all stable where it has not).
+struct MaskOf {
+  std::vector<float> none;
+  const float* bits;
+  MaskOf(const images::LayeredImage& reference, std::size_t n) {
+    const std::string name = channelOf(images::layers::kMask, "bits");
+    if (!reference.hasChannel(name)) none.assign(n, 0.0f);
+    bits = none.empty() ? reference.channel(name).data() : none.data();
+  }
+  bool present() const { return none.empty(); }
+};
+
+bool passes(const images::LayeredImage& raster, const images::LayeredImage& reference,
+            const Thresholds& thresholds, const ReadingView& reading) {
+  checkComparable(raster, reference);
+  const int w = raster.width(), h = raster.height();
+  const MaskOf mask(reference, static_cast<std::size_t>(w) * h);
+  const Intervals iv = referenceIntervals(reference, reading);
+  ViewComparison counts;
+  const std::vector<char> extra =
+      supplementaryUnstable(reference, mask.bits, !mask.present(), iv, counts);
+  const Rgb r(raster);
+  std::atomic<bool> failed{false};
+  std::vector<std::array<long long, 2>> unstable(static_cast<std::size_t>(rowBlocks(h)));
+  forEachRowBlock(h, [&](int b, int y0, int y1) {
+    for (int y = y0; y < y1 && !failed.load(std::memory_order_relaxed); ++y) {
+      for (int x = 0; x < w; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * w + x;
+        if (mask.bits[p] == 0.0f && !extra[p]) {
+          if (distanceToInterval(r, p, iv, p) > thresholds.stableMaxError) failed = true;
+          continue;
+        }
+        ++unstable[b][0];
+        if (neighbourhoodDistance(r, x, y, w, h, iv) > thresholds.unstableTolerance) {
+          ++unstable[b][1];
+        }
+      }
+    }
+  });
+  if (failed) return false;
+  long long pixels = 0, over = 0;
+  for (const auto& u : unstable) {
+    pixels += u[0];
+    over += u[1];
+  }
+  // As compareViews: the fraction over the tolerance, 0 without unstable pixels.
+  const double fraction = pixels > 0 ? double(over) / pixels : 0.0;
+  return fraction <= thresholds.unstableMaxFraction;
+}
+
 ViewComparison compareViews(const images::LayeredImage& raster,
-                            const images::LayeredImage& reference, const Thresholds& thresholds) {
+                            const images::LayeredImage& reference, const Thresholds& thresholds,
+                            const ReadingView& reading) {
   checkComparable(raster, reference);
   ViewComparison out;
   out.width = raster.width();
@@ -426,16 +551,17 @@ ViewComparison compareViews(const images::LayeredImage& raster,
   const std::size_t n = static_cast<std::size_t>(w) * h;
 
   // The reference's mask and ids where it has them (all stable, all sky where it has not).
-  const std::string maskName = channelOf(images::layers::kMask, "bits");
-  const std::vector<float> noMask(reference.hasChannel(maskName) ? 0 : n, 0.0f);
-  const float* mask = noMask.empty() ? reference.channel(maskName).data() : noMask.data();
+  const MaskOf maskOf(reference, n);
+  const float* mask = maskOf.bits;
   const std::string idName = channelOf(images::layers::kObject, "id");
   const std::vector<float> noIds(reference.hasChannel(idName) ? 0 : n, -1.0f);
   const float* ids = noIds.empty() ? reference.channel(idName).data() : noIds.data();
 
-  const Intervals iv = referenceIntervals(reference);
-  const Rgb r(raster), f(reference);
-  const std::vector<char> extra = supplementaryUnstable(reference, mask, !noMask.empty(), iv, out);
+  const Intervals iv = referenceIntervals(reference, reading);
+  const std::array<images::Plane, 4> referenceColor = colorUnder(reference, reading);
+  const Rgb r(raster), f(referenceColor);
+  const std::vector<char> extra =
+      supplementaryUnstable(reference, mask, !maskOf.present(), iv, out);
   out.error.resize(n);
   // Per block of rows: the view's two sets, and both per object by id + 1 (the sky is -1; ids
   // are small indices into the scene's objects).
@@ -502,7 +628,7 @@ ViewComparison compareViews(const images::LayeredImage& raster,
                            : 1e9;
   out.pass = out.stable.max <= thresholds.stableMaxError &&
              out.unstable.fractionOver <= thresholds.unstableMaxFraction;
-  addErrorLayers(out, raster, reference, mask);
+  addErrorLayers(out, raster, referenceColor, mask);
   addAuxLayers(out, raster, reference);
   return out;
 }

@@ -94,6 +94,38 @@ std::string criterionOf(const std::string& h) {
   return "unknown";
 }
 
+ReadingVote voteReading(const images::LayeredImage& raster, const images::LayeredImage& reference,
+                        const ReadingView& view, const std::string& alternative, double tolerance) {
+  ReadingVote vote;
+  const std::size_t n = static_cast<std::size_t>(raster.width()) * raster.height();
+  const auto plane = [&](const std::string& layer, const char* c) -> const float* {
+    return layer.empty() ? nullptr : reference.channel(layer + "." + c).data();
+  };
+  const char* rgb[3] = {"R", "G", "B"};
+  const float *r[3], *f[3], *d[3], *a[3];
+  for (int k = 0; k < 3; ++k) {
+    r[k] = raster.channel(std::string("color.") + rgb[k]).data();
+    f[k] = reference.channel(std::string("color.") + rgb[k]).data();
+    d[k] = plane(view.delta, rgb[k]);
+    a[k] = plane(alternative, rgb[k]);
+  }
+  const auto stored = [](double v) { return std::clamp(v, 0.0, 1.0); };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(r[0][i] + r[1][i] + r[2][i])) continue;
+    double gap = 0.0, toFrame = 0.0, toAlternative = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double frame = f[k][i] + (d[k] ? d[k][i] : 0.0f);
+      const double other = stored(frame + a[k][i]), own = stored(frame), seen = stored(r[k][i]);
+      gap = std::max(gap, std::abs(other - own));
+      toFrame = std::max(toFrame, std::abs(seen - own));
+      toAlternative = std::max(toAlternative, std::abs(seen - other));
+    }
+    if (!(gap > tolerance) || std::min(toFrame, toAlternative) > 0.25 * tolerance) continue;
+    (toFrame <= toAlternative ? vote.frame : vote.alternative) += 1;
+  }
+  return vote;
+}
+
 std::string specularModelOf(const images::LayeredImage& raster, const images::LayeredImage& phong,
                             const images::LayeredImage& blinn) {
   long long nearPhong = 0, nearBlinn = 0;
@@ -190,7 +222,8 @@ Diagnosis diagnose(const images::LayeredImage& raster, const images::LayeredImag
       << sci(d.baseResidual) << "); look at pixels";
     for (const auto& p : d.worstPixels) s << " (" << p[0] << "," << p[1] << ")";
   }
-  s << ". Specular model: " << d.specularModel << ".";
+  s << ".";
+  if (d.specularModel != "undetermined") s << " Specular model: " << d.specularModel << ".";
   d.summary = s.str();
   return d;
 }

@@ -63,6 +63,7 @@ nlohmann::json toJson(const Diagnosis& d) {
                    {"explained", d.explained},
                    {"baseResidual", d.baseResidual},
                    {"specularModel", d.specularModel},
+                   {"reading", d.reading},
                    {"summary", d.summary}};
   j["ranked"] = nlohmann::json::array();
   for (const Candidate& c : d.ranked) {

@@ -179,6 +179,102 @@ TEST(Compare, DifferentSizesOrMissingChannelsAreRefused) {
   EXPECT_THROW(compareViews(noColor, grey(0.5f, true), Thresholds{}), BadImages);
 }
 
+// Colours are judged as the course's 8-bit framebuffer stores them: above 1 is 1 on both sides,
+// and the error layers keep the unclamped values.
+TEST(Compare, ColoursAboveOneAreJudgedAsTheFramebufferStoresThem) {
+  const ViewComparison c = compareViews(grey(1.3f, false), grey(1.7f, true), Thresholds{});
+  EXPECT_TRUE(c.pass);
+  EXPECT_EQ(c.stable.max, 0.0);
+  EXPECT_FLOAT_EQ(c.layers.channel("reference.R")[at(2, 2)], 1.7f);
+  EXPECT_NEAR(c.layers.channel("diff.G")[at(2, 2)], -0.4f, 1e-6f);
+  // Below 1 a difference is still one.
+  const ViewComparison below = compareViews(grey(0.99f, false), grey(1.7f, true), Thresholds{});
+  EXPECT_FALSE(below.pass);
+  EXPECT_NEAR(below.stable.max, 0.01, 1e-6);
+  EXPECT_FLOAT_EQ(below.stable.maxReference[0], 1.7f);
+}
+
+// A reference with a reading's layers: a delta moves its colour and interval, bounds widen it.
+images::LayeredImage withReading(float delta, float low, float high) {
+  images::LayeredImage reference = grey(0.5f, true);
+  for (const char* layer : {"delta", "low", "high"}) reference.addLayer(layer, {"R", "G", "B"});
+  for (const char* c : {".R", ".G", ".B"}) {
+    auto fill = [&](const char* layer, float v) {
+      auto& plane = reference.channel(std::string(layer) + c);
+      std::fill(plane.begin(), plane.end(), v);
+    };
+    fill("delta", delta);
+    fill("low", low);
+    fill("high", high);
+  }
+  return reference;
+}
+
+TEST(Compare, AReadingsDeltaMovesTheColourAndItsBoundsWidenIt) {
+  const images::LayeredImage reference = withReading(0.2f, 0.3f, 0.5f);
+  const images::LayeredImage raster = grey(0.7f, false);
+  EXPECT_FALSE(compareViews(raster, reference, Thresholds{}).pass);
+  const ViewComparison moved = compareViews(raster, reference, Thresholds{}, {"delta", "", ""});
+  EXPECT_TRUE(moved.pass);
+  EXPECT_NEAR(moved.layers.channel("reference.B")[at(1, 1)], 0.7f, 1e-6f);
+  EXPECT_FALSE(compareViews(grey(0.5f, false), reference, Thresholds{}, {"delta", "", ""}).pass);
+  // Bounds 0.3 .. 0.5 (then moved by 0.2: 0.5 .. 0.7) accept 0.55 only with the delta.
+  const images::LayeredImage between = grey(0.55f, false);
+  EXPECT_FALSE(compareViews(between, reference, Thresholds{}, {"", "", ""}).pass);
+  EXPECT_TRUE(compareViews(between, reference, Thresholds{}, {"delta", "low", "high"}).pass);
+  EXPECT_TRUE(compareViews(grey(0.35f, false), reference, Thresholds{}, {"", "low", "high"}).pass);
+  EXPECT_THROW(compareViews(raster, reference, Thresholds{}, {"absent", "", ""}), BadImages);
+}
+
+// passes is compareViews(...).pass, on stable and unstable pixels, over and under each threshold.
+TEST(Compare, PassesAgreesWithCompareViews) {
+  const images::LayeredImage reference = withReading(0.1f, 0.45f, 0.5f);
+  for (float value : {0.3f, 0.45f, 0.5f, 0.5005f, 0.502f, 0.6f, 0.6005f, 0.61f, 1.5f}) {
+    for (int unstableColumns : {0, 1, 3}) {
+      images::LayeredImage ref = reference;
+      for (int y = 0; y < kH; ++y) {
+        for (int x = 0; x < unstableColumns; ++x) {
+          ref.channel("mask.bits")[at(x, y)] = float(images::layers::mask::kEdge);
+        }
+      }
+      images::LayeredImage raster = grey(0.5f, false);
+      for (const char* c : {"color.R", "color.G", "color.B"}) raster.channel(c)[at(0, 2)] = value;
+      for (const ReadingView& view :
+           {ReadingView{}, ReadingView{"delta", "", ""}, ReadingView{"delta", "low", "high"}}) {
+        EXPECT_EQ(passes(raster, ref, Thresholds{}, view),
+                  compareViews(raster, ref, Thresholds{}, view).pass)
+            << value << " " << unstableColumns << " " << view.delta << view.boundsMin;
+      }
+    }
+  }
+}
+
+TEST(Diagnosis, VoteCountsThePixelsWhereTheReadingsDiffer) {
+  images::LayeredImage reference = withReading(0.0f, 0.0f, 0.0f);
+  reference.addLayer("other", {"R", "G", "B"});
+  images::LayeredImage raster = grey(0.5f, false);
+  // Four pixels where the other reading is 0.2 brighter: the raster follows it on two, the frame
+  // on one, neither on the fourth (0.6).
+  for (int x : {1, 2, 3, 4}) {
+    for (const char* c : {"R", "G", "B"})
+      reference.channel(std::string("other.") + c)[at(x, 0)] = 0.2f;
+  }
+  for (int x : {1, 2}) {
+    for (const char* c : {"color.R", "color.G", "color.B"}) raster.channel(c)[at(x, 0)] = 0.7f;
+  }
+  for (const char* c : {"color.R", "color.G", "color.B"}) raster.channel(c)[at(4, 0)] = 0.6f;
+  ReadingVote vote = voteReading(raster, reference, {}, "other", 1e-3);
+  EXPECT_EQ(vote.alternative, 2);
+  EXPECT_EQ(vote.frame, 1);
+  // Where the two are the same once clamped (both above 1), nothing tells.
+  for (const char* c : {"color.R", "color.G", "color.B"}) {
+    auto& plane = reference.channel(c);
+    std::fill(plane.begin(), plane.end(), 1.5f);
+  }
+  vote = voteReading(grey(1.5f, false), reference, {}, "other", 1e-3);
+  EXPECT_EQ(vote.alternative + vote.frame, 0);
+}
+
 TEST(Heat, BlackAtZeroRedNearOneWhiteAbove) {
   EXPECT_EQ(heatColor(0.0f), (std::array<float, 3>{0, 0, 0}));
   EXPECT_EQ(heatColor(2.0f), (std::array<float, 3>{1, 1, 1}));

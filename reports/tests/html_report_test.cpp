@@ -60,8 +60,13 @@ TEST(HtmlReport, OpensFromDiskInHeadlessChromium) {
     v.comparison =
         compareViews(gradient(false, k == 0 ? 0.0f : 0.2f), gradient(true, 0.0f), Thresholds{});
     if (k == 1)
-      v.diagnosis = {true, 0.1,     {{"no-attenuation", "E11 spot", 0.0}},
-                     true, "Phong", "most likely no-attenuation",
+      v.diagnosis = {true,
+                     0.1,
+                     {{"no-attenuation", "E11 spot", 0.0}},
+                     true,
+                     "Phong",
+                     "Phong; one-sided lighting",
+                     "most likely no-attenuation",
                      {}};
     writeViewFiles(dir / "report", v);
   }

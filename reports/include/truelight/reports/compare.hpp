@@ -77,16 +77,36 @@ struct ViewComparison {
 // The colour channel names a render must have to be compared.
 const std::vector<std::string>& colorChannels();
 
+// Which of the reference's colours the raster is judged against (docs/READINGS.md): its colour,
+// plus a delta layer where another reading changes it by a known amount (exactly, everywhere),
+// and widened to bounds layers where readings differ on known pixels. Layers are R, G, B; an
+// empty name is none.
+struct ReadingView {
+  std::string delta;
+  std::string boundsMin, boundsMax;
+};
+
 // Compares a raster render with a reference render of the same size (render_layers.hpp). The
-// reference's mask.bits, colorLodMin/Max and the auxiliary layers are used where present.
-// Throws BadImages for different sizes or missing colour channels.
+// reference's mask.bits, colorLodMin/Max and the auxiliary layers are used where present, and
+// the layers `reading` names. Colours are judged as the course's 8-bit framebuffer stores them,
+// clamped to [0, 1] on both sides (a colour above 1 shows as 1 on the student's screen); the
+// error layers and the statistics' colours keep the unclamped values. Throws BadImages for
+// different sizes or missing colour channels (or a layer `reading` names).
 ViewComparison compareViews(const images::LayeredImage& raster,
-                            const images::LayeredImage& reference, const Thresholds& thresholds);
+                            const images::LayeredImage& reference, const Thresholds& thresholds,
+                            const ReadingView& reading = {});
+
+// compareViews(...).pass without the error layers and the statistics, and returning as soon as
+// a stable pixel fails: for trying many readings.
+bool passes(const images::LayeredImage& raster, const images::LayeredImage& reference,
+            const Thresholds& thresholds, const ReadingView& reading = {});
 
 // The residual of a candidate explanation: the mean over every pixel of the neighbourhood
-// colour error between `raster` and `candidate` (0: the candidate explains the image).
+// colour error between `raster` and `candidate` (0: the candidate explains the image), clamped
+// as compareViews clamps.
 std::vector<float> neighbourhoodError(const images::LayeredImage& raster,
-                                      const images::LayeredImage& candidate);
+                                      const images::LayeredImage& candidate,
+                                      const ReadingView& reading = {});
 
 // Two images cannot be compared; the message says why.
 class BadImages : public images::ImageIoError {

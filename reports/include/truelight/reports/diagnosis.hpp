@@ -20,10 +20,13 @@ struct Candidate {
 
 struct Diagnosis {
   bool ran = false;
-  double baseResidual = 0.0;                    // the same measure against the correct reference
-  std::vector<Candidate> ranked;                // best first
-  bool explained = false;                       // the best candidate explains the failure
-  std::string specularModel;                    // "Phong", "Blinn" or "undetermined"
+  double baseResidual = 0.0;      // the same measure against the correct reference
+  std::vector<Candidate> ranked;  // best first
+  bool explained = false;         // the best candidate explains the failure
+  std::string specularModel;      // "Phong", "Blinn" or "undetermined"
+  // The accepted reading (docs/READINGS.md) the view was judged under, for people; where none
+  // matches, the nearest one, which the hypotheses were rendered under.
+  std::string reading;
   std::string summary;                          // one sentence for people
   std::vector<std::array<int, 2>> worstPixels;  // where to look when nothing explains it
 };
@@ -43,6 +46,16 @@ using HypothesisRenderer = std::function<images::LayeredImage(const std::string&
 Diagnosis diagnose(const images::LayeredImage& raster, const images::LayeredImage& reference,
                    const ViewComparison& comparison, const std::vector<std::string>& hypotheses,
                    const HypothesisRenderer& render, const Thresholds& thresholds);
+
+// Which of two readings a raster follows where they differ: the pixels where the reference's
+// colour under `view` and that colour plus the layer `alternative` (R, G, B), both clamped as
+// compareViews clamps, differ by more than `tolerance` (the stable pixels' threshold) and one of
+// them is within a quarter of it of the raster, counted by the nearer.
+struct ReadingVote {
+  long long frame = 0, alternative = 0;
+};
+ReadingVote voteReading(const images::LayeredImage& raster, const images::LayeredImage& reference,
+                        const ReadingView& view, const std::string& alternative, double tolerance);
 
 // Phong or Blinn, from the pixels where the Phong and Blinn references differ by more than 0.01
 // and one of them is within 0.01 of the raster: the one the raster is nearer on most of them;
