@@ -324,11 +324,11 @@ void addFragmentCases(std::vector<Case>& cases, Random& random, const TestLighti
   // The same kind of fragments under every accepted reading (docs/READINGS.md), the faces
   // front and back: the readings' index arithmetic walks all their combinations.
   const std::size_t first = cases.size() - 6000;
-  for (int i = 0; i < 4608; ++i) {
+  for (int i = 0; i < 3456; ++i) {
     Case c = cases[first + static_cast<std::size_t>(i)];
-    c.pc.reading = ivec4(i % 2, (i / 2) % 3, (i / 6) % 4, (i / 24) % 4);
-    c.pc.facing = ivec4((i / 96) % 3, (i / 288) % 2, (i / 576) % 2, 0);
-    c.pc.mode.w = (i / 1152) % 2 == 0 ? kDefaultCelLevels : c.pc.mode.w;
+    c.pc.reading = ivec4(i % 3, (i / 3) % 3, (i / 9) % 4, (i / 36) % 4);
+    c.pc.facing = ivec4((i / 144) % 3, (i / 432) % 2, (i / 864) % 2, 0);
+    c.pc.mode.w = (i / 1728) % 2 == 0 ? kDefaultCelLevels : c.pc.mode.w;
     c.nearThreshold = fragmentNearThreshold(c.pc, lighting);
     cases.push_back(c);
   }

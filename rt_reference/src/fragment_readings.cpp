@@ -36,9 +36,9 @@ sh::LightTerms lightsUnder(const ReadingLights& lights, const sh::ShadingConfig&
   return sum;
 }
 
-// Whether the specular gate can change anything with the unit normal N: a light with specular
-// colour meets the surface from behind (N.L <= 0), where only one of the gates keeps its term.
-bool gateMayMatter(const ReadingLights& lights, const ShadedFragment& frag, const glm::vec3& N) {
+// Whether the N.L gate and the model's own can differ with the unit normal N: a light with
+// specular colour meets the surface from behind (N.L <= 0), where only one of them keeps its term.
+bool behindMayMatter(const ReadingLights& lights, const ShadedFragment& frag, const glm::vec3& N) {
   const glm::vec3 none(0.0f);
   if (lights.sunOn && lights.sun->specular != none &&
       glm::dot(N, sh::safeNormalize(-lights.sun->direction, none)) <= 0.0f) {
@@ -52,6 +52,42 @@ bool gateMayMatter(const ReadingLights& lights, const ShadedFragment& frag, cons
     }
   }
   return false;
+}
+
+// Whether the banded-diffuse gate can differ from the N.L gate with the unit normal N: the sun has
+// specular light and meets the surface in front (N.L > 0) where its banded diffuse term is 0.
+bool bandsMayMatter(const ReadingLights& lights, const sh::ShadingConfig& frame,
+                    const ShadedFragment& frag, const glm::vec3& N) {
+  const glm::vec3 none(0.0f);
+  if (!lights.sunOn || lights.sun->specular == none || frame.celLevels <= 0) return false;
+  const float lambert = sh::lambertFactor(N, sh::safeNormalize(-lights.sun->direction, none));
+  if (!(lambert > 0.0f)) return false;
+  if (frame.celTerms == sh::CEL_SUN_DIFFUSE_COLOR) {
+    return sh::celQuantizeColor(lambert * lights.sun->diffuse * frag.material->diffuse,
+                                frame.celLevels) == none;
+  }
+  return sh::celQuantize(lambert, frame.celLevels) <= 0.0f;
+}
+
+// The gates other than the frame's whose terms can differ from the frame's with the unit normal
+// N; returns how many.
+int otherGates(const ReadingLights& lights, const sh::ShadingConfig& frame,
+               const ShadedFragment& frag, const glm::vec3& N, int (&gates)[2]) {
+  const bool behind = behindMayMatter(lights, frag, N);
+  const bool bands = bandsMayMatter(lights, frame, frag, N);
+  int count = 0;
+  for (const int gate :
+       {sh::SPECULAR_GATE_LAMBERT, sh::SPECULAR_GATE_OWN, sh::SPECULAR_GATE_BANDED_DIFFUSE}) {
+    if (gate == frame.specularGate) continue;
+    // The pair's difference: behind the surface (the own gate and either other), in front
+    // where the bands leave no diffuse light (the banded gate and either other).
+    const bool ownInPair =
+        gate == sh::SPECULAR_GATE_OWN || frame.specularGate == sh::SPECULAR_GATE_OWN;
+    const bool bandedInPair = gate == sh::SPECULAR_GATE_BANDED_DIFFUSE ||
+                              frame.specularGate == sh::SPECULAR_GATE_BANDED_DIFFUSE;
+    if ((ownInPair && behind) || (bandedInPair && bands)) gates[count++] = gate;
+  }
+  return count;
 }
 
 // The linear readings: what the spot-ambient readings add to the frame's ambient term (every spot
@@ -120,16 +156,22 @@ void fragmentReadings(const ReadingLights& lights, const sh::ShadingConfig& fram
   const sh::Material& mat = *frag.material;
   const glm::vec3 O = sh::observerDirection(frag.position);
   const int otherClamp = frame.clampTerms == sh::CLAMP_NONE ? sh::CLAMP_EACH_LIGHT : sh::CLAMP_NONE;
+  // The gate named alone: the model's own, or where the frame has it, N.L's.
+  const int otherGate = frame.specularGate == sh::SPECULAR_GATE_OWN ? sh::SPECULAR_GATE_LAMBERT
+                                                                    : sh::SPECULAR_GATE_OWN;
   const int sides = frag.frontFacing ? 1 : 2;
   for (int side = 0; side < sides; ++side) {
     const glm::vec3 N = sh::surfaceNormal(side == 0 ? frag.normal : -frag.normal);
-    const bool gateMatters = gateMayMatter(lights, frag, N);
-    for (int gate = 0; gate < 2; ++gate) {
-      if (gate == 1 && !gateMatters) continue;
+    int gates[3] = {frame.specularGate, 0, 0};
+    int others[2];
+    const int count = otherGates(lights, frame, frag, N, others);
+    for (int k = 0; k < count; ++k) gates[k + 1] = others[k];
+    for (int g = 0; g <= count; ++g) {
+      const int gate = gates[g];
       sh::ShadingConfig cfg = frame;
-      cfg.specularGate = gate == 0 ? frame.specularGate : 1 - frame.specularGate;
+      cfg.specularGate = gate;
       cfg.clampTerms = sh::CLAMP_NONE;
-      const bool nominal = side == 0 && gate == 0;
+      const bool nominal = side == 0 && g == 0;
       const sh::LightTerms unclamped = nominal && frame.clampTerms == sh::CLAMP_NONE
                                            ? frag.terms
                                            : lightsUnder(lights, cfg, frag, N, O);
@@ -150,9 +192,9 @@ void fragmentReadings(const ReadingLights& lights, const sh::ShadingConfig& fram
         out.high = glm::max(out.high, c);
         const glm::dvec3 delta = c - glm::dvec3(frag.color);
         const bool frameClamp = level == frame.clampTerms;
-        if (side == 1 && gate == 0 && frameClamp) {
+        if (side == 1 && g == 0 && frameClamp) {
           out.local[static_cast<int>(LocalReading::TwoSided)] = delta;
-        } else if (side == 0 && gate == 1 && frameClamp) {
+        } else if (side == 0 && gate == otherGate && frameClamp) {
           out.local[static_cast<int>(LocalReading::SpecularGate)] = delta;
         } else if (nominal && level == otherClamp) {
           out.local[static_cast<int>(LocalReading::ClampedTerms)] = delta;

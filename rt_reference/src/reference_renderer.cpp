@@ -1539,7 +1539,7 @@ void validate(const scenes::Scene& scene, int camera, const ReferenceSettings& s
                                 std::to_string(scene.cameras.size()) + " cameras of the scene");
   }
   const auto inRange = [](int value, int last) { return value >= 0 && value <= last; };
-  if (!inRange(settings.specularGate, 1) || !inRange(settings.celTerms, 2) ||
+  if (!inRange(settings.specularGate, 2) || !inRange(settings.celTerms, 2) ||
       !inRange(settings.clampTerms, 2) ||
       !inRange(settings.spotAmbient, kSpotAmbientReadings - 1) ||
       !inRange(settings.textureTint, kTextureTintReadings - 1)) {

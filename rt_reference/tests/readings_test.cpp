@@ -211,15 +211,15 @@ TEST(ReadingLayers, EachLocalReadingGivesItsRender) {
 }
 
 // The bounds hold the frame rendered under every combination of the local readings (the three
-// clamping levels).
+// gates, the three clamping levels).
 TEST(ReadingLayers, BoundsHoldEveryCombinationOfLocalReadings) {
   for (const View& v : views()) {
     const images::LayeredImage frame = render(v, withLayers());
-    for (int combination = 1; combination < 12; ++combination) {
+    for (int combination = 1; combination < 18; ++combination) {
       ReferenceSettings settings;
       settings.twoSided = (combination & 1) != 0;
-      settings.specularGate = (combination & 2) != 0 ? sh::SPECULAR_GATE_OWN : 0;
-      settings.clampTerms = combination / 4;
+      settings.specularGate = (combination / 2) % 3;
+      settings.clampTerms = combination / 6;
       const images::LayeredImage under = render(v, settings);
       long long outside = 0;
       for (std::size_t i = 0; i < static_cast<std::size_t>(kWidth) * kHeight; ++i) {

@@ -294,6 +294,24 @@ TEST(Readings, SpecularGateOwnKeepsTheTermBehindTheSurface) {
   EXPECT_EQ(specularFactorUnder(cfg, N, fromUp(100.0f), fromUp(100.0f), 2.0f), 0.0f);
 }
 
+// The sun at N.L = 0.17 (below the first of 4 bands) with its highlight at O: gated by the banded
+// diffuse term, the specular term is 0 there.
+TEST(Readings, BandedDiffuseGateDropsTheSunsHighlightBelowTheFirstBand) {
+  Material mat{vec3(0.0f), vec3(0.0f), vec3(1.0f), vec3(1.0f), 1.0f};
+  const vec3 N(0, 1, 0), L = fromUp(80.0f);
+  DirectionalLight sun{vec3(0.0f), vec3(1.0f), vec3(1.0f), -L};
+  ShadingConfig cfg = defaultShadingConfig();
+  const vec3 O = reflect(-L, N);
+  EXPECT_EQ(directionalLightContribution(mat, N, O, sun, cfg).diffuse, vec3(0.0f));
+  EXPECT_GT(directionalLightContribution(mat, N, O, sun, cfg).specular.x, 0.5f);
+  cfg.specularGate = SPECULAR_GATE_BANDED_DIFFUSE;
+  EXPECT_EQ(directionalLightContribution(mat, N, O, sun, cfg).specular, vec3(0.0f));
+  // Above the first band it keeps its highlight.
+  sun.direction = -fromUp(60.0f);
+  EXPECT_GT(directionalLightContribution(mat, N, reflect(fromUp(-60.0f), N), sun, cfg).specular.x,
+            0.0f);
+}
+
 TEST(Readings, SpecularFactorUnderTheDefaultGateIsSpecularFactor) {
   const vec3 N0(0, 1, 0);
   std::mt19937 engine(27u);

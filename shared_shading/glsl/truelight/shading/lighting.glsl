@@ -16,10 +16,12 @@ SHADING_CONST(int, SPOT_DIRECT3D, 1);
 SHADING_CONST(int, kDefaultCelLevels, 4);
 // The accepted readings of the points the TP2 statement leaves open (docs/READINGS.md). Each is
 // a member of ShadingConfig; 0 is the reference's default everywhere.
-// Which specular terms are 0: where N.L <= 0 (the course's example) or only where the model's own
-// dot product is <= 0.
+// Which specular terms are 0: where N.L <= 0 (the course's example), only where the model's own
+// dot product is <= 0, or where the light's diffuse term is 0 after its cel bands (the sun's is 0
+// up to N.L = 1 / levels; a spot's, without bands, where N.L <= 0).
 SHADING_CONST(int, SPECULAR_GATE_LAMBERT, 0);
 SHADING_CONST(int, SPECULAR_GATE_OWN, 1);
+SHADING_CONST(int, SPECULAR_GATE_BANDED_DIFFUSE, 2);
 // What the cel bands quantize: the sun's diffuse and specular factors, its diffuse factor only,
 // or its diffuse colour channel by channel (the course's example bands its reflected diffuse).
 SHADING_CONST(int, CEL_SUN_DIFFUSE_SPECULAR, 0);
@@ -201,7 +203,8 @@ SHADING_FN float specularFactor(int model, IN(vec3) N, IN(vec3) L, IN(vec3) O, f
 }
 
 // The specular factor of cfg's model under its gate: SPECULAR_GATE_OWN keeps the term where
-// N.L <= 0 as long as the model's own dot product is > 0.
+// N.L <= 0 as long as the model's own dot product is > 0. (SPECULAR_GATE_BANDED_DIFFUSE is
+// SPECULAR_GATE_LAMBERT here; directionalLightContribution adds the sun's bands.)
 SHADING_FN float specularFactorUnder(IN(ShadingConfig) cfg, IN(vec3) N, IN(vec3) L, IN(vec3) O,
                                      float shininess) {
   if (cfg.specularGate == SPECULAR_GATE_OWN) {
@@ -321,6 +324,11 @@ SHADING_FN LightTerms directionalLightContribution(IN(Material) mat, IN(vec3) N,
     terms.diffuse = celQuantizeColor(terms.diffuse, cfg.celLevels);
   }
   terms.specular = specFactor * sun.specular * mat.specular;
+  bool noDiffuse =
+      cfg.celTerms == CEL_SUN_DIFFUSE_COLOR ? terms.diffuse == vec3(0.0f) : diffuseFactor <= 0.0f;
+  if (cfg.specularGate == SPECULAR_GATE_BANDED_DIFFUSE && noDiffuse) {
+    terms.specular = vec3(0.0f);
+  }
   return clampedTermsUnder(cfg, terms);
 }
 
