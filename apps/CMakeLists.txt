@@ -7,6 +7,7 @@ add_executable(truelight
   compare_command.cpp
   check_command.cpp
   gate_command.cpp
+  reading_search.cpp
   scene_commands.cpp
   sweep_command.cpp
   view_command.cpp)

@@ -1,11 +1,13 @@
 #include "check_command.hpp"
 
+#include <malloc.h>
+
 #include <chrono>
 #include <iostream>
 #include <memory>
 
 #include "exit_codes.hpp"
-#include "render_rt.hpp"
+#include "reading_search.hpp"
 #include "truelight/reports/suite.hpp"
 #include "truelight/reports/thresholds.hpp"
 #include "truelight/rt_reference/hypothesis.hpp"
@@ -16,11 +18,11 @@ namespace truelight::apps {
 namespace {
 
 // The hypotheses worth rendering for a scene: every one rt_reference knows, with cel-levels-N
-// written for the neighbouring band counts.
+// written for the neighbouring band counts. Not blinn: Blinn is a reading (the search renders it).
 std::vector<std::string> hypothesesToTry() {
   std::vector<std::string> out;
   for (const std::string& name : rt::hypothesisNames()) {
-    if (name == "none") continue;
+    if (name == "none" || name == "blinn") continue;
     if (name.find("-N") != std::string::npos) {
       for (const int n : {2, 3, 5, 8})
         out.push_back(name.substr(0, name.size() - 1) + std::to_string(n));
@@ -64,6 +66,7 @@ int runCheck(const CheckOptions& o) {
   reports::writeReport(o.out, {view}, settings.thresholds, "truelight check " + scene.name,
                        copyReportSweep(sweep, o.out));
   std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
+  std::cout << "  reading: " << view.diagnosis.reading << "\n";
   if (!view.comparison.pass) std::cout << "  diagnosis: " << view.diagnosis.summary << "\n";
   std::cout << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
   return view.comparison.pass ? kExitSuccess : kExitComparisonFailed;
@@ -89,13 +92,17 @@ reports::SweepSection copyReportSweep(const ReportSweep& sweep,
 reports::ViewResult checkView(const scenes::Scene& scene, int camera, const CheckSettings& settings,
                               const std::filesystem::path& outDir) {
   const auto start = std::chrono::steady_clock::now();
+  // A view's planes (about 200 of 0.9 MB at 640x360, the readings layers included: below the
+  // size PlaneAllocator maps itself) taken from the heap again for the next view. renderWithGl's
+  // M_TRIM_THRESHOLD turns glibc's dynamic mmap threshold off, and at its default (128 KB) every
+  // plane was mapped, zeroed by the kernel and unmapped again.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   RenderRequest request;
   request.scene = scene;
   request.camera = camera;
   request.width = settings.width;
   request.height = settings.height;
   const images::LayeredImage raster = renderWithGl(request, settings.gl);
-  const images::LayeredImage reference = renderWithReference(request, RtRenderSettings{});
 
   reports::ViewResult view;
   view.scene = scene.name;
@@ -103,29 +110,31 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera, const Chec
   view.camera = scene.cameras[camera].name;
   view.name = view.scene + "-" + view.variant + "-" + view.camera;
   for (const auto& object : scene.objects) view.objectNames.push_back(object.name);
-  view.comparison = reports::compareViews(raster, reference, settings.thresholds);
-  if (!view.comparison.pass) {
-    // Blinn's specular is a valid choice: a view that matches the Blinn reference passes.
-    RtRenderSettings blinn;
-    blinn.hypothesis = "blinn";
-    reports::ViewComparison againstBlinn =
-        reports::compareViews(raster, renderWithReference(request, blinn), settings.thresholds);
-    if (againstBlinn.pass) {
-      view.comparison = std::move(againstBlinn);
-      view.diagnosis.specularModel = "Blinn";
-      view.diagnosis.summary =
-          "the shaders use Blinn's specular (a valid choice): judged against the reference "
-          "rendered with Blinn";
-    }
-  }
+  // Every accepted reading of the statement's open points passes (docs/READINGS.md): judged
+  // under the one the raster follows, or, where none matches, under the nearest family.
+  const ReadingSearch search = searchReadings(raster, request, settings.thresholds);
+  view.comparison =
+      reports::compareViews(raster, search.reference, settings.thresholds, search.view);
   if (!view.comparison.pass && settings.diagnose) {
+    // The known mistakes, each under the nearest reading (and the correct frame under it too, as
+    // what they are measured against).
+    rt::ReferenceSettings nearest = search.settings;
+    nearest.readingLayers = false;
     const auto render = [&](const std::string& hypothesis) {
-      RtRenderSettings rt;
-      rt.hypothesis = hypothesis;
-      return renderWithReference(request, rt);
+      rt::ReferenceSettings rt = nearest;
+      rt.hypothesis = rt::parseHypothesis(hypothesis);
+      return renderReferenceUnder(request, rt);
     };
-    view.diagnosis = reports::diagnose(raster, reference, view.comparison, hypothesesToTry(),
-                                       render, settings.thresholds);
+    view.diagnosis =
+        reports::diagnose(raster, renderReferenceUnder(request, nearest), view.comparison,
+                          hypothesesToTry(), render, settings.thresholds);
+  }
+  view.diagnosis.specularModel = search.specularModel;
+  view.diagnosis.reading = search.description;
+  if (view.comparison.pass) {
+    view.diagnosis.summary = "passes under the accepted reading: " + search.description;
+  } else if (view.diagnosis.ran) {
+    view.diagnosis.summary += " Reading: " + search.description + ".";
   }
   view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   reports::writeViewFiles(outDir, view);

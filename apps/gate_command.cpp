@@ -99,6 +99,7 @@ int runGate(const GateOptions& o) {
     settings.diagnose = !o.noDiagnosis && (o.diagnoseLimit < 0 || diagnosed < o.diagnoseLimit);
     reports::ViewResult view = checkView(scene, scene.findCamera(all[i].camera), settings, out);
     std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
+    std::cout << "  reading: " << view.diagnosis.reading << "\n";
     if (!view.comparison.pass) {
       ++failures;
       diagnosed += view.diagnosis.ran ? 1 : 0;

@@ -94,36 +94,67 @@ std::string criterionOf(const std::string& h) {
   return "unknown";
 }
 
-ReadingVote voteReading(const images::LayeredImage& raster, const images::LayeredImage& reference,
-                        const ReadingView& view, const std::string& alternative, double tolerance) {
-  ReadingVote vote;
+namespace {
+
+// The vote over every pixel where colours(i, c, frame, other) gives the two candidates' channel c.
+template <class Colours>
+ReadingVote vote(const images::LayeredImage& raster, double tolerance, const Colours& colours) {
+  ReadingVote out;
   const std::size_t n = static_cast<std::size_t>(raster.width()) * raster.height();
-  const auto plane = [&](const std::string& layer, const char* c) -> const float* {
-    return layer.empty() ? nullptr : reference.channel(layer + "." + c).data();
-  };
   const char* rgb[3] = {"R", "G", "B"};
-  const float *r[3], *f[3], *d[3], *a[3];
-  for (int k = 0; k < 3; ++k) {
-    r[k] = raster.channel(std::string("color.") + rgb[k]).data();
-    f[k] = reference.channel(std::string("color.") + rgb[k]).data();
-    d[k] = plane(view.delta, rgb[k]);
-    a[k] = plane(alternative, rgb[k]);
-  }
+  const float* r[3];
+  for (int k = 0; k < 3; ++k) r[k] = raster.channel(std::string("color.") + rgb[k]).data();
   const auto stored = [](double v) { return std::clamp(v, 0.0, 1.0); };
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(r[0][i] + r[1][i] + r[2][i])) continue;
-    double gap = 0.0, toFrame = 0.0, toAlternative = 0.0;
+    double gap = 0.0, toFrame = 0.0, toOther = 0.0;
     for (int k = 0; k < 3; ++k) {
-      const double frame = f[k][i] + (d[k] ? d[k][i] : 0.0f);
-      const double other = stored(frame + a[k][i]), own = stored(frame), seen = stored(r[k][i]);
-      gap = std::max(gap, std::abs(other - own));
+      double frame = 0.0, other = 0.0;
+      colours(i, k, frame, other);
+      const double own = stored(frame), alternative = stored(other), seen = stored(r[k][i]);
+      gap = std::max(gap, std::abs(alternative - own));
       toFrame = std::max(toFrame, std::abs(seen - own));
-      toAlternative = std::max(toAlternative, std::abs(seen - other));
+      toOther = std::max(toOther, std::abs(seen - alternative));
     }
-    if (!(gap > tolerance) || std::min(toFrame, toAlternative) > 0.25 * tolerance) continue;
-    (toFrame <= toAlternative ? vote.frame : vote.alternative) += 1;
+    if (!(gap > tolerance) || std::min(toFrame, toOther) > 0.25 * tolerance) continue;
+    (toFrame <= toOther ? out.frame : out.alternative) += 1;
   }
-  return vote;
+  return out;
+}
+
+// An image's colour under a view's delta, channel by channel.
+struct ColourUnder {
+  const float* color[3];
+  const float* delta[3];
+  ColourUnder(const images::LayeredImage& image, const std::string& deltaLayer) {
+    const char* rgb[3] = {"R", "G", "B"};
+    for (int k = 0; k < 3; ++k) {
+      color[k] = image.channel(std::string("color.") + rgb[k]).data();
+      delta[k] = deltaLayer.empty() ? nullptr : image.channel(deltaLayer + "." + rgb[k]).data();
+    }
+  }
+  double at(std::size_t i, int k) const { return color[k][i] + (delta[k] ? delta[k][i] : 0.0f); }
+};
+
+}  // namespace
+
+ReadingVote voteReading(const images::LayeredImage& raster, const images::LayeredImage& reference,
+                        const ReadingView& view, const std::string& alternative, double tolerance) {
+  const ColourUnder frame(reference, view.delta), added(reference, alternative);
+  return vote(raster, tolerance, [&](std::size_t i, int k, double& own, double& other) {
+    own = frame.at(i, k);
+    other = own + added.delta[k][i];
+  });
+}
+
+ReadingVote voteBetween(const images::LayeredImage& raster, const images::LayeredImage& frame,
+                        const ReadingView& frameView, const images::LayeredImage& other,
+                        const ReadingView& otherView, double tolerance) {
+  const ColourUnder a(frame, frameView.delta), b(other, otherView.delta);
+  return vote(raster, tolerance, [&](std::size_t i, int k, double& own, double& alternative) {
+    own = a.at(i, k);
+    alternative = b.at(i, k);
+  });
 }
 
 std::string specularModelOf(const images::LayeredImage& raster, const images::LayeredImage& phong,

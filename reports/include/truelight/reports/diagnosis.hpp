@@ -56,6 +56,10 @@ struct ReadingVote {
 };
 ReadingVote voteReading(const images::LayeredImage& raster, const images::LayeredImage& reference,
                         const ReadingView& view, const std::string& alternative, double tolerance);
+// The same between two references (each under its view): `frame` counts for the first.
+ReadingVote voteBetween(const images::LayeredImage& raster, const images::LayeredImage& frame,
+                        const ReadingView& frameView, const images::LayeredImage& other,
+                        const ReadingView& otherView, double tolerance);
 
 // Phong or Blinn, from the pixels where the Phong and Blinn references differ by more than 0.01
 // and one of them is within 0.01 of the raster: the one the raster is nearer on most of them;

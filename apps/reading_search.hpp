@@ -1,0 +1,37 @@
+// The search of `check` and `gate` for the accepted reading a rasterizer follows
+// (docs/READINGS.md): the reference rendered under each family of readings (specular model and
+// cel terms, rt::readingFamilies, the reference's default first) with its readings layers, and
+// under each family the raster judged against every linear reading (spot ambient, texture tint)
+// with the local readings' bounds, until one passes.
+#pragma once
+
+#include <string>
+
+#include "render_request.hpp"
+#include "truelight/reports/compare.hpp"
+#include "truelight/rt_reference/reference_renderer.hpp"
+
+namespace truelight::apps {
+
+struct ReadingSearch {
+  bool matched = false;
+  // The family and linear reading found; or the nearest ones, with the local readings the raster
+  // follows where they tell (the reading the hypotheses are rendered under).
+  rt::ReferenceSettings settings;
+  images::LayeredImage reference{1, 1};  // rendered under `settings`, with the readings layers
+  reports::ReadingView view;             // how the comparison reads it
+  std::string specularModel;             // "Phong" or "Blinn"
+  std::string description;               // the reading, for people
+};
+
+// The reading the raster matches, or (none matching) the nearest family and its nearest linear
+// reading (by the mean neighbourhood error). Throws BadInput as renderWithReference does.
+ReadingSearch searchReadings(const images::LayeredImage& raster, const RenderRequest& request,
+                             const reports::Thresholds& thresholds);
+
+// The reference of `request` under `settings` (a family, a hypothesis). Throws BadInput for a
+// setting, size or camera the reference refuses, or a scene state it does not model.
+images::LayeredImage renderReferenceUnder(const RenderRequest& request,
+                                          const rt::ReferenceSettings& settings);
+
+}  // namespace truelight::apps
