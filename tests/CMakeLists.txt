@@ -5,3 +5,20 @@
 truelight_add_test(shading_parity_test LABEL gl
                    SOURCES shading_parity_test.cpp
                    LIBS raster_gl shared_shading_parity_kernel)
+
+# Student-style shader sets (tests/student_sets/sets.json): every accepted reading of the
+# statement passes the gate's suite, a deviation from an explicit point mixed into one fails with
+# its cause. One CTest test per set, made in the build folder at test time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/student_sets/sets.json _shader_sets)
+string(JSON _set_count LENGTH "${_shader_sets}" sets)
+math(EXPR _last "${_set_count} - 1")
+foreach(_i RANGE ${_last})
+  string(JSON _set GET "${_shader_sets}" sets ${_i} name)
+  add_test(NAME student_sets.${_set}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/student_sets/shader_set_test.sh
+                   $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/student_sets ${_set})
+  set_tests_properties(student_sets.${_set} PROPERTIES LABELS gl TIMEOUT 600)
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/student_sets/sets.json)
