@@ -107,6 +107,7 @@ ReadingSearch searchReadings(const images::LayeredImage& raster, const RenderReq
                              const reports::Thresholds& thresholds) {
   const double tolerance = thresholds.stableMaxError;
   ReadingSearch first, nearest;
+  bool haveFirst = false;
   long long nearestPreference = 0;
   for (const rt::ReadingFamily& family : rt::readingFamilies()) {
     ReadingSearch s;
@@ -125,8 +126,9 @@ ReadingSearch searchReadings(const images::LayeredImage& raster, const RenderReq
       s.description = describe(raster, s, k, tolerance);
       return s;
     }
-    if (first.reference.width() == 1) {
+    if (!haveFirst) {
       first = std::move(s);
+      haveFirst = true;
       continue;
     }
     const long long p = preference(
