@@ -9,6 +9,7 @@ add_executable(truelight
   gate_command.cpp
   grade_command.cpp
   memory_budget.cpp
+  reading_search.cpp
   scene_commands.cpp
   soak.cpp
   sweep_command.cpp

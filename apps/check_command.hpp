@@ -13,6 +13,7 @@
 #include "render_gl.hpp"
 #include "render_rt.hpp"
 #include "truelight/reports/report.hpp"
+#include "truelight/rt_reference/reference_renderer.hpp"
 #include "truelight/sweeps/report_section.hpp"
 
 namespace truelight::apps {
@@ -22,9 +23,10 @@ struct CheckSettings {
   int width = 640, height = 360;
   reports::Thresholds thresholds;
   bool diagnose = true;  // render the hypotheses when the view fails
-  // Where every reference render comes from (empty: renderWithReference); `grade` hands its
+  // Where every reference render comes from (empty: renderReferenceUnder); `grade` hands its
   // cache here.
-  std::function<images::LayeredImage(const RenderRequest&, const RtRenderSettings&)> reference;
+  std::function<images::LayeredImage(const RenderRequest&, const rt::ReferenceSettings&)>
+      reference;
 };
 
 // Renders, compares and (on failure) diagnoses one view; its name is its file stem

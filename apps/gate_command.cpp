@@ -125,6 +125,7 @@ int runGate(const GateOptions& o) {
     reports::ViewResult view = checkView(scene, scene.findCamera(all[i].camera), settings);
     folder.writeView(view);
     std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
+    std::cout << "  reading: " << view.diagnosis.reading << "\n";
     if (!view.comparison.pass) {
       ++failures;
       diagnosed += view.diagnosis.ran ? 1 : 0;

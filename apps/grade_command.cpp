@@ -10,6 +10,7 @@
 
 #include "check_command.hpp"
 #include "exit_codes.hpp"
+#include "reading_search.hpp"
 #include "render_rt.hpp"
 #include "truelight/grading/class_summary.hpp"
 #include "truelight/grading/content_hash.hpp"
@@ -79,12 +80,19 @@ std::string buildIdentity() {
   return std::string(TRUELIGHT_VERSION) + "+" + digest.substr(0, 16);
 }
 
-std::string referenceKey(const Run& run, const LoadedProbe& p, const RtRenderSettings& rt) {
+// Every member of rt::ReferenceSettings is in the key: a reading or hypothesis rendered once is
+// never handed out for another.
+std::string referenceKey(const Run& run, const LoadedProbe& p, const rt::ReferenceSettings& rt) {
   std::ostringstream key;
-  key << "truelight-grade-reference/1\nbuild " << run.build << "\nscene " << p.sceneHash
+  key << "truelight-grade-reference/2\nbuild " << run.build << "\nscene " << p.sceneHash
       << "\nvariant " << p.scene.variant << "\ncamera " << p.scene.cameras[p.camera].name
       << "\nsize " << run.check.width << "x" << run.check.height << "\nprobe " << p.probe->name
-      << "\nhypothesis " << rt.hypothesis << "\nspp " << rt.samplesPerAxis << "\n";
+      << "\nhypothesis " << rt::hypothesisName(rt.hypothesis) << "\nspp " << rt.samplesPerAxis
+      << "\nspecular " << rt.specularModel << "\nspot " << rt.spotModel << "\ncel "
+      << rt.celLevels << "\nglassDepthWrites " << rt.glassDepthWrites << "\nspecularGate "
+      << rt.specularGate << "\ncelTerms " << rt.celTerms << "\nspotAmbient " << rt.spotAmbient
+      << "\ntextureTint " << rt.textureTint << "\nclampTerms " << rt.clampTerms << "\ntwoSided "
+      << rt.twoSided << "\nreadingLayers " << rt.readingLayers << "\n";
   return key.str();
 }
 
@@ -145,12 +153,13 @@ bool causeAlone(const Run& run, const LoadedProbe& p, const reports::ViewResult&
   if (cause.find('+') != std::string::npos || cause == "glass-order" || cause == "outline") {
     return false;
   }
-  RtRenderSettings rt;
-  rt.hypothesis = cause;
+  rt::ReferenceSettings rt;
+  rt.hypothesis = rt::parseHypothesis(cause);
   RenderRequest request{p.scene, p.camera, run.check.width, run.check.height};
   const images::LayeredImage withCause = run.cache->get(
       referenceKey(run, p, rt), run.check.width, run.check.height,
-      [&] { return renderWithReference(request, rt); }, grading::RenderCache::Persist::MemoryOnly);
+      [&] { return renderReferenceUnder(request, rt); },
+      grading::RenderCache::Persist::MemoryOnly);
   return reports::compareViews(grading::rasterAsRender(view.comparison.layers), withCause,
                                run.check.thresholds)
       .pass;
@@ -164,13 +173,13 @@ ProbeOutcome runProbe(const Run& run, const LoadedProbe& p, const fs::path& shad
   o.unstableMaxFraction = run.check.thresholds.unstableMaxFraction;
   CheckSettings settings = run.check;
   settings.gl.shaders = shaderDir.string();
-  settings.reference = [&](const RenderRequest& request, const RtRenderSettings& rt) {
-    // The references every submission needs go to disk; the diagnosis's hypothesis renders
-    // stay in memory (render_cache.hpp says why).
-    const bool everyone = rt.hypothesis == "none" || rt.hypothesis == "blinn";
+  settings.reference = [&](const RenderRequest& request, const rt::ReferenceSettings& rt) {
+    // The readings' families, which most submissions need, go to disk; the diagnosis's renders
+    // (a hypothesis, or a reading nearest one raster) stay in memory (render_cache.hpp says why).
+    const bool everyone = rt.readingLayers;
     return run.cache->get(
         referenceKey(run, p, rt), request.width, request.height,
-        [&] { return renderWithReference(request, rt); },
+        [&] { return renderReferenceUnder(request, rt); },
         everyone ? grading::RenderCache::Persist::Disk : grading::RenderCache::Persist::MemoryOnly);
   };
   const std::string relative = "probes/" + o.probe + "/";

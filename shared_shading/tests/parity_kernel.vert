@@ -10,6 +10,8 @@ layout(location = 1) in vec4 caseB;
 layout(location = 2) in vec4 caseC;
 layout(location = 3) in vec4 caseD;
 layout(location = 4) in ivec4 caseMode;
+layout(location = 5) in ivec4 caseReading;
+layout(location = 6) in ivec4 caseFacing;
 
 uniform vec3 globalAmbient;
 
@@ -22,5 +24,7 @@ void main() {
   pc.c = caseC;
   pc.d = caseD;
   pc.mode = caseMode;
+  pc.reading = caseReading;
+  pc.facing = caseFacing;
   result = evaluateParityCase(pc, mat, dirLight, spotLights, globalAmbient);
 }
