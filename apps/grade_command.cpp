@@ -22,6 +22,7 @@
 #include "truelight/raster_gl/egl_context.hpp"
 #include "truelight/raster_gl/render_time_limit.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
+#include "truelight/reports/report.hpp"
 #include "truelight/reports/thresholds.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
@@ -178,7 +179,8 @@ ProbeOutcome runProbe(const Run& run, const LoadedProbe& p, const fs::path& shad
   fs::create_directories(probeDir);
   reports::ViewResult view;
   try {
-    view = checkView(p.scene, p.camera, settings, probeDir);
+    view = checkView(p.scene, p.camera, settings);
+    reports::writeViewFiles(probeDir, view);
   } catch (const BadInput& e) {
     o.status = ProbeOutcome::Status::NotRun;
     o.reason = grading::describeRefusal(e.what());
