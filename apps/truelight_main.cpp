@@ -67,16 +67,17 @@ int main(int argc, char** argv) {
       "right, by rendering the same scene with OpenGL and with an Embree ray caster."};
   app.set_version_flag("--version", TRUELIGHT_VERSION);
   app.require_subcommand(1);
-  app.footer(exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment,
-                              kExitInterrupted}) +
-             "  129, 130, 143  ended by SIGHUP, SIGINT, SIGTERM (its temporary files removed)\n"
-             "\nFiles:\n"
-             "  truelight reads its shaders, scenes, gate suite and sweep configurations from\n"
-             "  ../share/truelight beside its executable, or from the folder named by\n"
-             "  TRUELIGHT_DATA_DIR.\n"
-             "Limits (docs/SECURITY.md): TRUELIGHT_MEMORY_LIMIT (default: half the machine's\n"
-             "memory), TRUELIGHT_MAX_JSON_BYTES (suites, thresholds, sweep configurations; default\n"
-             "4M).\n");
+  app.footer(
+      exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment,
+                       kExitInterrupted}) +
+      "  129, 130, 143  ended by SIGHUP, SIGINT, SIGTERM (its temporary files removed)\n"
+      "\nFiles:\n"
+      "  truelight reads its shaders, scenes, gate suite and sweep configurations from\n"
+      "  ../share/truelight beside its executable, or from the folder named by\n"
+      "  TRUELIGHT_DATA_DIR.\n"
+      "Limits (docs/SECURITY.md): TRUELIGHT_MEMORY_LIMIT (default: half the machine's\n"
+      "memory), TRUELIGHT_MAX_JSON_BYTES (suites, thresholds, sweep configurations; default\n"
+      "4M).\n");
 
   std::function<int()> run;
   addSceneCommands(app, run);
