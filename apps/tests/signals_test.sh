@@ -67,8 +67,8 @@ json.dump({"format": "truelight-sweep-config/1", "charts": [{
     open(sys.argv[1], "w"))
 PY
 }
-points() {  # the points measured so far by the running sweep (0 if none yet)
-  python3 -c "import glob,json,sys; f=glob.glob(sys.argv[1]+'/.sweep.staging-*/results.json') or [sys.argv[1]+'/sweep/results.json']; print(len(json.load(open(f[0]))['points']))" "$work" 2>/dev/null || echo 0
+staged_points() {  # the points in the running sweep's staging folder only (0 if none yet)
+  python3 -c "import glob,json,sys; f=glob.glob(sys.argv[1]+'/.sweep.staging-*/results.json'); print(len(json.load(open(f[0]))['points']) if f else 0)" "$work" 2>/dev/null || echo 0
 }
 config "$work/short.json" 3
 config "$work/long.json" 2000
@@ -79,7 +79,7 @@ before=$(digest "$dir")
 
 "$truelight" sweep "$work/long.json" --out "$dir" --quiet >/dev/null 2>&1 &
 pid=$!
-wait_for $pid '[ "$(points)" -ge 2 ]' || fail "sweep: no point measured"
+wait_for $pid '[ "$(staged_points)" -ge 2 ]' || fail "sweep: no point measured"
 kill -TERM $pid
 wait $pid
 rc=$?
@@ -106,10 +106,11 @@ else
   fail "sweep: charts.py never seen running"
 fi
 
-# A first Ctrl-C stops after the point being measured; the folder then agrees with itself.
+# A first Ctrl-C stops after the point being measured; the folder then agrees with itself. The
+# earlier sweep's results.json does not count: the signal must come once this sweep measures.
 "$truelight" sweep "$work/long.json" --out "$dir" --quiet >/dev/null 2>&1 &
 pid=$!
-wait_for $pid '[ "$(points)" -ge 2 ]' || fail "sweep: no point measured"
+wait_for $pid '[ "$(staged_points)" -ge 2 ]' || fail "sweep: no point measured"
 kill -INT $pid
 wait $pid
 rc=$?

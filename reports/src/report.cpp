@@ -307,6 +307,15 @@ void writeViewFiles(const fs::path& dir, ViewResult& view) {
     throw std::invalid_argument("'" + files::forTerminal(view.name) +
                                 "' is not a file stem (reports::viewStem makes one)");
   }
+  // A view that could not be rendered (a render stopped by its time limit) has no images: its
+  // report entries name no files.
+  if (view.comparison.layers.channelNames().empty()) {
+    view.exrFile.clear();
+    view.rasterPng.clear();
+    view.referencePng.clear();
+    view.heatPng.clear();
+    return;
+  }
   view.exrFile = view.name + ".exr";
   view.rasterPng = view.name + "-raster.png";
   view.referencePng = view.name + "-reference.png";

@@ -8,17 +8,19 @@
 set -u
 truelight=$1
 sweeps=$2
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-"$truelight" sweep "$sweeps/configs/tiny.json" --out "$out" 2>"$out/stderr.txt"
+# The sweep's folder is new (a sweep refuses a folder holding other files): its stderr beside it.
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+out=$work/sweep
+"$truelight" sweep "$sweeps/configs/tiny.json" --out "$out" 2>"$work/stderr.txt"
 rc=$?
 if [ $rc -eq 3 ]; then
-  echo "skipped: no EGL context here: $(tail -1 "$out/stderr.txt")"
+  echo "skipped: no EGL context here: $(tail -1 "$work/stderr.txt")"
   exit 77
 fi
 if [ $rc -ne 0 ]; then
   echo "truelight sweep exited $rc"
-  cat "$out/stderr.txt"
+  cat "$work/stderr.txt"
   exit 1
 fi
 python3 "$sweeps/tests/check_sweep_outputs.py" "$out"
