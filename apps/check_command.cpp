@@ -155,9 +155,8 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera,
       rt.hypothesis = rt::parseHypothesis(hypothesis);
       return renderReference(rt);
     };
-    view.diagnosis =
-        reports::diagnose(raster, renderReference(nearest), view.comparison,
-                          hypothesesToTry(), render, settings.thresholds);
+    view.diagnosis = reports::diagnose(raster, renderReference(nearest), view.comparison,
+                                       hypothesesToTry(), render, settings.thresholds);
   }
   view.diagnosis.specularModel = search.specularModel;
   view.diagnosis.reading = search.description;

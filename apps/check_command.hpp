@@ -25,8 +25,7 @@ struct CheckSettings {
   bool diagnose = true;  // render the hypotheses when the view fails
   // Where every reference render comes from (empty: renderReferenceUnder); `grade` hands its
   // cache here.
-  std::function<images::LayeredImage(const RenderRequest&, const rt::ReferenceSettings&)>
-      reference;
+  std::function<images::LayeredImage(const RenderRequest&, const rt::ReferenceSettings&)> reference;
 };
 
 // Renders, compares and (on failure) diagnoses one view; its name is its file stem

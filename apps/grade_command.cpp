@@ -89,11 +89,11 @@ std::string referenceKey(const Run& run, const LoadedProbe& p, const rt::Referen
       << "\nvariant " << p.scene.variant << "\ncamera " << p.scene.cameras[p.camera].name
       << "\nsize " << run.check.width << "x" << run.check.height << "\nprobe " << p.probe->name
       << "\nhypothesis " << rt::hypothesisName(rt.hypothesis) << "\nspp " << rt.samplesPerAxis
-      << "\nspecular " << rt.specularModel << "\nspot " << rt.spotModel << "\ncel "
-      << rt.celLevels << "\nglassDepthWrites " << rt.glassDepthWrites << "\nspecularGate "
-      << rt.specularGate << "\ncelTerms " << rt.celTerms << "\nspotAmbient " << rt.spotAmbient
-      << "\ntextureTint " << rt.textureTint << "\nclampTerms " << rt.clampTerms << "\ntwoSided "
-      << rt.twoSided << "\nreadingLayers " << rt.readingLayers << "\n";
+      << "\nspecular " << rt.specularModel << "\nspot " << rt.spotModel << "\ncel " << rt.celLevels
+      << "\nglassDepthWrites " << rt.glassDepthWrites << "\nspecularGate " << rt.specularGate
+      << "\ncelTerms " << rt.celTerms << "\nspotAmbient " << rt.spotAmbient << "\ntextureTint "
+      << rt.textureTint << "\nclampTerms " << rt.clampTerms << "\ntwoSided " << rt.twoSided
+      << "\nreadingLayers " << rt.readingLayers << "\n";
   return key.str();
 }
 
@@ -159,8 +159,7 @@ bool causeAlone(const Run& run, const LoadedProbe& p, const reports::ViewResult&
   RenderRequest request{p.scene, p.camera, run.check.width, run.check.height};
   const images::LayeredImage withCause = run.cache->get(
       referenceKey(run, p, rt), run.check.width, run.check.height,
-      [&] { return renderReferenceUnder(request, rt); },
-      grading::RenderCache::Persist::MemoryOnly);
+      [&] { return renderReferenceUnder(request, rt); }, grading::RenderCache::Persist::MemoryOnly);
   return reports::compareViews(grading::rasterAsRender(view.comparison.layers), withCause,
                                run.check.thresholds)
       .pass;
