@@ -17,9 +17,9 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfTestFile.h>
 #include <OpenEXR/ImfThreading.h>
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 
+#include "image_format.hpp"
+#include "png_codec.hpp"
 #include "truelight/files/atomic_file.hpp"
 
 namespace truelight::images {
@@ -71,10 +71,6 @@ void useAllCoresForExr() {
   std::call_once(once, [] {
     const int threads = 2 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (Imf::globalThreadCount() < threads) Imf::setGlobalThreadCount(threads);
-    // OpenImageIO's EXR reader (the fallback for deep, multi-part and subsampled files) sets
-    // OpenEXR's pool to its own count when it opens a file: the same count, so that it does not
-    // resize the pool under a reading that is going on.
-    OIIO::attribute("exr_threads", threads);
   });
 }
 
@@ -127,28 +123,6 @@ class AtomicExrStream : public Imf::OStream {
   bool failed_ = false;
 };
 
-// Encodes `pixels` (interleaved, of spec.format) in memory, then writes the bytes through an
-// AtomicFile: the encoder never opens a file by name.
-void writeEncoded(const std::filesystem::path& file, const char* format,
-                  const OIIO::ImageSpec& spec, const void* pixels) {
-  auto out = OIIO::ImageOutput::create(format);
-  if (!out) throw ImageIoError(file.string() + ": no " + format + " writer: " + OIIO::geterror());
-  if (!out->supports("ioproxy")) {
-    throw ImageIoError(file.string() + ": the " + format + " writer cannot write to memory");
-  }
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  if (!out->set_ioproxy(&memory) || !out->open(file.filename().string(), spec) ||
-      !out->write_image(spec.format, pixels) || !out->close()) {
-    throw ImageIoError(file.string() + ": cannot encode: " + out->geterror());
-  }
-  try {
-    files::writeFileAtomically(file, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
-  } catch (const files::FileWriteError& e) {
-    throw ImageIoError(e.what());
-  }
-}
-
 // The layer and channel of an EXR channel name: "raster.R" is ("raster", "R"); a channel without
 // a layer (a plain "R", as in a PNG) goes to the layer "image".
 std::pair<std::string, std::string> splitChannelName(const std::string& name) {
@@ -158,17 +132,21 @@ std::pair<std::string, std::string> splitChannelName(const std::string& name) {
 }
 
 // Reads an EXR through OpenEXR straight into the planes: one slice per channel, converted to
-// float by the library, no interleaved copy. Returns nothing, having read nothing, for what it
-// leaves to OpenImageIO: deep or multi-part files and subsampled channels.
-std::optional<LayeredImage> readExrPlanes(const std::filesystem::path& file) {
+// float by the library, no interleaved copy. Deep and multi-part files and subsampled channels
+// are refused: truelight never writes them, and no plane of the image's size holds them.
+LayeredImage readExr(const std::filesystem::path& file) {
   bool tiled = false, deep = false, multiPart = false;
-  if (!Imf::isOpenExrFile(file.c_str(), tiled, deep, multiPart) || deep || multiPart) {
-    return std::nullopt;
+  if (Imf::isOpenExrFile(file.c_str(), tiled, deep, multiPart) && (deep || multiPart)) {
+    throw ImageIoError(detail::unsupportedFormatMessage(
+        file, deep ? "a deep OpenEXR file" : "a multi-part OpenEXR file"));
   }
   Imf::InputFile in(file.c_str());
   const Imf::Header& header = in.header();
   for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
-    if (it.channel().xSampling != 1 || it.channel().ySampling != 1) return std::nullopt;
+    if (it.channel().xSampling != 1 || it.channel().ySampling != 1) {
+      throw ImageIoError(detail::unsupportedFormatMessage(
+          file, "an OpenEXR file with subsampled channels (" + std::string(it.name()) + ")"));
+    }
   }
   const Imath::Box2i window = header.dataWindow();
   LayeredImage image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
@@ -185,29 +163,6 @@ std::optional<LayeredImage> readExrPlanes(const std::filesystem::path& file) {
   }
   in.setFrameBuffer(frame);
   in.readPixels(window.min.y, window.max.y);
-  return image;
-}
-
-LayeredImage readWithOiio(const std::filesystem::path& file) {
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) throw ImageIoError(file.string() + ": cannot read: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-    throw ImageIoError(file.string() + ": empty image");
-  }
-  std::vector<float> interleaved(static_cast<std::size_t>(spec.width) * spec.height *
-                                 spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, interleaved.data())) {
-    throw ImageIoError(file.string() + ": cannot read: " + in->geterror());
-  }
-  LayeredImage image(spec.width, spec.height);
-  const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
-  for (int c = 0; c < spec.nchannels; ++c) {
-    const auto [layer, channel] = splitChannelName(spec.channelnames[c]);
-    image.addLayer(layer, {channel});
-    Plane& plane = image.channel(layer + "." + channel);
-    for (std::size_t p = 0; p < pixels; ++p) plane[p] = interleaved[p * spec.nchannels + c];
-  }
   return image;
 }
 
@@ -283,26 +238,29 @@ void writePngPreview(const std::filesystem::path& file, const LayeredImage& imag
       bytes[p * planes.size() + c] = static_cast<unsigned char>(clamped * 255.0f + 0.5f);
     }
   }
-  OIIO::ImageSpec spec(image.width(), image.height(), static_cast<int>(planes.size()),
-                       OIIO::TypeDesc::UINT8);
-  // No row filter (libpng's PNG_FILTER_NONE) and zlib level 3: measured on a 1280x720 preview,
-  // 22 ms for 234 kB, where libpng's defaults (every filter tried per row, level 6) take 64 ms
-  // for 149 kB.
-  spec.attribute("png:compressionLevel", 3);
-  spec.attribute("png:filter", 8);
-  writeEncoded(file, "png", spec, bytes.data());
+  const std::string png = detail::encodePng(file, image.width(), image.height(),
+                                            static_cast<int>(planes.size()), bytes.data());
+  try {
+    files::writeFileAtomically(file, png);
+  } catch (const files::FileWriteError& e) {
+    throw ImageIoError(e.what());
+  }
 }
 
 LayeredImage readImage(const std::filesystem::path& file) {
+  const detail::SniffedFormat sniffed = detail::sniffImageFormat(file);
+  if (sniffed.format == detail::ImageFormat::kPng) return detail::readPng(file);
+  if (sniffed.format != detail::ImageFormat::kOpenExr) {
+    throw ImageIoError(detail::unsupportedFormatMessage(file, sniffed.name));
+  }
   useAllCoresForExr();
   try {
-    if (std::optional<LayeredImage> image = readExrPlanes(file)) return std::move(*image);
+    return readExr(file);
   } catch (const ImageIoError&) {
     throw;
   } catch (const std::exception& e) {
     throw ImageIoError(file.string() + ": cannot read: " + e.what());
   }
-  return readWithOiio(file);
 }
 
 std::pair<LayeredImage, LayeredImage> readImages(const std::filesystem::path& first,

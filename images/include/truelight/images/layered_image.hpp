@@ -51,14 +51,18 @@ enum class ExrCompression { kPiz, kZip, kZips, kRle, kNone };
 void writeExr(const std::filesystem::path& file, const LayeredImage& image,
               ExrCompression compression = ExrCompression::kPiz);
 
-// Writes the colour channels `layer.R/G/B[/A]` as an 8-bit PNG preview: the linear values
-// clamped to [0, 1], without sRGB encoding (textures are used as linear too). Encoded in memory
-// and written through a files::AtomicFile, like writeExr.
+// Writes the colour channels `layer.R/G/B[/A]` as an 8-bit PNG preview (libpng): the linear
+// values clamped to [0, 1] (NaN as 0) and rounded, without sRGB encoding (textures are used as
+// linear too), alpha as is. Encoded in memory and written through a files::AtomicFile, like
+// writeExr.
 void writePngPreview(const std::filesystem::path& file, const LayeredImage& image,
                      const std::string& layer);
 
-// Reads every channel of an image file as float: an EXR through OpenEXR (decompressed on every
-// core), any other format OpenImageIO reads through OpenImageIO.
+// Reads every channel of an image file as float, its format told by its first bytes: an EXR
+// through OpenEXR (decompressed on every core; deep and multi-part files and subsampled channels
+// are refused), a PNG through libpng (8 or 16-bit v read as v * (1 / (2^n - 1)), alpha as stored:
+// R, G, B[, A] or Y[, A] in the layer "image"; at most 16384 pixels a side, refused from the
+// header). Any other format (JPEG, TIFF...) is an ImageIoError naming the file and the format.
 LayeredImage readImage(const std::filesystem::path& file);
 
 // Reads two image files at once (each as readImage does): one file's decompression keeps the
