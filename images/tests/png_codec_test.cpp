@@ -71,6 +71,7 @@ struct PngVariant {
   std::vector<unsigned char> rows;
   std::vector<png_color> palette;
   std::vector<unsigned char> paletteAlpha;
+  int transparentGrey = -1;  // a grey image's tRNS colour key
 };
 
 bool writeVariantRows(png_structp png, png_infop info, std::FILE* out, const PngVariant& v) {
@@ -85,6 +86,11 @@ bool writeVariantRows(png_structp png, png_infop info, std::FILE* out, const Png
   if (!v.paletteAlpha.empty()) {
     png_set_tRNS(png, info, v.paletteAlpha.data(), static_cast<int>(v.paletteAlpha.size()),
                  nullptr);
+  }
+  if (v.transparentGrey >= 0) {
+    png_color_16 key{};
+    key.gray = static_cast<png_uint_16>(v.transparentGrey);
+    png_set_tRNS(png, info, nullptr, 0, &key);
   }
   png_write_info(png, info);
   const std::size_t rowBytes = v.rows.size() / static_cast<std::size_t>(v.height);
@@ -250,6 +256,11 @@ TEST_F(PngCodecTest, ExpandsPalettesTransparencyAndLowBitDepths) {
   expectSameAsOiio(dir_ / "palette.png", {"R", "G", "B"});
   expectSameAsOiio(dir_ / "palette_alpha.png", {"R", "G", "B", "A"});
   expectSameAsOiio(dir_ / "bits.png", {"Y"});
+  // A grey colour key: the pixels of that grey become transparent.
+  writeVariant(dir_ / "keyed.png",
+               {4, 1, 8, PNG_COLOR_TYPE_GRAY, false, {0, 7, 200, 7}, {}, {}, 7});
+  expectSameAsOiio(dir_ / "keyed.png", {"Y", "A"});
+  EXPECT_EQ(readImage(dir_ / "keyed.png").channel("image.A"), (Plane{1, 0, 1, 0}));
   const LayeredImage image = readImage(dir_ / "palette_alpha.png");
   Plane red;
   for (const int v : {10, 40, 255, 10, 255, 255, 40, 10})
@@ -309,19 +320,24 @@ std::string pngHeader(std::uint32_t width, std::uint32_t height) {
   return png;
 }
 
-// Runs `read` in a child process whose address space is capped 256 MiB above the parent's: a
+// Runs `read` in a child process whose address space is capped 2 GiB above the parent's: a
 // reader that allocated from a hostile header's claims would fail there, not exhaust the machine.
-// The child's exit status: 0 when `read` returned true.
+// The child's exit status: 0 when `read` returned true and the child's resident memory grew by
+// less than 64 MiB (what a hostile declaration made a reader allocate and touch).
 int inCappedChild(const std::function<bool()>& read) {
   const pid_t pid = fork();
   if (pid == 0) {
     std::ifstream status("/proc/self/statm");
     std::size_t pages = 0;
     status >> pages;
-    const rlim_t cap = pages * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t{256} << 20);
+    const rlim_t cap = pages * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t{2} << 30);
     const rlimit limit{cap, cap};
     setrlimit(RLIMIT_AS, &limit);
-    _exit(read() ? 0 : 1);
+    rusage before{}, after{};
+    getrusage(RUSAGE_SELF, &before);
+    const bool refused = read();
+    getrusage(RUSAGE_SELF, &after);
+    _exit(!refused ? 1 : after.ru_maxrss - before.ru_maxrss >= 64 * 1024 ? 2 : 0);
   }
   int status = 0;
   waitpid(pid, &status, 0);
