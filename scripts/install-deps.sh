@@ -8,6 +8,8 @@ packages=(
   clang clang-format libclang-rt-14-dev
   libembree-dev embree-tools
   libglm-dev
+  # OpenImageIO: the tests and scenes/tools/make_textures build with it; truelight itself does not
+  # link it (its .deb does not depend on it)
   libopenimageio-dev openimageio-tools libopenexr-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev mesa-utils
   libepoxy-dev libglfw3-dev libimgui-dev
