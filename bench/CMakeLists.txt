@@ -22,5 +22,6 @@ target_compile_definitions(rt_reference_bench PRIVATE TRUELIGHT_SOURCE_DIR="${PR
 # The comparison of a 1280x720 view with its report files against OpenImageIO's idiff.
 add_executable(reports_compare_bench reports_compare_bench.cpp)
 target_link_libraries(reports_compare_bench PRIVATE reports rt_reference scenes benchmark::benchmark
-                                                    TBB::tbb truelight_warnings)
+                                                    OpenImageIO::OpenImageIO TBB::tbb
+                                                    truelight_warnings)
 target_compile_definitions(reports_compare_bench PRIVATE TRUELIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -353,17 +353,21 @@ TEST_F(PngCodecTest, OversizedHeadersAreRefusedBeforeAllocating) {
   const std::string limit =
       "is larger than truelight reads (16384 pixels a side, 2^28 pixels in all)";
   EXPECT_EQ(readError(wide), wide.string() + ": a PNG of 16385x1 pixels " + limit);
-  if (!detail::kMapsLargeBlocks) GTEST_SKIP() << "AddressSanitizer: no address space cap";
+  // AddressSanitizer's shadow memory takes no address space cap: the reads run in the test
+  // itself, for the sanitizer's checks of the refusals' paths.
+  const auto guarded = [](const std::function<bool()>& read) {
+    return detail::kMapsLargeBlocks ? inCappedChild(read) : (read() ? 0 : 1);
+  };
   // 10^10 pixels: 160 GB of planes, were they allocated.
-  EXPECT_EQ(inCappedChild([&] {
+  EXPECT_EQ(guarded([&] {
               return readError(huge) == huge.string() + ": a PNG of 100000x100000 pixels " + limit;
             }),
             0);
-  // A 600-byte file whose text chunk declares 1.2 GB (libpng would allocate it unchecked).
+  // A 600-byte file whose text chunk declares 1.2 GB (which libpng, unbounded, allocates).
   std::string text = pngHeader(1, 1);
   appendChunk(text, "tEXt", std::string(600, 'x'), 1200000000u);
   writeBytes(dir_ / "text.png", text);
-  EXPECT_EQ(inCappedChild([&] {
+  EXPECT_EQ(guarded([&] {
               return readError(dir_ / "text.png")
                          .rfind((dir_ / "text.png").string() + ": not a valid PNG", 0) == 0;
             }),
