@@ -5,13 +5,14 @@
 #   2. the release build installed into a temporary prefix and packaged as a .deb, and the gate
 #      run from each with the source and build trees hidden (scripts/check-install.sh);
 #   3. the same build on Mesa's second driver, softpipe (OpenGL 3.3 core, the course's version):
-#      every gl test but the mutant gates, then the gate on the project's suite at its size with
-#      every margin >= 10x, then four of the mutant gates (docs/PERFORMANCE.md, "softpipe", has
-#      each one's time and why this subset);
+#      every gl test but the mutant gates and all but two student sets, then the gate on the
+#      project's suite at its size with every margin >= 10x, then four of the mutant gates
+#      (docs/PERFORMANCE.md, "softpipe", has each one's time and why this subset);
 #   4. where the release build's reference is x86-64-v3, the `truelight` command built again for
 #      the baseline instruction set, and the reference's output of both compared byte for byte;
-#   5. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests, by GCC
-#      (the release build is Clang's: each compiler builds the project warning-free);
+#   5. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests (two of the
+#      27 student sets), by GCC (the release build is Clang's: each compiler builds the project
+#      warning-free);
 #   6. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -20,7 +21,8 @@ export LP_NUM_THREADS=${LP_NUM_THREADS:-2}
 
 echo "== release build and tests"
 truelight_build build -DCMAKE_BUILD_TYPE=Release -DTRUELIGHT_WERROR=ON
-ctest --test-dir build --output-on-failure --timeout 600
+# As many tests at once as there are cores: most are single-threaded.
+ctest --test-dir build --output-on-failure --timeout 600 -j "$(nproc)"
 
 echo "== the gate on the project's suite (our shaders must pass every view)"
 ./build/apps/truelight gate --out build/gate-report
@@ -43,8 +45,11 @@ grep -q '^GL: softpipe, 3\.3 (Core Profile)' build/softpipe-parity.log || {
   echo "softpipe stage: the GL context is not softpipe's OpenGL 3.3 core (see above)"
   exit 1
 }
+# The student sets (27 gates) likewise: one accepted reading and one deviation run here.
 GALLIUM_DRIVER=softpipe ctest --test-dir build --output-on-failure --timeout 900 -L gl \
-  -E '^reports[.]gate[.]'
+  -E '^(reports[.]gate[.]|student_sets[.])'
+GALLIUM_DRIVER=softpipe ctest --test-dir build --output-on-failure --timeout 900 \
+  -R '^student_sets[.](course-example-blinn|blinn[+]no-attenuation)$'
 for mutant in correct valid-blinn gouraud fault-no-outline-stencil; do
   GALLIUM_DRIVER=softpipe bash reports/tests/mutant_gate_test.sh build/apps/truelight \
     "$TRUELIGHT_ROOT" "$mutant"
@@ -61,9 +66,13 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # context from code without symbols (softpipe leaks nothing), which no suppression can name.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS=suppressions=$TRUELIGHT_ROOT/scripts/lsan.supp:print_suppressions=0 \
-  ctest --test-dir build-asan --output-on-failure --timeout 900 -L cpu
+  ctest --test-dir build-asan --output-on-failure --timeout 900 -L cpu -j "$(nproc)"
+# The student sets' 27 gates run the code paths of the mutant gates: two of them here.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure --timeout 900 -L gl
+  ctest --test-dir build-asan --output-on-failure --timeout 900 -L gl -E '^student_sets[.]'
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure --timeout 900 \
+  -R '^student_sets[.](course-example-phong|two-sided[+]no-normal-matrix)$'
 
 echo "== libFuzzer runs (every target of cmake/TruelightFuzzing.cmake, 20 s each)"
 TRUELIGHT_TARGETS=truelight_fuzzers truelight_build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -21,6 +21,11 @@ python3 "$sets/apply_patches.py" "$sets/$base" "$shaders" "${patches[@]/#/$sets/
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 set +e
+# Renders in this process (no render process, no time limit): these sets judge the readings'
+# verdicts, and a render process costs 2.7x a gate here (measured: a gate of the base set 54 s
+# in-process, 145 s with a process per render, loaded machine). raster_gl.render_timeout_cli and
+# the gates of tests/suite test the render process.
+export TRUELIGHT_RENDER_TIMEOUT=0
 if [ "$expect" = pass ]; then
   "$truelight" gate --shaders "$shaders" --out "$out" --no-diagnosis
 else
