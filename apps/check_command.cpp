@@ -134,6 +134,7 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera,
     rendered.emplace(renderWithGl(request, settings.gl));
   } catch (const raster_gl::RenderFailed& e) {
     // The shaders never finished (or crashed the driver): the view fails, a gate goes on.
+    view.error = e.what();
     view.diagnosis.summary = e.what();
     std::cerr << "truelight: " << view.name << ": " << e.what() << "\n";
     view.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -155,9 +156,8 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera,
       rt.hypothesis = rt::parseHypothesis(hypothesis);
       return renderReference(rt);
     };
-    view.diagnosis =
-        reports::diagnose(raster, renderReference(nearest), view.comparison,
-                          hypothesesToTry(), render, settings.thresholds);
+    view.diagnosis = reports::diagnose(raster, renderReference(nearest), view.comparison,
+                                       hypothesesToTry(), render, settings.thresholds);
   }
   view.diagnosis.specularModel = search.specularModel;
   view.diagnosis.reading = search.description;

@@ -2,11 +2,15 @@
 add_library(reports STATIC
   src/compare.cpp
   src/diagnosis.cpp
+  src/junit.cpp
   src/report.cpp
   src/report_folder.cpp
   src/suite.cpp
   src/thresholds.cpp)
 target_include_directories(reports PUBLIC include)
+# junit.xml names the version that wrote it (a property).
+set_source_files_properties(src/junit.cpp PROPERTIES
+                            COMPILE_DEFINITIONS TRUELIGHT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(reports PUBLIC images files PRIVATE TBB::tbb nlohmann_json::nlohmann_json data_dir
                                                    truelight_warnings)
 
@@ -14,6 +18,11 @@ truelight_add_test(reports_compare_test LABEL cpu SOURCES tests/compare_test.cpp
                    LIBS reports nlohmann_json::nlohmann_json)
 truelight_add_test(reports_ci_inputs_test LABEL cpu SOURCES tests/ci_inputs_test.cpp LIBS reports)
 truelight_add_test(reports_html_test LABEL cpu SOURCES tests/html_report_test.cpp LIBS reports)
+# junit.xml against reports/junit/junit.xsd with xmllint (libxml2-utils), which the test requires.
+truelight_add_test(reports_junit_test LABEL cpu SOURCES tests/junit_test.cpp LIBS reports)
+if(TARGET reports_junit_test)
+  target_compile_definitions(reports_junit_test PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
+endif()
 
 # The gate on the project's shaders (must pass with margin) and on every mutant (must fail, with
 # the right diagnosis): one CTest test each, so that they run in parallel.
@@ -27,6 +36,12 @@ foreach(_mutant IN LISTS _mutants)
                    $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR} ${_mutant})
   set_tests_properties(reports.gate.${_mutant} PROPERTIES LABELS gl TIMEOUT 300)
 endforeach()
+
+# Every junit.xml of check (pass, failure, render error) and gate valid against junit.xsd.
+add_test(NAME reports.junit_schema
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/junit_schema_test.sh
+                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(reports.junit_schema PROPERTIES LABELS gl TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # truelight compare and gate on bad input (reference renders only: no GL).
 add_test(NAME reports.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh

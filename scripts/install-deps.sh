@@ -14,7 +14,7 @@ packages=(
   libtbb-dev libpng-dev libjpeg-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth x11-apps
-  help2man strace
+  help2man strace libxml2-utils
   python3-matplotlib python3-numpy python3-pil
   chromium fonts-dejavu-core
   libzip-dev libssl-dev zip

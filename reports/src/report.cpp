@@ -20,6 +20,7 @@
 #include "truelight/files/safe_names.hpp"
 #include "truelight/files/safe_text.hpp"
 #include "truelight/images/layered_image.hpp"
+#include "truelight/reports/junit.hpp"
 
 namespace truelight::reports {
 
@@ -83,6 +84,7 @@ nlohmann::json toJson(const ViewResult& v) {
                    {"width", c.width},
                    {"height", c.height},
                    {"pass", c.pass},
+                   {"error", v.error},
                    {"seconds", v.seconds},
                    {"stable", toJson(c.stable)},
                    {"unstable", toJson(c.unstable)},
@@ -122,34 +124,6 @@ std::string sci(double v) {
   std::ostringstream s;
   s << std::setprecision(3) << std::scientific << finite(v);
   return s.str();
-}
-
-std::string junit(const std::vector<ViewResult>& views, const Thresholds& t,
-                  const std::string& title) {
-  int failures = 0;
-  double seconds = 0.0;
-  for (const ViewResult& v : views) {
-    failures += v.comparison.pass ? 0 : 1;
-    seconds += v.seconds;
-  }
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<testsuites name=\"" << escape(title) << "\" tests=\"" << views.size() << "\" failures=\""
-    << failures << "\" time=\"" << seconds << "\">\n"
-    << "  <testsuite name=\"" << escape(title) << "\" tests=\"" << views.size() << "\" failures=\""
-    << failures << "\" time=\"" << seconds << "\">\n";
-  for (const ViewResult& v : views) {
-    x << "    <testcase classname=\"" << escape(v.scene) << "\" name=\""
-      << escape(v.variant + "/" + v.camera) << "\" time=\"" << v.seconds << "\"";
-    if (v.comparison.pass) {
-      x << "/>\n";
-      continue;
-    }
-    x << ">\n      <failure message=\"" << escape(summaryLine(v, t)) << "\">"
-      << escape(v.diagnosis.summary) << "</failure>\n    </testcase>\n";
-  }
-  x << "  </testsuite>\n</testsuites>\n";
-  return x.str();
 }
 
 void statsCells(std::ostringstream& h, const ErrorStats& s) {
@@ -356,8 +330,8 @@ std::string summaryLine(const ViewResult& v, const Thresholds& t) {
 }
 
 void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
-                 const Thresholds& thresholds, const std::string& title,
-                 const SweepSection& sweep) {
+                 const Thresholds& thresholds, const std::string& title, const SweepSection& sweep,
+                 std::chrono::system_clock::time_point started) {
   nlohmann::json j{{"schema", kReportSchema},
                    {"title", title},
                    {"thresholds",
@@ -374,7 +348,7 @@ void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
   // Names read from files may hold invalid UTF-8, which JSON cannot: replaced by U+FFFD.
   writeTextFile(dir / "report.json",
                 j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  writeTextFile(dir / "junit.xml", junit(views, thresholds, title));
+  writeTextFile(dir / "junit.xml", junitXml(views, thresholds, {title, started, "", dir}));
   writeTextFile(dir / "index.html", html(views, thresholds, title, sweep));
 }
 

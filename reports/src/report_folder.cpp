@@ -37,7 +37,7 @@ void ReportFolder::writeView(ViewResult& view) {
 void ReportFolder::writeReport(const std::vector<ViewResult>& views, const Thresholds& thresholds,
                                const std::string& title, const SweepSection& sweep) {
   make();
-  reports::writeReport(dir_, views, thresholds, title, sweep);
+  reports::writeReport(dir_, views, thresholds, title, sweep, started_);
 }
 
 }  // namespace truelight::reports

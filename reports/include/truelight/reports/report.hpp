@@ -1,8 +1,9 @@
 // The report of a comparison run: per view one multi-layer error EXR and PNG previews, and for
-// the whole run report.json (schema "truelight-report/2"), junit.xml (one test case per scene and
+// the whole run report.json (schema "truelight-report/2"), junit.xml (junit.hpp: one test case per
 // view) and index.html (self-contained: opens from disk, images linked by relative paths).
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct ViewResult {
   Diagnosis diagnosis;
   std::vector<std::string> objectNames;  // by object id, where known
   double seconds = 0.0;                  // render and compare time
+  // Why the view could not be judged (its render failed or timed out: no comparison ran); empty
+  // where it was. junit.xml counts such a view as an error, not a failure.
+  std::string error;
   // Written by writeViewFiles, relative to the report folder.
   std::string exrFile, rasterPng, referencePng, heatPng;
 };
@@ -53,10 +57,12 @@ void writeViewFiles(const std::filesystem::path& dir, ViewResult& view);
 // Writes report.json, junit.xml and index.html into dir (each through a files::AtomicFile);
 // index.html ends with the sweep's charts where `sweep` has any. Every name is escaped for its
 // format: invalid UTF-8 replaced in JSON; in XML and HTML, the characters XML 1.0 forbids
-// replaced and markup escaped (files::escapeMarkup).
+// replaced and markup escaped (files::escapeMarkup). `started` is when the run began (junit.xml's
+// timestamp); `dir` as the command named it (junit.xml's attachment paths, junitAttachment).
 void writeReport(const std::filesystem::path& dir, const std::vector<ViewResult>& views,
                  const Thresholds& thresholds, const std::string& title,
-                 const SweepSection& sweep = {});
+                 const SweepSection& sweep = {},
+                 std::chrono::system_clock::time_point started = std::chrono::system_clock::now());
 
 // A line per view for the terminal: PASS/FAIL, the name (control characters written as \xNN),
 // the stable max error and its margin, the unstable fraction over tolerance.

@@ -5,6 +5,7 @@
 // files; those three are written last. Each view's files get a stem unique in the folder.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,7 +17,8 @@ namespace truelight::reports {
 
 class ReportFolder {
  public:
-  // checkOutputDir(dir); throws images::ImageIoError.
+  // checkOutputDir(dir); throws images::ImageIoError. The run's start (junit.xml's timestamp)
+  // is taken now: the commands make their folder before any work.
   explicit ReportFolder(std::filesystem::path dir);
 
   const std::filesystem::path& path() const { return dir_; }
@@ -34,6 +36,7 @@ class ReportFolder {
 
  private:
   std::filesystem::path dir_;
+  std::chrono::system_clock::time_point started_ = std::chrono::system_clock::now();
   bool made_ = false;
   files::UniqueStems stems_;
 };
