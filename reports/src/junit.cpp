@@ -52,13 +52,22 @@ void properties(std::ostringstream& x, const Thresholds& t) {
   x << "    </properties>\n";
 }
 
-// What a person reads under the test case: the diagnosis, the reading, the files, and the heat
-// map attached on its own line (the form GitLab and Jenkins' junit-attachments parse).
+// Element text: escaped, line feeds kept as they are (escapeMarkup writes every one as "&#10;",
+// and escapes '&' itself, so that each "&#10;" it writes is a line feed).
+std::string text(const std::string& content) {
+  std::string out = escape(content);
+  for (std::size_t at = out.find("&#10;"); at != std::string::npos; at = out.find("&#10;", at + 1))
+    out.replace(at, 5, "\n");
+  return out;
+}
+
+// What a person reads under the test case besides the failure: the reading it was judged under,
+// the files, and the heat map attached on its own line (the form GitLab and Jenkins'
+// junit-attachments parse). For a view that could not be judged, why.
 std::string systemOut(const ViewResult& v, const fs::path& reportDir) {
+  if (!v.error.empty()) return v.error + "\n";
   std::string out;
-  if (!v.diagnosis.summary.empty()) out += "diagnosis: " + v.diagnosis.summary + "\n";
   if (!v.diagnosis.reading.empty()) out += "reading: " + v.diagnosis.reading + "\n";
-  if (!v.error.empty()) return out;
   if (!v.exrFile.empty()) out += "error layers: " + v.exrFile + "\n";
   if (!v.heatPng.empty()) {
     const std::string heat = junitAttachment(reportDir, v.heatPng);
@@ -73,13 +82,13 @@ void testcase(std::ostringstream& x, const ViewResult& v, const Thresholds& t,
     << escape(v.variant + "/" + v.camera) << "\" time=\"" << seconds(v.seconds) << "\">\n";
   if (!v.error.empty()) {
     x << "      <error type=\"render-failed\" message=\"" << escape(v.error) << "\">"
-      << escape("the view could not be judged: " + v.error) << "</error>\n";
+      << text("the view could not be judged: " + v.error) << "</error>\n";
   } else if (!v.comparison.pass) {
     x << "      <failure type=\"lighting-mismatch\" message=\"" << escape(summaryLine(v, t))
-      << "\">" << escape(v.diagnosis.summary) << "</failure>\n";
+      << "\">" << text(v.diagnosis.summary) << "</failure>\n";
   }
   const std::string out = systemOut(v, reportDir);
-  if (!out.empty()) x << "      <system-out>" << escape(out) << "</system-out>\n";
+  if (!out.empty()) x << "      <system-out>" << text(out) << "</system-out>\n";
   x << "    </testcase>\n";
 }
 

@@ -31,6 +31,8 @@ void ReportFolder::make() {
 void ReportFolder::writeView(ViewResult& view) {
   make();
   view.name = stems_.claim(view.name);
+  // A view that could not be judged has no images to write; the report says why.
+  if (!view.error.empty()) return;
   writeViewFiles(dir_, view);
 }
 

@@ -155,6 +155,9 @@ TEST_F(JunitTest, HeatMapAttachedInGitLabsForm) {
   const std::string out = xpath(xml, "string(//testcase[@classname='street']/system-out)");
   EXPECT_NE(out.find("\n[[ATTACHMENT|out/street-default-corner-heat.png]]\n"), std::string::npos)
       << out;
+  // On a line of its own in the file too, for readers that match lines of the raw text.
+  EXPECT_NE(xml.find("\n[[ATTACHMENT|out/street-default-corner-heat.png]]\n"), std::string::npos)
+      << xml;
   EXPECT_NE(xpath(xml, "string(//testcase[@classname='cel_bands']/system-out)").find("ATTACHMENT"),
             std::string::npos);
   // A view that could not be judged has no heat map worth showing.

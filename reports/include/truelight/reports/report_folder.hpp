@@ -27,7 +27,8 @@ class ReportFolder {
   void make();
 
   // make(), then the view's files (writeViewFiles) under view.name, suffixed "-2", "-3"... where
-  // a view of this folder has that stem already.
+  // a view of this folder has that stem already. A view that could not be judged (view.error)
+  // has its stem but no files.
   void writeView(ViewResult& view);
 
   // make(), then writeReport into the folder.
