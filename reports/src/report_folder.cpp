@@ -31,13 +31,15 @@ void ReportFolder::make() {
 void ReportFolder::writeView(ViewResult& view) {
   make();
   view.name = stems_.claim(view.name);
+  // A view that could not be judged has no images to write; the report says why.
+  if (!view.error.empty()) return;
   writeViewFiles(dir_, view);
 }
 
 void ReportFolder::writeReport(const std::vector<ViewResult>& views, const Thresholds& thresholds,
                                const std::string& title, const SweepSection& sweep) {
   make();
-  reports::writeReport(dir_, views, thresholds, title, sweep);
+  reports::writeReport(dir_, views, thresholds, title, sweep, started_);
 }
 
 }  // namespace truelight::reports
