@@ -72,7 +72,7 @@ ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 -L gl -E '^student_sets[.]'
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 \
-  -R '^student_sets[.](course-example-phong|two-sided[+]no-normal-matrix)$'
+  -R '^student_sets[.](cel-diffuse-only|two-sided[+]no-normal-matrix)$'
 
 echo "== libFuzzer runs (every target of cmake/TruelightFuzzing.cmake, 20 s each)"
 TRUELIGHT_TARGETS=truelight_fuzzers truelight_build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \

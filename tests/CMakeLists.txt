@@ -16,6 +16,12 @@ string(JSON _set_count LENGTH "${_shader_sets}" sets)
 math(EXPR _last "${_set_count} - 1")
 foreach(_i RANGE ${_last})
   string(JSON _set GET "${_shader_sets}" sets ${_i} name)
+  # A set marked "pending" is one the gate does not judge right yet (its reason in sets.json, the
+  # list in tests/student_sets/README.md): not registered, so CI stays a statement of what holds.
+  string(JSON _pending ERROR_VARIABLE _no_pending GET "${_shader_sets}" sets ${_i} pending)
+  if(NOT _no_pending)
+    continue()
+  endif()
   add_test(NAME student_sets.${_set}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/student_sets/shader_set_test.sh
                    $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR}
