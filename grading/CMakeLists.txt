@@ -23,7 +23,7 @@ add_library(grading STATIC
   src/verdict.cpp)
 target_include_directories(grading PUBLIC include)
 target_link_libraries(grading PUBLIC reports scenes images
-                              PRIVATE data_dir PkgConfig::LIBZIP OpenSSL::Crypto ZLIB::ZLIB nlohmann_json::nlohmann_json
+                              PRIVATE data_dir files PkgConfig::LIBZIP OpenSSL::Crypto ZLIB::ZLIB nlohmann_json::nlohmann_json
                                       truelight_warnings)
 
 truelight_add_test(grading_test LABEL cpu

@@ -1,58 +1,16 @@
 #include "output_files.hpp"
 
-#include <unistd.h>
-
-#include <fstream>
-#include <stdexcept>
+#include "truelight/files/atomic_file.hpp"
+#include "truelight/files/safe_text.hpp"
 
 namespace truelight::grading::detail {
 
 std::string escapeHtml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return files::escapeMarkup(text);
 }
 
 void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path temporary =
-      file.parent_path() / ("." + file.filename().string() + ".tmp" + std::to_string(getpid()));
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("cannot write " + file.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw std::runtime_error("cannot write " + file.string() + ": " + ec.message());
-  }
+  files::writeFileAtomically(file, text);
 }
 
 const char* gradingStyle() {

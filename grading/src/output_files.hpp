@@ -6,10 +6,11 @@
 
 namespace truelight::grading::detail {
 
+// files::escapeMarkup: names from strangers' archives, valid UTF-8 and escaped.
 std::string escapeHtml(const std::string& text);
 
-// Writes `text` under a temporary name beside `file` and renames it into place; throws
-// std::runtime_error naming the file.
+// files::writeFileAtomically (a private O_EXCL | O_NOFOLLOW temporary, renamed into place);
+// throws files::FileWriteError, a std::runtime_error, naming the file.
 void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
 
 // The stylesheet of the grading pages (verdict colours, tables).

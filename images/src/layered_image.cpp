@@ -148,8 +148,23 @@ LayeredImage readExr(const std::filesystem::path& file) {
           file, "an OpenEXR file with subsampled channels (" + std::string(it.name()) + ")"));
     }
   }
+  // The header's size before a plane is allocated: a stranger's 1 KB file may declare any
+  // window (and its width may not even fit an int).
   const Imath::Box2i window = header.dataWindow();
-  LayeredImage image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
+  const long long width = static_cast<long long>(window.max.x) - window.min.x + 1;
+  const long long height = static_cast<long long>(window.max.y) - window.min.y + 1;
+  long long channels = 0;
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it) ++channels;
+  if (width < 1 || height < 1 || width > kMaxExrSide || height > kMaxExrSide ||
+      width * height > kMaxExrPixels || channels > kMaxExrChannels ||
+      width * height * channels * 4 > kMaxExrBytes) {
+    throw ImageIoError(file.string() + ": declares " + std::to_string(width) + "x" +
+                       std::to_string(height) + " pixels and " + std::to_string(channels) +
+                       " channels, over the limits (1 to " + std::to_string(kMaxExrSide) +
+                       " pixels a side, 2^28 pixels, " + std::to_string(kMaxExrChannels) +
+                       " channels, 4 GiB of float planes)");
+  }
+  LayeredImage image(static_cast<int>(width), static_cast<int>(height));
   for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
     const auto [layer, channel] = splitChannelName(it.name());
     image.addLayer(layer, {channel});

@@ -1,6 +1,7 @@
 #include "truelight/images/layered_image.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include <cstdint>
@@ -126,6 +127,38 @@ TEST_F(LayeredImageTest, TruncatedExrIsAnErrorNamingTheFile) {
   } catch (const ImageIoError& e) {
     EXPECT_NE(std::string(e.what()).find(cut.string() + ": cannot read"), std::string::npos)
         << e.what();
+  }
+}
+
+// Small files whose headers declare windows 100000 and 2^32 pixels wide, three lines high (the
+// dataWindow attribute rewritten in place, as a stranger's file can be; three lines keep the
+// line offset table OpenEXR reads first the file's own): refused before any plane exists, the
+// first by truelight's limits, the second by OpenEXR's own check of the window.
+TEST_F(LayeredImageTest, AnExrDeclaringAHugeWindowIsRefusedFromItsHeader) {
+  const auto file = dir_ / "huge.exr";
+  const std::int32_t windows[2][4] = {{0, 0, 99999, 2}, {INT32_MIN, 0, INT32_MAX, 2}};
+  const char* declared[2] = {": declares 100000x3 pixels", ": cannot read"};
+  for (int w = 0; w < 2; ++w) {
+    writeExr(file, sampleImage(), ExrCompression::kNone);
+    std::string bytes;
+    {
+      std::ifstream in(file, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::string attribute("dataWindow\0box2i\0", 17);
+    const std::size_t at = bytes.find(attribute);
+    ASSERT_NE(at, std::string::npos);
+    // xMin yMin xMax yMax, after the attribute's size
+    bytes.replace(at + attribute.size() + 4, sizeof windows[w],
+                  std::string(reinterpret_cast<const char*>(windows[w]), sizeof windows[w]));
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+    try {
+      readImage(file);
+      ADD_FAILURE() << "window " << w << " should be refused";
+    } catch (const ImageIoError& e) {
+      EXPECT_NE(std::string(e.what()).find(file.string() + declared[w]), std::string::npos)
+          << e.what();
+    }
   }
 }
 

@@ -65,6 +65,14 @@ void writePngPreview(const std::filesystem::path& file, const LayeredImage& imag
 // header). Any other format (JPEG, TIFF...) is an ImageIoError naming the file and the format.
 LayeredImage readImage(const std::filesystem::path& file);
 
+// The largest EXR read, refused from its header: at most kMaxExrSide pixels a side,
+// kMaxExrPixels in all, kMaxExrChannels channels and kMaxExrBytes of float planes (a 1920x1080
+// reference with its readings layers holds about 200 channels, 1.7 GB).
+inline constexpr long long kMaxExrSide = 16384;
+inline constexpr long long kMaxExrPixels = 1ll << 28;
+inline constexpr long long kMaxExrChannels = 1024;
+inline constexpr long long kMaxExrBytes = 1ll << 32;
+
 // Reads two image files at once (each as readImage does): one file's decompression keeps the
 // cores busy while the other's blocks are read and its planes are allocated. Throws the first
 // file's error if both fail.
