@@ -40,6 +40,10 @@ function(truelight_add_fuzzer name)
   add_test(NAME fuzz.${name}
            COMMAND ${name} -max_total_time=${ARG_SECONDS} -timeout=10 -rss_limit_mb=2048 ${dict}
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${work} ${ARG_CORPUS})
+  # A target two folders below the build folder (sweeps/fuzz/...) would look for the data folder
+  # at the wrong depth; readers that ask data_dir (the default suite of a sweep config) get the
+  # build's.
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout}
-                                               FIXTURES_REQUIRED ${name}_corpus)
+                                               FIXTURES_REQUIRED ${name}_corpus
+                                               ENVIRONMENT "TRUELIGHT_DATA_DIR=${TRUELIGHT_BUILD_DATADIR}")
 endfunction()
