@@ -5,14 +5,15 @@
 #   2. the release build installed into a temporary prefix and packaged as a .deb, and the gate
 #      run from each with the source and build trees hidden (scripts/check-install.sh);
 #   3. the same build on Mesa's second driver, softpipe (OpenGL 3.3 core, the course's version):
-#      every gl test but the mutant gates and all but two student sets, then the gate on the
-#      project's suite at its size with every margin >= 10x, then four of the mutant gates
-#      (docs/PERFORMANCE.md, "softpipe", has each one's time and why this subset);
+#      every gl test but the mutant gates, the shader mutants' grading matrix and all but two
+#      student sets, then the gate on the project's suite at its size with every margin >= 10x,
+#      then four of the mutant gates (docs/PERFORMANCE.md, "softpipe", has each one's time and
+#      why this subset);
 #   4. where the release build's reference is x86-64-v3, the `truelight` command built again for
 #      the baseline instruction set, and the reference's output of both compared byte for byte;
 #   5. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests (two of the
-#      27 student sets), by GCC (the release build is Clang's: each compiler builds the project
-#      warning-free);
+#      student sets, none of the grading matrices), by GCC (the release build is Clang's: each
+#      compiler builds the project warning-free);
 #   6. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -46,8 +47,10 @@ grep -q '^GL: softpipe, 3\.3 (Core Profile)' build/softpipe-parity.log || {
   exit 1
 }
 # The student sets (27 gates) likewise: one accepted reading and one deviation run here.
+# grading.matrix.shaders grades the 13 shader mutants through 22 probes (312 s on llvmpipe in
+# CI, about three times that here): left to llvmpipe; the six raster-fault matrices run.
 GALLIUM_DRIVER=softpipe ctest --test-dir build --output-on-failure --timeout 900 -L gl \
-  -E '^(reports[.]gate[.]|student_sets[.])'
+  -E '^(reports[.]gate[.]|student_sets[.]|grading[.]matrix[.]shaders$)'
 GALLIUM_DRIVER=softpipe ctest --test-dir build --output-on-failure --timeout 900 \
   -R '^student_sets[.](course-example-blinn|blinn[+]no-attenuation)$'
 for mutant in correct valid-blinn gouraud fault-no-outline-stencil; do
@@ -68,8 +71,11 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS=suppressions=$TRUELIGHT_ROOT/scripts/lsan.supp:print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 -L cpu -j "$(nproc)"
 # The student sets' 27 gates run the code paths of the mutant gates: two of them here.
+# The grading matrices (8 classes through 22 probes each) run grade's code as grading.cli does,
+# which runs here; in a Debug sanitizer build they would take most of an hour.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure --timeout 900 -L gl -E '^student_sets[.]'
+  ctest --test-dir build-asan --output-on-failure --timeout 900 -L gl \
+  -E '^(student_sets[.]|grading[.]matrix[.])'
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 \
   -R '^student_sets[.](cel-diffuse-only|two-sided[+]no-normal-matrix)$'
