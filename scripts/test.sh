@@ -12,8 +12,8 @@
 #   4. where the release build's reference is x86-64-v3, the `truelight` command built again for
 #      the baseline instruction set, and the reference's output of both compared byte for byte;
 #   5. a Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, all tests (two of the
-#      student sets, none of the grading matrices), by GCC (the release build is Clang's: each
-#      compiler builds the project warning-free);
+#      student sets; not the grading classes nor the asset street's gate), by GCC (the release
+#      build is Clang's: each compiler builds the project warning-free);
 #   6. short libFuzzer runs (clang) of every fuzz target over its seed corpus.
 # Set TRUELIGHT_QUICK=1 to run only the first.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -71,11 +71,13 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS=suppressions=$TRUELIGHT_ROOT/scripts/lsan.supp:print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 -L cpu -j "$(nproc)"
 # The student sets' 27 gates run the code paths of the mutant gates: two of them here.
-# The grading matrices (8 classes through 22 probes each) run grade's code as grading.cli does,
-# which runs here; in a Debug sanitizer build they would take most of an hour.
+# Whole classes and scenes through every probe or view are orchestration over code the cpu
+# tests and fuzzers run here: the grading matrices and grading.cli (8 and 3 classes through 22
+# probes) and the asset street's gate (2048-pixel textures); in a Debug sanitizer build they
+# would take most of an hour.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 -L gl \
-  -E '^(student_sets[.]|grading[.]matrix[.])'
+  -E '^(student_sets[.].*|grading[.](matrix[.].*|cli)|assets[.]gate)$'
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 \
   -R '^student_sets[.](cel-diffuse-only|two-sided[+]no-normal-matrix)$'
