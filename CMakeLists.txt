@@ -31,6 +31,8 @@ include(TruelightCpuFeatures)
 include(TruelightData)
 
 if(BUILD_TESTING)
+  # The longest tests carry a COST (their seconds in CI, 2 cores) so that `ctest -j` starts them
+  # first on a fresh clone, where ctest has no timings of its own yet.
   enable_testing()
 endif()
 

@@ -31,7 +31,7 @@ add_test(NAME apps.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_
 set_tests_properties(apps.bad_input PROPERTIES LABELS cpu TIMEOUT 600)
 add_test(NAME apps.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/signals_test.sh
                                    $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
-set_tests_properties(apps.signals PROPERTIES LABELS cpu TIMEOUT 900)
+set_tests_properties(apps.signals PROPERTIES LABELS cpu TIMEOUT 900 COST 33)
 add_test(NAME apps.planted_links
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/planted_links_test.sh
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
@@ -42,4 +42,4 @@ add_test(NAME apps.hostile_names
 set_tests_properties(apps.hostile_names PROPERTIES LABELS gl TIMEOUT 900)
 add_test(NAME apps.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/soak_test.sh
                                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
-set_tests_properties(apps.soak PROPERTIES LABELS gl TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(apps.soak PROPERTIES LABELS gl TIMEOUT 600 SKIP_RETURN_CODE 77 COST 85)

@@ -37,7 +37,8 @@ truelight_add_test(grading_test LABEL cpu
 add_test(NAME grading.cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/grade_cli_test.sh $<TARGET_FILE:truelight>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(grading.cli PROPERTIES LABELS gl TIMEOUT 1200 SKIP_RETURN_CODE 77)
+set_tests_properties(grading.cli PROPERTIES LABELS gl TIMEOUT 1200 SKIP_RETURN_CODE 77
+                                             COST 65)
 
 truelight_add_fuzzer(archive_reader_fuzzer
   SOURCES fuzz/archive_reader_fuzzer.cpp
@@ -56,6 +57,8 @@ foreach(_group IN LISTS _matrix)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/mutant_matrix_test.sh
                    $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR} ${_group})
   set_tests_properties(grading.matrix.${_group} PROPERTIES LABELS gl TIMEOUT 1800
-                                                           SKIP_RETURN_CODE 77)
+                                                           SKIP_RETURN_CODE 77 COST 25)
 endforeach()
+# 13 mutants through 22 probes: 310 s, the longest test by far; started first by ctest -j.
+set_tests_properties(grading.matrix.shaders PROPERTIES COST 310)
 endif()

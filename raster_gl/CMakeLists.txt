@@ -56,7 +56,8 @@ set_tests_properties(raster_gl.render_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 
 add_test(NAME raster_gl.render_timeout_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_timeout_cli_test.sh
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
-set_tests_properties(raster_gl.render_timeout_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
+set_tests_properties(raster_gl.render_timeout_cli PROPERTIES LABELS gl SKIP_RETURN_CODE 77
+                                                               COST 37)
 
 # OpenGL 3.3 core is enough: every GL entry point the programs call is 3.3 core (or KHR_debug's,
 # behind its check), read from the programs (nm) and the Khronos core header.

@@ -30,11 +30,18 @@ set(_mutants correct observer-world no-normal-matrix normalized-per-vertex goura
     opening-angle-radians spot-direction-world no-attenuation no-cel cel-levels-3 no-texture
     fault-no-normal-matrix fault-lights-ignore-parent fault-stale-material fault-stale-texture
     fault-glass-unsorted fault-no-outline-stencil valid-blinn)
+# A gate takes 10 to 30 s in a release build (300 s stops one that hangs); the Debug sanitizer
+# build runs it about ten times slower.
+if(TRUELIGHT_SANITIZE)
+  set(_gate_timeout 1500)
+else()
+  set(_gate_timeout 300)
+endif()
 foreach(_mutant IN LISTS _mutants)
   add_test(NAME reports.gate.${_mutant}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/mutant_gate_test.sh
                    $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR} ${_mutant})
-  set_tests_properties(reports.gate.${_mutant} PROPERTIES LABELS gl TIMEOUT 300)
+  set_tests_properties(reports.gate.${_mutant} PROPERTIES LABELS gl TIMEOUT ${_gate_timeout})
 endforeach()
 
 # Every junit.xml of check (pass, failure, render error) and gate valid against junit.xsd.

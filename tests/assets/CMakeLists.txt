@@ -14,4 +14,4 @@ add_custom_target(truelight_assets ALL DEPENDS ${assets_dir}/assets.json ${asset
 add_test(NAME assets.gate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/assets_gate_test.sh $<TARGET_FILE:truelight>
                  ${assets_dir}/suite.json)
-set_tests_properties(assets.gate PROPERTIES LABELS gl TIMEOUT 900)
+set_tests_properties(assets.gate PROPERTIES LABELS gl TIMEOUT 900 COST 40)
