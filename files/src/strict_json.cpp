@@ -8,17 +8,17 @@ namespace truelight::files {
 
 namespace {
 
-using Json = nlohmann::json;
-
-// Builds the document as nlohmann's DOM parser does, but stops at the first duplicate key and at
-// nesting deeper than kMaxJsonDepth, remembering where.
+// Builds the document as nlohmann's DOM parser does, but stops at the first duplicate key (which
+// nlohmann would silently resolve to the last value) and at nesting deeper than kMaxJsonDepth
+// (which would let merge patching and copying recurse without bound), remembering where.
+template <class Json>
 class StrictBuilder {
  public:
-  using number_integer_t = Json::number_integer_t;
-  using number_unsigned_t = Json::number_unsigned_t;
-  using number_float_t = Json::number_float_t;
-  using string_t = Json::string_t;
-  using binary_t = Json::binary_t;
+  using number_integer_t = typename Json::number_integer_t;
+  using number_unsigned_t = typename Json::number_unsigned_t;
+  using number_float_t = typename Json::number_float_t;
+  using string_t = typename Json::string_t;
+  using binary_t = typename Json::binary_t;
 
   explicit StrictBuilder(Json& root) : root_(root) {}
 
@@ -50,11 +50,13 @@ class StrictBuilder {
     position_ = position;
     pointer_ = frames_.empty() ? std::string() : childPointer();
     problem_ = stripPrefix(error.what());
+    errorId_ = error.id;
     syntax_ = true;
     return false;
   }
 
   bool syntax() const { return syntax_; }
+  int errorId() const { return errorId_; }
   std::size_t position() const { return position_; }
   const std::string& pointer() const { return pointer_; }
   const std::string& problem() const { return problem_; }
@@ -63,7 +65,7 @@ class StrictBuilder {
   struct Frame {
     Json* node;
     std::string pointer;
-    std::string key;
+    std::string key;  // the member being read, in an object
   };
 
   std::string childPointer() const {
@@ -72,6 +74,7 @@ class StrictBuilder {
     return frame.pointer + "/" + pointerToken(frame.key);
   }
 
+  // Where the next value goes; its pointer is childPointer() (or "" for the root).
   Json* add(Json value) {
     if (frames_.empty()) {
       root_ = std::move(value);
@@ -121,11 +124,13 @@ class StrictBuilder {
   Json& root_;
   std::vector<Frame> frames_;
   bool syntax_ = false;
+  int errorId_ = 0;
   std::size_t position_ = 0;
   std::string pointer_;
   std::string problem_;
 };
 
+// Line and column (1-based) of the byte before `position`, where nlohmann stopped reading.
 std::string lineColumn(const std::string& text, std::size_t position) {
   position = std::min(position, text.size());
   const std::size_t last = position == 0 ? 0 : position - 1;
@@ -214,16 +219,26 @@ void refuseUnknownKeys(const nlohmann::json& object, const std::string& pointer,
   }
 }
 
+template <class BasicJson>
+std::optional<StrictJsonProblem> parseStrictDom(const std::string& text, BasicJson& root) {
+  StrictBuilder<BasicJson> builder(root);
+  if (BasicJson::sax_parse(text, &builder)) return std::nullopt;
+  StrictJsonProblem problem{{}, builder.pointer(), builder.problem(), builder.errorId()};
+  if (builder.syntax()) problem.lineColumn = lineColumn(text, builder.position());
+  return problem;
+}
+
+template std::optional<StrictJsonProblem> parseStrictDom(const std::string&, nlohmann::json&);
+template std::optional<StrictJsonProblem> parseStrictDom(const std::string&,
+                                                         nlohmann::ordered_json&);
+
 nlohmann::json parseStrictJson(const std::string& text, const std::string& file) {
-  Json root;
-  StrictBuilder builder(root);
-  if (Json::sax_parse(text, &builder)) return root;
-  const std::string pointer = builder.pointer().empty() ? "/" : builder.pointer();
-  if (builder.syntax()) {
-    throw InputFileError(file + ":" + lineColumn(text, builder.position()) + ": " + pointer + ": " +
-                         builder.problem());
-  }
-  throw InputFileError(file + ": " + pointer + ": " + builder.problem());
+  nlohmann::json root;
+  const std::optional<StrictJsonProblem> failure = parseStrictDom(text, root);
+  if (!failure) return root;
+  const std::string pointer = failure->pointer.empty() ? "/" : failure->pointer;
+  const std::string where = failure->lineColumn.empty() ? file : file + ":" + failure->lineColumn;
+  throw InputFileError(where + ": " + pointer + ": " + failure->problem);
 }
 
 nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::string& what) {

@@ -4,147 +4,15 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <sstream>
 
+#include "truelight/files/strict_json.hpp"
 #include "truelight/scenes/scene_error.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 
 namespace truelight::scenes::detail {
 namespace {
-
-// Builds the document like nlohmann's own DOM parser, but stops at the first duplicate key (which
-// nlohmann would silently resolve to the last value) and at nesting deeper than kMaxJsonDepth
-// (which would let merge patching and copying recurse without bound).
-class StrictDomBuilder {
- public:
-  using number_integer_t = Json::number_integer_t;
-  using number_unsigned_t = Json::number_unsigned_t;
-  using number_float_t = Json::number_float_t;
-  using string_t = Json::string_t;
-  using binary_t = Json::binary_t;
-
-  explicit StrictDomBuilder(Json& root) : root_(root) {}
-
-  bool null() { return add(Json(nullptr)); }
-  bool boolean(bool value) { return add(Json(value)); }
-  bool number_integer(number_integer_t value) { return add(Json(value)); }
-  bool number_unsigned(number_unsigned_t value) { return add(Json(value)); }
-  bool number_float(number_float_t value, const string_t& /*text*/) { return add(Json(value)); }
-  bool string(string_t& value) { return add(Json(std::move(value))); }
-  bool binary(binary_t& value) { return add(Json::binary(std::move(value))); }
-  bool start_object(std::size_t /*elements*/) { return open(Json::object()); }
-  bool start_array(std::size_t /*elements*/) { return open(Json::array()); }
-  bool end_object() { return close(); }
-  bool end_array() { return close(); }
-
-  bool key(string_t& name) {
-    Frame& frame = frames_.back();
-    if (frame.node->contains(name)) {
-      errorPointer_ = frame.pointer + "/" + pointerToken(name);
-      errorProblem_ = "duplicate key \"" + name + "\" (JSON keeps only one; remove or rename one)";
-      return false;
-    }
-    frame.key = std::move(name);
-    return true;
-  }
-
-  bool parse_error(std::size_t position, const std::string& /*lastToken*/,
-                   const nlohmann::detail::exception& error) {
-    errorPosition_ = position;
-    errorPointer_ = frames_.empty() ? std::string() : childPointer();
-    errorProblem_ = stripPrefix(error.what());
-    if (error.id == 406) errorProblem_ += " (numbers must be finite)";
-    syntaxError_ = true;
-    return false;
-  }
-
-  bool syntaxError() const { return syntaxError_; }
-  std::size_t errorPosition() const { return errorPosition_; }
-  const std::string& errorPointer() const { return errorPointer_; }
-  const std::string& errorProblem() const { return errorProblem_; }
-
- private:
-  struct Frame {
-    Json* node;
-    std::string pointer;
-    std::string key;  // the member being read, in an object
-  };
-
-  std::string childPointer() const {
-    const Frame& frame = frames_.back();
-    if (frame.node->is_array()) return frame.pointer + "/" + std::to_string(frame.node->size());
-    return frame.pointer + "/" + pointerToken(frame.key);
-  }
-
-  // Where the next value goes; its pointer is childPointer() (or "" for the root).
-  Json* add(Json value) {
-    if (frames_.empty()) {
-      root_ = std::move(value);
-      return &root_;
-    }
-    Json& parent = *frames_.back().node;
-    if (parent.is_array()) {
-      parent.push_back(std::move(value));
-      return &parent.back();
-    }
-    Json& slot = parent[frames_.back().key];
-    slot = std::move(value);
-    return &slot;
-  }
-
-  bool open(Json container) {
-    std::string pointer = frames_.empty() ? std::string() : childPointer();
-    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
-      errorPointer_ = pointer;
-      errorProblem_ =
-          "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
-      return false;
-    }
-    Json* node = add(std::move(container));
-    frames_.push_back({node, std::move(pointer), {}});
-    return true;
-  }
-
-  bool close() {
-    frames_.pop_back();
-    return true;
-  }
-
-  // "[json.exception.parse_error.101] parse error at line 1, column 2: problem" -> "problem".
-  static std::string stripPrefix(std::string message) {
-    if (message.starts_with("[json.exception.")) {
-      const std::size_t end = message.find("] ");
-      if (end != std::string::npos) message.erase(0, end + 2);
-    }
-    if (message.starts_with("parse error at line ")) {
-      const std::size_t end = message.find(": ");
-      if (end != std::string::npos) message.erase(0, end + 2);
-    }
-    return message;
-  }
-
-  Json& root_;
-  std::vector<Frame> frames_;
-  bool syntaxError_ = false;
-  std::size_t errorPosition_ = 0;
-  std::string errorPointer_;
-  std::string errorProblem_;
-};
-
-// Line and column (1-based) of the byte before `position`, where nlohmann stopped reading.
-std::string lineColumn(const std::string& text, std::size_t position) {
-  position = std::min(position, text.size());
-  const std::size_t last = position == 0 ? 0 : position - 1;
-  std::size_t line = 1;
-  std::size_t lineStart = 0;
-  for (std::size_t i = 0; i < last; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      lineStart = i + 1;
-    }
-  }
-  return std::to_string(line) + ":" + std::to_string(last - lineStart + 1);
-}
 
 std::string formatNumber(double value) {
   std::ostringstream out;
@@ -155,30 +23,15 @@ std::string formatNumber(double value) {
 
 }  // namespace
 
+static_assert(kMaxJsonDepth == files::kMaxJsonDepth, "the scene format documents this depth");
+
 Json parseJson(const std::string& text, const std::string& file) {
   Json root;
-  StrictDomBuilder builder(root);
-  if (Json::sax_parse(text, &builder)) return root;
-  if (builder.syntaxError()) {
-    throw SceneError(file + ":" + lineColumn(text, builder.errorPosition()), builder.errorPointer(),
-                     builder.errorProblem());
-  }
-  throw SceneError(file, builder.errorPointer(), builder.errorProblem());
-}
-
-std::string pointerToken(std::string_view key) {
-  std::string token;
-  token.reserve(key.size());
-  for (const char c : key) {
-    if (c == '~') {
-      token += "~0";
-    } else if (c == '/') {
-      token += "~1";
-    } else {
-      token += c;
-    }
-  }
-  return token;
+  std::optional<files::StrictJsonProblem> failure = files::parseStrictDom(text, root);
+  if (!failure) return root;
+  if (failure->syntaxErrorId == 406) failure->problem += " (numbers must be finite)";
+  const std::string where = failure->lineColumn.empty() ? file : file + ":" + failure->lineColumn;
+  throw SceneError(where, failure->pointer, failure->problem);
 }
 
 std::string describeValue(const Json& value) {

@@ -12,17 +12,19 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "truelight/files/strict_json.hpp"
+
 namespace truelight::scenes::detail {
 
 using Json = nlohmann::ordered_json;
 
-// Parses `text` (one JSON value, nothing after it). Throws SceneError: syntax errors and
-// non-finite numbers located at `file`:LINE:COLUMN, duplicate keys and nesting deeper than
-// kMaxJsonDepth at their JSON pointer.
+// Parses `text` (one JSON value, nothing after it) with files::parseStrictDom. Throws
+// SceneError: syntax errors and non-finite numbers located at `file`:LINE:COLUMN, duplicate keys
+// and nesting deeper than kMaxJsonDepth at their JSON pointer.
 Json parseJson(const std::string& text, const std::string& file);
 
 // RFC 6901: "~" -> "~0", "/" -> "~1".
-std::string pointerToken(std::string_view key);
+using files::pointerToken;
 
 // A short, single-line rendering of a value for messages.
 std::string describeValue(const Json& value);

@@ -175,7 +175,7 @@ TEST(SceneLoader, DuplicateKeysAreRefused) {
   text.replace(text.find(from), from.size(), "\"specular\": 0, \"specular\": 1");
   EXPECT_EQ(loadError(text), std::string(kTestFile) +
                                  ": /materials/matte/specular: duplicate key \"specular\" (JSON "
-                                 "keeps only one; remove or rename one)");
+                                 "keeps only one: remove or rename one)");
   EXPECT_NE(loadError(R"({"name": "a", "name": "b"})").find(": /name: duplicate key"),
             std::string::npos);
 }

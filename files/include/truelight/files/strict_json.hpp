@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -18,6 +19,24 @@ namespace truelight::files {
 inline constexpr int kMaxJsonDepth = 64;
 
 nlohmann::json parseStrictJson(const std::string& text, const std::string& file);
+
+// Where and why strict parsing stopped, for callers that word their own errors (the scene
+// loader). `pointer` "" is the root.
+struct StrictJsonProblem {
+  std::string lineColumn;  // "LINE:COLUMN" of a syntax error, "" for the others
+  std::string pointer;
+  std::string problem;
+  int syntaxErrorId = 0;  // nlohmann's parse error id (406: a number out of range), else 0
+};
+
+// The strict parse behind parseStrictJson into `root`, for nlohmann::json and
+// nlohmann::ordered_json: nothing where the text is one valid value, else the problem.
+template <class BasicJson>
+std::optional<StrictJsonProblem> parseStrictDom(const std::string& text, BasicJson& root);
+extern template std::optional<StrictJsonProblem> parseStrictDom(const std::string&,
+                                                                nlohmann::json&);
+extern template std::optional<StrictJsonProblem> parseStrictDom(const std::string&,
+                                                                nlohmann::ordered_json&);
 
 // readBoundedFile (within `limit`, by default maxJsonBytes()) then parseStrictJson.
 nlohmann::json readStrictJsonFile(const std::filesystem::path& file, const std::string& what);
