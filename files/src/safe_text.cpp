@@ -44,91 +44,78 @@ std::string hexEscape(unsigned char b) {
   return text;
 }
 
+// What decode hands `emit` for a byte that starts no valid sequence (past U+10FFFF: no code point).
+constexpr char32_t kNotUtf8 = 0xFFFFFFFF;
+
+// `text` rewritten piece by piece: emit(out, bytes, codePoint) for each valid UTF-8 sequence,
+// and emit(out, byte, kNotUtf8) for each byte that starts none.
+template <class Emit>
+std::string decode(std::string_view text, Emit emit) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    char32_t c = 0;
+    const std::size_t n = sequenceAt(text, i, c);
+    emit(out, text.substr(i, n == 0 ? 1 : n), n == 0 ? kNotUtf8 : c);
+    i += n == 0 ? 1 : n;
+  }
+  return out;
+}
+
+// The XML reference for `c`, or "" where it stands as itself.
+std::string_view markupReference(char32_t c) {
+  switch (c) {
+    case '&':
+      return "&amp;";
+    case '<':
+      return "&lt;";
+    case '>':
+      return "&gt;";
+    case '"':
+      return "&quot;";
+    case '\'':
+      return "&#39;";
+    case '\t':
+      return "&#9;";
+    case '\n':
+      return "&#10;";
+    case '\r':
+      return "&#13;";
+    default:
+      return {};
+  }
+}
+
 }  // namespace
 
 std::string validUtf8(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size();) {
-    char32_t c = 0;
-    const std::size_t n = sequenceAt(text, i, c);
-    if (n == 0) {
-      out += kReplacement;
-      ++i;
-    } else {
-      out.append(text.substr(i, n));
-      i += n;
-    }
-  }
-  return out;
+  return decode(text, [](std::string& out, std::string_view bytes, char32_t c) {
+    out += c == kNotUtf8 ? kReplacement : bytes;
+  });
 }
 
 std::string escapeMarkup(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size();) {
-    char32_t c = 0;
-    const std::size_t n = sequenceAt(text, i, c);
-    if (n == 0) {
+  return decode(text, [](std::string& out, std::string_view bytes, char32_t c) {
+    const std::string_view reference = markupReference(c);
+    if (!reference.empty()) {
+      out += reference;
+    } else if (c == kNotUtf8 || c < 0x20 || c == 0xFFFE || c == 0xFFFF) {
       out += kReplacement;
-      ++i;
-      continue;
+    } else {
+      out += bytes;
     }
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      case '\t':
-        out += "&#9;";
-        break;
-      case '\n':
-        out += "&#10;";
-        break;
-      case '\r':
-        out += "&#13;";
-        break;
-      default:
-        if (c < 0x20 || c == 0xFFFE || c == 0xFFFF) {
-          out += kReplacement;
-        } else {
-          out.append(text.substr(i, n));
-        }
-    }
-    i += n;
-  }
-  return out;
+  });
 }
 
 std::string forTerminal(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size();) {
-    char32_t c = 0;
-    const std::size_t n = sequenceAt(text, i, c);
-    if (n == 0 || c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0)) {
+  return decode(text, [](std::string& out, std::string_view bytes, char32_t c) {
+    if (c == kNotUtf8 || c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0)) {
       // A C1 control is two bytes in UTF-8; each is written.
-      for (std::size_t k = 0; k < (n == 0 ? 1 : n); ++k) {
-        out += hexEscape(static_cast<unsigned char>(text[i + k]));
-      }
-      i += n == 0 ? 1 : n;
+      for (const char b : bytes) out += hexEscape(static_cast<unsigned char>(b));
     } else {
-      out.append(text.substr(i, n));
-      i += n;
+      out += bytes;
     }
-  }
-  return out;
+  });
 }
 
 }  // namespace truelight::files
