@@ -36,6 +36,7 @@ endif()
 
 add_subdirectory(data_dir)
 add_subdirectory(files)
+add_subdirectory(png_reading)
 add_subdirectory(shared_shading)
 add_subdirectory(images)
 add_subdirectory(scenes)

@@ -54,6 +54,8 @@ function(truelight_check_layering)
   truelight_forbid_links(rt_reference raster_gl reports sweeps)
   truelight_forbid_links(raster_gl rt_reference reports sweeps)
   truelight_forbid_links(files images scenes shared_shading raster_gl rt_reference reports sweeps)
+  truelight_forbid_links(png_reading files images scenes shared_shading raster_gl rt_reference reports
+                         sweeps)
   truelight_forbid_links(images scenes shared_shading raster_gl rt_reference reports sweeps)
   truelight_forbid_links(scenes raster_gl rt_reference reports sweeps images)
   truelight_forbid_links(data_dir scenes shared_shading images raster_gl rt_reference reports sweeps)

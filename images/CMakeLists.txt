@@ -10,7 +10,7 @@ add_library(images STATIC
   src/png_codec.cpp
   src/render_layers.cpp)
 target_include_directories(images PUBLIC include)
-target_link_libraries(images PRIVATE files OpenEXR::OpenEXR PNG::PNG TBB::tbb truelight_warnings)
+target_link_libraries(images PRIVATE files png_reading OpenEXR::OpenEXR PNG::PNG TBB::tbb truelight_warnings)
 
 # The tests compare the decoders with OpenImageIO's and write the files it writes.
 truelight_add_test(images_test LABEL cpu

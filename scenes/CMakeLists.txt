@@ -24,7 +24,7 @@ target_include_directories(scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(scenes
   PUBLIC glm::glm shared_shading
-  PRIVATE files nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG OpenEXR::OpenEXR
+  PRIVATE files png_reading nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG OpenEXR::OpenEXR
           truelight_warnings)
 
 if(BUILD_TESTING)

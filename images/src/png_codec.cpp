@@ -1,5 +1,5 @@
-// libpng reports errors by longjmp, so every libpng call that can fail runs inside one of the
-// C-like functions below (writeRows, readHeader, readRows), which hold no C++ object; the
+// libpng reports errors by longjmp, so every libpng call that can fail runs inside a C-like
+// function that holds no C++ object (writeRows below; the reads in png_reading's PngReader); the
 // callers own the libpng structures and the buffers (RAII), and throw.
 #include "png_codec.hpp"
 
@@ -14,6 +14,8 @@
 #include <memory>
 #include <new>
 #include <vector>
+
+#include "truelight/png_reading/png_reader.hpp"
 
 namespace truelight::images::detail {
 namespace {
@@ -94,6 +96,8 @@ bool writeRows(png_structp png, png_infop info, PngSink* sink, int width, int he
 
 // --- Reading ---
 
+using png_reading::PngLayout;
+
 void readBytes(png_structp png, png_bytep out, png_size_t length) {
   auto* file = static_cast<std::FILE*>(png_get_io_ptr(png));
   if (std::fread(out, 1, length, file) == length) return;
@@ -101,80 +105,9 @@ void readBytes(png_structp png, png_bytep out, png_size_t length) {
             std::ferror(file) != 0 ? std::strerror(errno) : "the file ends early (truncated?)");
 }
 
-struct PngLayout {
-  png_uint_32 width = 0;
-  png_uint_32 height = 0;
-  int channels = 0;
-  int bitDepth = 0;
-  std::size_t rowBytes = 0;
-};
-
-// png_read_info, then the transforms to 8 or 16 bits a channel: palette to RGB, tRNS to alpha,
-// 1, 2 and 4-bit grey to 8 (what OpenImageIO asks libpng for, so the channels are the same).
-bool readHeader(png_structp png, png_infop info, PngLayout& layout) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_read_info(png, info);
-  const int colorType = png_get_color_type(png, info);
-  if (colorType == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
-  if (colorType == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8) {
-    png_set_expand_gray_1_2_4_to_8(png);
-  }
-  if (png_get_valid(png, info, PNG_INFO_tRNS) != 0) png_set_tRNS_to_alpha(png);
-  png_set_interlace_handling(png);
-  png_read_update_info(png, info);
-  layout.width = png_get_image_width(png, info);
-  layout.height = png_get_image_height(png, info);
-  layout.channels = png_get_channels(png, info);
-  layout.bitDepth = png_get_bit_depth(png, info);
-  layout.rowBytes = png_get_rowbytes(png, info);
-  return true;
-}
-
-// Every row (and every interlacing pass) into `rows`, then the chunks up to IEND: a file that
-// ends before IEND is truncated.
-bool readRows(png_structp png, png_bytepp rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_read_image(png, rows);
-  png_read_end(png, nullptr);
-  return true;
-}
-
-class PngReadStruct {
- public:
-  PngReadStruct(const std::filesystem::path& file, PngMessage& message)
-      : png_(png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, onError, onWarning)) {
-    if (png_ != nullptr) info_ = png_create_info_struct(png_);
-    if (info_ == nullptr) {
-      png_destroy_read_struct(&png_, nullptr, nullptr);
-      throw ImageIoError(file.string() + ": cannot read: libpng could not start");
-    }
-  }
-  PngReadStruct(const PngReadStruct&) = delete;
-  PngReadStruct& operator=(const PngReadStruct&) = delete;
-  ~PngReadStruct() { png_destroy_read_struct(&png_, &info_, nullptr); }
-
-  png_structp png() const { return png_; }
-  png_infop info() const { return info_; }
-
- private:
-  png_structp png_;
-  png_infop info_ = nullptr;
-};
-
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
-
-// The bounds on what libpng itself may allocate: no ancillary chunk over 8 MiB, at most 1000 of
-// them, and the text, profiles and other ancillary chunks (but tRNS) skipped unread (libpng
-// would otherwise inflate the compressed ones, and allocate a chunk's declared length).
-void limitLibpng(png_structp png) {
-  png_set_user_limits(png, 1u << 20, 1u << 20);
-  png_set_chunk_malloc_max(png, 8u << 20);
-  png_set_chunk_cache_max(png, 1000);
-  static constexpr png_byte kSkipped[] = "tEXt\0zTXt\0iTXt\0iCCP\0sPLT\0eXIf\0tIME\0pHYs\0";
-  png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, kSkipped, 8);
-}
 
 void checkSize(const std::filesystem::path& file, std::uint32_t width, std::uint32_t height) {
   const unsigned long long pixels = static_cast<unsigned long long>(width) * height;
@@ -192,11 +125,7 @@ void checkDeclaredSize(const std::filesystem::path& file, std::FILE* in) {
   const bool read = std::fread(head, 1, sizeof(head), in) == sizeof(head);
   std::rewind(in);
   if (!read || std::memcmp(head + 12, "IHDR", 4) != 0) return;  // libpng says what is wrong
-  const auto bigEndian = [&](int at) {
-    return (std::uint32_t{head[at]} << 24) | (std::uint32_t{head[at + 1]} << 16) |
-           (std::uint32_t{head[at + 2]} << 8) | std::uint32_t{head[at + 3]};
-  };
-  checkSize(file, bigEndian(16), bigEndian(20));
+  checkSize(file, png_reading::bigEndian32(head + 16), png_reading::bigEndian32(head + 20));
 }
 
 // The layout after libpng's transforms: 8 or 16 bits, 1 to 4 channels, rows without padding.
@@ -253,24 +182,22 @@ LayeredImage toLayers(const PngLayout& layout, const unsigned char* bytes) {
 }
 
 LayeredImage decodeOpenFile(const std::filesystem::path& file, std::FILE* in) {
-  PngMessage message;
-  PngReadStruct reader(file, message);
-  png_structp png = reader.png();
-  png_set_read_fn(png, in, readBytes);
-  limitLibpng(png);
+  png_reading::PngReader reader(in, readBytes);
+  if (!reader.started())
+    throw ImageIoError(file.string() + ": cannot read: libpng could not start");
   const auto failed = [&] {
-    return ImageIoError(file.string() + ": not a valid PNG: " + std::string(message.text));
+    return ImageIoError(file.string() + ": not a valid PNG: " + std::string(reader.message()));
   };
   checkDeclaredSize(file, in);
   PngLayout layout;
-  if (!readHeader(png, reader.info(), layout)) throw failed();
+  if (!reader.readHeader(layout)) throw failed();
   checkLayout(file, layout);
   // Uninitialized, so that the pages a truncated file never fills are never touched.
   const auto bytes =
       std::make_unique_for_overwrite<unsigned char[]>(layout.rowBytes * layout.height);
   std::vector<png_bytep> rows(layout.height);
   for (png_uint_32 y = 0; y < layout.height; ++y) rows[y] = bytes.get() + layout.rowBytes * y;
-  if (!readRows(png, rows.data())) throw failed();
+  if (!reader.readImage(rows.data())) throw failed();
   return toLayers(layout, bytes.get());
 }
 
