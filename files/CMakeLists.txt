@@ -15,8 +15,12 @@ target_include_directories(files PUBLIC include)
 target_link_libraries(files PUBLIC nlohmann_json::nlohmann_json PRIVATE Threads::Threads
                                    truelight_warnings)
 
+# The test helpers the tests of files, images and scenes share (a private folder per test).
+add_library(truelight_test_support INTERFACE)
+target_include_directories(truelight_test_support INTERFACE tests/support)
+
 truelight_add_test(files_test LABEL cpu
                    SOURCES tests/atomic_file_test.cpp tests/bounded_read_test.cpp
                            tests/safe_names_test.cpp tests/safe_text_test.cpp
                            tests/staged_folder_test.cpp tests/strict_json_test.cpp
-                   LIBS files)
+                   LIBS files truelight_test_support)

@@ -15,4 +15,4 @@ target_link_libraries(images PRIVATE files png_reading OpenEXR::OpenEXR PNG::PNG
 # The tests compare the decoders with OpenImageIO's and write the files it writes.
 truelight_add_test(images_test LABEL cpu
                    SOURCES tests/layered_image_test.cpp tests/png_codec_test.cpp
-                   LIBS images OpenImageIO::OpenImageIO PNG::PNG)
+                   LIBS images truelight_test_support OpenImageIO::OpenImageIO PNG::PNG)

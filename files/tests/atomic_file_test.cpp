@@ -13,35 +13,26 @@
 
 #include <gtest/gtest.h>
 
+#include "truelight/test_support/temp_folder.hpp"
+
 namespace truelight::files {
 namespace {
 
 namespace fs = std::filesystem;
 
+using test_support::readFileBytes;
+
 class AtomicFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("truelight_atomic_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
     return names;
   }
-  fs::path dir_;
+  const test_support::TempFolder folder_{"atomic"};
+  const fs::path dir_ = folder_.path();
 };
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 TEST_F(AtomicFileTest, WritesThroughAPrivateTemporaryThenRenames) {
   AtomicFile file(dir_ / "out.txt");
@@ -57,7 +48,7 @@ TEST_F(AtomicFileTest, WritesThroughAPrivateTemporaryThenRenames) {
   file.write("hello ");
   file.writeAt("world", 6);
   file.commit();
-  EXPECT_EQ(slurp(dir_ / "out.txt"), "hello world");
+  EXPECT_EQ(readFileBytes(dir_ / "out.txt"), "hello world");
   EXPECT_EQ(entries(), std::vector<std::string>{"out.txt"});
   ASSERT_EQ(stat((dir_ / "out.txt").c_str(), &info), 0);
   EXPECT_EQ(info.st_mode & 0777, defaultFileMode());
@@ -71,7 +62,7 @@ TEST_F(AtomicFileTest, AnAbandonedFileLeavesNothingAndTheOldOneIntact) {
     AtomicFile file(dir_ / "keep.txt");
     file.write("new, never committed");
   }
-  EXPECT_EQ(slurp(dir_ / "keep.txt"), "old");
+  EXPECT_EQ(readFileBytes(dir_ / "keep.txt"), "old");
   EXPECT_EQ(entries(), std::vector<std::string>{"keep.txt"});
 }
 
@@ -80,9 +71,9 @@ TEST_F(AtomicFileTest, ASymlinkAtTheTargetIsReplacedNotFollowed) {
   writeFileAtomically(victim, "precious");
   fs::create_symlink(victim, dir_ / "report.json");
   writeFileAtomically(dir_ / "report.json", "ours");
-  EXPECT_EQ(slurp(victim), "precious");
+  EXPECT_EQ(readFileBytes(victim), "precious");
   EXPECT_FALSE(fs::is_symlink(dir_ / "report.json"));
-  EXPECT_EQ(slurp(dir_ / "report.json"), "ours");
+  EXPECT_EQ(readFileBytes(dir_ / "report.json"), "ours");
 }
 
 TEST_F(AtomicFileTest, TemporariesAreUniqueAcrossThreads) {

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "truelight/test_support/temp_folder.hpp"
+
 namespace truelight::files {
 namespace {
 
@@ -24,15 +26,9 @@ std::string errorOf(const fs::path& file, std::size_t limit) {
   return "no error";
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("truelight_bounded_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
 TEST(BoundedRead, ReadsAFileWithinTheLimit) {
-  const fs::path file = scratch("small.json");
+  const test_support::TempFolder folder("bounded");
+  const fs::path file = folder / "small.json";
   std::ofstream(file) << "{\"a\": 1}";
   EXPECT_EQ(readBoundedFile(file, 8, "x"), "{\"a\": 1}");
   EXPECT_NE(errorOf(file, 7).find("small.json: the suite file is 8 bytes, over the limit of 7"),
@@ -45,12 +41,12 @@ TEST(BoundedRead, RefusesWhatIsNotAFileWithoutReadingIt) {
             std::string::npos)
       << errorOf("/dev/zero", 1024);
   EXPECT_NE(errorOf(fs::temp_directory_path(), 1024).find("is a folder"), std::string::npos);
-  const fs::path fifo = scratch("fifo");
-  fs::remove(fifo);
+  const test_support::TempFolder folder("bounded");
+  const fs::path fifo = folder / "fifo";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_NE(errorOf(fifo, 1024).find("is a pipe"), std::string::npos) << errorOf(fifo, 1024);
   EXPECT_NE(
-      errorOf(scratch("none.json"), 1024).find("none.json: cannot read the suite file: No such"),
+      errorOf(folder / "none.json", 1024).find("none.json: cannot read the suite file: No such"),
       std::string::npos);
 }
 

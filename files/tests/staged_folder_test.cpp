@@ -9,34 +9,23 @@
 #include <gtest/gtest.h>
 
 #include "truelight/files/atomic_file.hpp"
+#include "truelight/test_support/temp_folder.hpp"
 
 namespace truelight::files {
 namespace {
 
 namespace fs = std::filesystem;
 
+using test_support::readFileBytes;
+
 class StagedFolderTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("truelight_staged_" + std::to_string(getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
   int count() const {
     return static_cast<int>(std::distance(fs::directory_iterator(root_), fs::directory_iterator()));
   }
-  fs::path root_;
+  const test_support::TempFolder folder_{"staged"};
+  const fs::path root_ = folder_.path();
 };
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::string s;
-  std::getline(in, s);
-  return s;
-}
 
 TEST_F(StagedFolderTest, ANewFolderAppearsWhole) {
   StagedFolder staged(root_ / "sweep");
@@ -45,7 +34,7 @@ TEST_F(StagedFolderTest, ANewFolderAppearsWhole) {
   writeFileAtomically(staged.path() / "results.json", "new");
   EXPECT_FALSE(fs::exists(root_ / "sweep"));
   staged.commit();
-  EXPECT_EQ(slurp(root_ / "sweep" / "results.json"), "new");
+  EXPECT_EQ(readFileBytes(root_ / "sweep" / "results.json"), "new");
   EXPECT_EQ(count(), 1);
 }
 
@@ -57,12 +46,12 @@ TEST_F(StagedFolderTest, AnOldFolderIsReplacedWholeOrNotAtAll) {
     StagedFolder abandoned(root_ / "sweep");
     writeFileAtomically(abandoned.path() / "results.json", "half");
   }
-  EXPECT_EQ(slurp(root_ / "sweep" / "results.json"), "old");
+  EXPECT_EQ(readFileBytes(root_ / "sweep" / "results.json"), "old");
   EXPECT_EQ(count(), 1) << "the abandoned staging folder is left behind";
   StagedFolder staged(root_ / "sweep");
   writeFileAtomically(staged.path() / "results.json", "new");
   staged.commit();
-  EXPECT_EQ(slurp(root_ / "sweep" / "results.json"), "new");
+  EXPECT_EQ(readFileBytes(root_ / "sweep" / "results.json"), "new");
   EXPECT_FALSE(fs::exists(root_ / "sweep" / "stale.svg"));
   EXPECT_EQ(count(), 1);
 }
@@ -75,7 +64,7 @@ TEST_F(StagedFolderTest, ALinkedDestinationReplacesTheFolderItNames) {
   writeFileAtomically(staged.path() / "results.json", "new");
   staged.commit();
   EXPECT_TRUE(fs::is_symlink(root_ / "link"));
-  EXPECT_EQ(slurp(root_ / "link" / "results.json"), "new");
+  EXPECT_EQ(readFileBytes(root_ / "link" / "results.json"), "new");
   EXPECT_EQ(count(), 2);
 }
 

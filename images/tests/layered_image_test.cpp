@@ -18,21 +18,15 @@
 #include <unistd.h>
 
 #include "truelight/images/render_layers.hpp"
+#include "truelight/test_support/temp_folder.hpp"
 
 namespace truelight::images {
 namespace {
 
 class LayeredImageTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ =
-        std::filesystem::temp_directory_path() /
-        ("truelight_layered_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
+  const test_support::TempFolder folder_{"layered"};
+  const std::filesystem::path dir_ = folder_.path();
 };
 
 LayeredImage sampleImage() {

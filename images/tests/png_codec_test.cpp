@@ -23,6 +23,7 @@
 
 #include "truelight/images/layered_image.hpp"
 #include "truelight/images/plane_allocator.hpp"
+#include "truelight/test_support/temp_folder.hpp"
 
 namespace truelight::images {
 namespace {
@@ -31,20 +32,11 @@ namespace fs = std::filesystem;
 
 class PngCodecTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("truelight_png_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const test_support::TempFolder folder_{"png"};
+  const fs::path dir_ = folder_.path();
 };
 
-std::string readBytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test_support::readFileBytes;
 
 void writeBytes(const fs::path& file, const std::string& bytes) {
   std::ofstream(file, std::ios::binary) << bytes;
@@ -189,7 +181,7 @@ TEST_F(PngCodecTest, PreviewsRoundTripInRgbAndRgba) {
 TEST_F(PngCodecTest, PreviewsAreEightBitAndUnfiltered) {
   const fs::path file = dir_ / "preview.png";
   writePngPreview(file, colorImage(64, 9, true), "color");
-  const std::string bytes = readBytes(file);
+  const std::string bytes = readFileBytes(file);
   ASSERT_GT(bytes.size(), 33u);
   EXPECT_EQ(bytes.substr(12, 4), "IHDR");
   EXPECT_EQ(static_cast<int>(bytes[24]), 8);  // bit depth
@@ -278,7 +270,7 @@ TEST_F(PngCodecTest, ExpandsPalettesTransparencyAndLowBitDepths) {
 TEST_F(PngCodecTest, TruncatedOrCorruptPngsAreRefusedNamingTheFile) {
   const fs::path whole = dir_ / "whole.png";
   writePngPreview(whole, colorImage(40, 30, false), "color");
-  const std::string bytes = readBytes(whole);
+  const std::string bytes = readFileBytes(whole);
   // Cut inside the header, inside the pixel data, and just before IEND.
   for (const std::size_t size : {std::size_t{20}, bytes.size() / 2, bytes.size() - 12}) {
     const fs::path cut = dir_ / ("cut" + std::to_string(size) + ".png");
@@ -383,7 +375,7 @@ TEST_F(PngCodecTest, OtherFormatsAreRefusedWithTheirName) {
     ASSERT_TRUE(out->open(jpeg.string(), OIIO::ImageSpec(4, 4, 3, OIIO::TypeDesc::UINT8)));
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close());
   }
-  ASSERT_EQ(readBytes(jpeg).substr(0, 3), "\xFF\xD8\xFF");
+  ASSERT_EQ(readFileBytes(jpeg).substr(0, 3), "\xFF\xD8\xFF");
   EXPECT_EQ(
       readError(jpeg),
       jpeg.string() + ": unsupported image format: a JPEG file (truelight reads OpenEXR and PNG)");

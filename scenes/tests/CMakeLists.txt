@@ -16,6 +16,6 @@ truelight_add_test(scenes_test LABEL cpu
     test_scenes.cpp
     texture_io_test.cpp
     world_transform_test.cpp
-  LIBS scenes OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG)
+  LIBS scenes truelight_test_support OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG)
 target_include_directories(scenes_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz)

@@ -53,18 +53,13 @@ std::string pngDeclaring(std::uint32_t width, std::uint32_t height, std::uint32_
   return png;
 }
 
-std::string fileBytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 std::string smallImage(const TempFolder& folder, const char* name, int channels,
                        OIIO::TypeDesc type = OIIO::TypeDesc::UINT8) {
   const auto file = folder / name;
   std::vector<float> values(static_cast<std::size_t>(8 * 6 * channels));
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>(i % 7) / 7.0f;
   writeWithOiio(file, 8, 6, channels, type, values);
-  return fileBytes(file);
+  return test_files::readFileBytes(file);
 }
 
 struct HostileImage {
