@@ -230,21 +230,15 @@ TEST(PlyFiles, ConcavePolygonsAreCoveredExactly) {
 
 TEST(PlyFiles, LastLineNeedsNoNewline) {
   const TempFolder folder;
-  const Mesh mesh = importMesh(folder.write(
-      "short.ply",
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-      "property float z\nelement face 1\nproperty list uchar uchar vertex_indices\nend_header\n"
-      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2"));
+  const Mesh mesh =
+      importMesh(folder.write("short.ply", test_files::asciiTrianglePly(1, "3 0 1 2", "uchar")));
   EXPECT_EQ(mesh.triangleCount(), 1u);
 }
 
 TEST(PlyFiles, PointsAndEdgesAmongFacesAreLeftOut) {
   const TempFolder folder;
-  const Mesh mesh = importMesh(folder.write(
-      "mixed.ply",
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-      "property float z\nelement face 3\nproperty list uchar int vertex_indices\nend_header\n"
-      "0 0 0\n1 0 0\n0 1 0\n1 0\n2 0 1\n3 0 1 2\n"));
+  const Mesh mesh = importMesh(
+      folder.write("mixed.ply", test_files::asciiTrianglePly(3, "1 0\n2 0 1\n3 0 1 2\n")));
   EXPECT_EQ(mesh.triangleCount(), 1u);
 }
 

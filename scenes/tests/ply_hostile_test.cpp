@@ -19,13 +19,11 @@ namespace {
 using test_files::put;
 using test_files::TempFolder;
 
-const std::string kAsciiHeader =
-    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
-const std::string kAsciiVertices = "0 0 0\n1 0 0\n0 1 0\n";
+const std::string kAsciiHeader = test_files::asciiTriangleHeader();
+const std::string kAsciiVertices = test_files::kAsciiTriangleVertices;
 
 std::string asciiTriangle(const std::string& face) {
-  return kAsciiHeader + kAsciiVertices + face;
+  return test_files::asciiTrianglePly(1, face);
 }
 
 std::string asciiWithHeader(const std::string& headerLines, const std::string& body) {

@@ -162,10 +162,7 @@ TEST(SceneLimits, OneTexelTextureWithMipmapsHasOneLevel) {
 
 TEST(SceneLimits, ModelFilesCountAgainstTheMeshBudget) {
   const TempFolder folder;
-  folder.write("tri.ply",
-               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-               "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  folder.write("tri.ply", test_files::asciiTrianglePly(1, "3 0 1 2\n"));
   const auto file =
       folder.write("scene.json", sceneText("", R"("box": {"primitive": "box", "size": [1, 1, 1]},
                                      "tri": {"file": "tri.ply"})"));
@@ -184,10 +181,7 @@ TEST(SceneLimits, ModelFilesCountAgainstTheMeshBudget) {
             std::string::npos)
       << loadError(file, withLimits(limits));
   // Flat normals give each triangle its own 3 vertices: 2 triangles over 3 file vertices take 6.
-  folder.write("tri.ply",
-               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-               "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
-               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n");
+  folder.write("tri.ply", test_files::asciiTrianglePly(2, "3 0 1 2\n3 0 2 1\n"));
   limits.triangles = 14;
   limits.vertices = 24 + 5;
   EXPECT_NE(loadError(file, withLimits(limits))
@@ -207,10 +201,7 @@ TEST(SceneLimits, ModelFilesCountAgainstTheMeshBudget) {
 // error at the mesh's key.
 TEST(SceneLimits, BadModelIsReportedAtItsKey) {
   const TempFolder folder;
-  folder.write("bad.ply",
-               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-               "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n");
+  folder.write("bad.ply", test_files::asciiTrianglePly(1, "3 0 1 -1\n"));
   const auto file =
       folder.write("scene.json", sceneText("", R"("box": {"primitive": "box", "size": [1, 1, 1]},
                                      "bad": {"file": "bad.ply"})"));

@@ -14,6 +14,24 @@ namespace truelight::scenes::test_files {
 using test_support::readFileBytes;
 using test_support::TempFolder;
 
+// The header of the smallest ASCII PLY model: 3 vertices (x, y, z) and `faceCount` faces with
+// `indexType` indices.
+inline std::string asciiTriangleHeader(int faceCount = 1, const std::string& indexType = "int") {
+  return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+         "property float z\nelement face " +
+         std::to_string(faceCount) + "\nproperty list uchar " + indexType +
+         " vertex_indices\nend_header\n";
+}
+
+inline const std::string kAsciiTriangleVertices = "0 0 0\n1 0 0\n0 1 0\n";
+
+// That model whole: its vertices (0 0 0), (1 0 0), (0 1 0), then `faces` (the face lines, as
+// written).
+inline std::string asciiTrianglePly(int faceCount, const std::string& faces,
+                                    const std::string& indexType = "int") {
+  return asciiTriangleHeader(faceCount, indexType) + kAsciiTriangleVertices + faces;
+}
+
 // Appends the bytes of `value` as this (little-endian) machine holds them.
 template <typename T>
 void put(std::string& bytes, T value) {
