@@ -13,7 +13,8 @@ add_executable(truelight
   scene_commands.cpp
   soak.cpp
   sweep_command.cpp
-  view_command.cpp)
+  view_command.cpp
+  view_stop.cpp)
 target_link_libraries(truelight PRIVATE files scenes reports raster_gl rt_reference sweeps grading
                                         data_dir CLI11::CLI11 truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")

@@ -19,6 +19,7 @@
 #include "truelight/reports/thresholds.hpp"
 #include "truelight/rt_reference/hypothesis.hpp"
 #include "truelight/scenes/scene_loader.hpp"
+#include "view_stop.hpp"
 
 namespace truelight::apps {
 
@@ -71,13 +72,18 @@ int runCheck(const CheckOptions& o) {
   const ReportSweep sweep = readReportSweep(o.sweep);
   const scenes::Scene scene = scenes::loadScene(o.scene, o.variant);
   const int camera = findCamera(scene, o.camera, o.scene);
-  // Made only once the view is rendered: a failure before leaves no folder behind.
+  // Made only once the view is rendered: a failure before leaves no folder behind. A view whose
+  // shaders do not compile, or that this machine cannot render, is still reported (view_stop.hpp)
+  // before its error ends the command (exit 2 or 3).
   const auto checkOnce = [&] {
     reports::ReportFolder folder(o.out);
-    reports::ViewResult view = checkView(scene, camera, settings);
+    reports::ViewResult view = viewOf(scene, camera);
+    const std::exception_ptr stopped =
+        runView([&] { view = checkView(scene, camera, settings); }, view);
     folder.writeView(view);
     folder.writeReport({view}, settings.thresholds, "truelight check " + scene.name,
                        copyReportSweep(sweep, folder.path()));
+    if (stopped) std::rethrow_exception(stopped);
     return view;
   };
   if (o.soak > 0) return runSoak(o.soak, [&] { checkOnce(); });
@@ -107,6 +113,16 @@ reports::SweepSection copyReportSweep(const ReportSweep& sweep,
   return sweeps::copySweepSection(sweep.section, sweep.dir, reportDir);
 }
 
+reports::ViewResult viewOf(const scenes::Scene& scene, int camera) {
+  reports::ViewResult view;
+  view.scene = scene.name;
+  view.variant = scene.variant;
+  view.camera = scene.cameras[camera].name;
+  view.name = reports::viewStem(view.scene, view.variant, view.camera);
+  for (const auto& object : scene.objects) view.objectNames.push_back(object.name);
+  return view;
+}
+
 reports::ViewResult checkView(const scenes::Scene& scene, int camera,
                               const CheckSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
@@ -123,12 +139,7 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera,
   const ReferenceSource renderReference = [&](const rt::ReferenceSettings& rt) {
     return settings.reference ? settings.reference(request, rt) : renderReferenceUnder(request, rt);
   };
-  reports::ViewResult view;
-  view.scene = scene.name;
-  view.variant = scene.variant;
-  view.camera = scene.cameras[camera].name;
-  view.name = reports::viewStem(view.scene, view.variant, view.camera);
-  for (const auto& object : scene.objects) view.objectNames.push_back(object.name);
+  reports::ViewResult view = viewOf(scene, camera);
   std::optional<images::LayeredImage> rendered;
   try {
     rendered.emplace(renderWithGl(request, settings.gl));

@@ -28,6 +28,9 @@ struct CheckSettings {
   std::function<images::LayeredImage(const RenderRequest&, const rt::ReferenceSettings&)> reference;
 };
 
+// The view's names (scene, variant, camera, its file stem) and its objects', nothing judged yet.
+reports::ViewResult viewOf(const scenes::Scene& scene, int camera);
+
 // Renders, compares and (on failure) diagnoses one view; its name is its file stem
 // (reports::viewStem). Writes nothing: reports::ReportFolder::writeView does.
 reports::ViewResult checkView(const scenes::Scene& scene, int camera,

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <tuple>
 
 #include "check_command.hpp"
@@ -16,6 +17,7 @@
 #include "truelight/reports/suite.hpp"
 #include "truelight/reports/thresholds.hpp"
 #include "truelight/scenes/scene_loader.hpp"
+#include "view_stop.hpp"
 
 namespace truelight::apps {
 
@@ -118,12 +120,39 @@ int runGate(const GateOptions& o) {
 
   std::vector<reports::ViewResult> results;
   int failures = 0, diagnosed = 0;
+  // The first view that could not run (view_stop.hpp): the command ends with its error (exit 2
+  // or 3) once the report is written. Where it stops every view alike (the shader set, the
+  // machine), the views after it are reported with the same error, unrendered.
+  std::exception_ptr stopped;
+  std::optional<std::size_t> stopsAll;
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (static_cast<int>(i % n) != k - 1) continue;
     const scenes::Scene scene = scenes::loadScene(all[i].scene, all[i].variant);
+    const int camera = scene.findCamera(all[i].camera);
     settings.diagnose = !o.noDiagnosis && (o.diagnoseLimit < 0 || diagnosed < o.diagnoseLimit);
-    reports::ViewResult view = checkView(scene, scene.findCamera(all[i].camera), settings);
+    reports::ViewResult view = viewOf(scene, camera);
+    if (stopsAll) {
+      const reports::ViewResult& first = results[*stopsAll];
+      view.error = first.error;
+      view.errorType = first.errorType;
+      view.errorFile = first.errorFile;
+      view.errorLog = first.errorLog;
+      view.diagnosis.summary = "not run: " + view.error;
+    } else {
+      const std::exception_ptr error =
+          runView([&] { view = checkView(scene, camera, settings); }, view);
+      if (error && !stopped) stopped = error;
+    }
     folder.writeView(view);
+    if (!view.error.empty()) {
+      ++failures;
+      std::cout << "ERROR " << files::forTerminal(view.scene) << "/"
+                << files::forTerminal(view.variant) << "/" << files::forTerminal(view.camera)
+                << "  " << view.errorType << ": " << files::forTerminal(view.error) << "\n";
+      if (!stopsAll && stopsEveryView(view)) stopsAll = results.size();
+      results.push_back(std::move(view));
+      continue;
+    }
     std::cout << reports::summaryLine(view, settings.thresholds) << "\n";
     std::cout << "  reading: " << view.diagnosis.reading << "\n";
     if (!view.comparison.pass) {
@@ -144,6 +173,7 @@ int runGate(const GateOptions& o) {
             << results.size() << " views pass (shard " << k << "/" << n << ", " << seconds
             << " s); report: " << files::forTerminal((folder.path() / "index.html").string())
             << "\n";
+  if (stopped) std::rethrow_exception(stopped);
   return failures == 0 ? kExitSuccess : kExitComparisonFailed;
 }
 

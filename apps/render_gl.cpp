@@ -11,6 +11,7 @@
 #include "truelight/raster_gl/render_time_limit.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
+#include "view_stop.hpp"
 
 namespace truelight::apps {
 
@@ -91,11 +92,11 @@ images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSe
   try {
     return raster_gl::renderWithTimeLimit(render, seconds);
   } catch (const raster_gl::ShaderError& e) {
-    throw BadInput(e.what());
+    throw shaderInputError(e.what());
   } catch (const raster_gl::BlockLayoutError& e) {
-    throw BadInput(e.what());
+    throw RenderInputError(e.what(), "block-layout");
   } catch (const raster_gl::GlLimitError& e) {
-    throw BadInput(e.what());
+    throw RenderInputError(e.what(), "gl-limit");
   }
 }
 

@@ -65,7 +65,12 @@ std::string text(const std::string& content) {
 // the files, and the heat map attached on its own line (the form GitLab and Jenkins'
 // junit-attachments parse). For a view that could not be judged, why.
 std::string systemOut(const ViewResult& v, const fs::path& reportDir) {
-  if (!v.error.empty()) return v.error + "\n";
+  if (!v.error.empty()) {
+    std::string out = v.error + "\n";
+    if (!v.errorFile.empty()) out += "file: " + v.errorFile + "\n";
+    if (!v.errorLog.empty()) out += v.errorLog + (v.errorLog.back() == '\n' ? "" : "\n");
+    return out;
+  }
   std::string out;
   if (!v.diagnosis.reading.empty()) out += "reading: " + v.diagnosis.reading + "\n";
   if (!v.exrFile.empty()) out += "error layers: " + v.exrFile + "\n";
@@ -81,8 +86,11 @@ void testcase(std::ostringstream& x, const ViewResult& v, const Thresholds& t,
   x << "    <testcase classname=\"" << escape(v.scene) << "\" name=\""
     << escape(v.variant + "/" + v.camera) << "\" time=\"" << seconds(v.seconds) << "\">\n";
   if (!v.error.empty()) {
-    x << "      <error type=\"render-failed\" message=\"" << escape(v.error) << "\">"
-      << text("the view could not be judged: " + v.error) << "</error>\n";
+    x << "      <error type=\"" << escape(v.errorType) << "\" message=\"" << escape(v.error)
+      << "\">"
+      << text("the view could not be judged: " + v.error +
+              (v.errorLog.empty() ? std::string() : "\n" + v.errorLog))
+      << "</error>\n";
   } else if (!v.comparison.pass) {
     x << "      <failure type=\"lighting-mismatch\" message=\"" << escape(summaryLine(v, t))
       << "\">" << text(v.diagnosis.summary) << "</failure>\n";

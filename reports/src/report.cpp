@@ -85,6 +85,9 @@ nlohmann::json toJson(const ViewResult& v) {
                    {"height", c.height},
                    {"pass", c.pass},
                    {"error", v.error},
+                   {"errorType", v.error.empty() ? std::string() : v.errorType},
+                   {"errorFile", v.errorFile},
+                   {"errorLog", v.errorLog},
                    {"seconds", v.seconds},
                    {"stable", toJson(c.stable)},
                    {"unstable", toJson(c.unstable)},
@@ -156,10 +159,40 @@ void sweepSection(std::ostringstream& h, const SweepSection& sweep) {
   h << "</section>\n";
 }
 
+// A view that could not run: what stopped it, the file at fault and what the compiler or the
+// driver said, in place of the images and statistics it does not have.
+void errorSection(std::ostringstream& h, const ViewResult& v) {
+  h << "<section class=\"view error\" id=\"" << escape(v.name) << "\">\n<h2 class=\"fail\">ERROR "
+    << escape(v.scene) << " / " << escape(v.variant) << " / " << escape(v.camera) << "</h2>\n"
+    << "<p class=\"error\">could not run (" << escape(v.errorType) << "): " << escape(v.error)
+    << "</p>\n";
+  if (!v.errorFile.empty()) {
+    h << "<p class=\"error-file\">file: <code>" << escape(v.errorFile) << "</code></p>\n";
+  }
+  if (!v.errorLog.empty()) h << "<pre class=\"error-log\">" << escape(v.errorLog) << "</pre>\n";
+  h << "</section>\n";
+}
+
+// The first view that could not run, as report.json's top-level "error" (null where none).
+nlohmann::json runError(const std::vector<ViewResult>& views) {
+  for (const ViewResult& v : views) {
+    if (v.error.empty()) continue;
+    return {{"view", v.name},
+            {"type", v.errorType},
+            {"message", v.error},
+            {"file", v.errorFile},
+            {"log", v.errorLog}};
+  }
+  return nullptr;
+}
+
 std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
                  const std::string& title, const SweepSection& sweep) {
-  int failures = 0;
-  for (const ViewResult& v : views) failures += v.comparison.pass ? 0 : 1;
+  int failures = 0, errors = 0;
+  for (const ViewResult& v : views) {
+    failures += v.comparison.pass ? 0 : 1;
+    errors += v.error.empty() ? 0 : 1;
+  }
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << escape(title)
     << "</title>\n<style>\n"
@@ -176,10 +209,17 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
     << views.size() - failures << " of " << views.size() << " views pass; thresholds: stable max "
     << sci(t.stableMaxError) << ", unstable tolerance " << sci(t.unstableTolerance)
     << " on at most " << sci(t.unstableMaxFraction) << " of the unstable pixels."
+    << (errors == 0 ? std::string()
+                    : " " + std::to_string(errors) + " could not run: " +
+                          escape(runError(views)["message"].get<std::string>()) + ".")
     << (sweep.charts.empty() ? ""
                              : " <a href=\"#sweep\">Speed and accuracy / Stability charts</a>.")
     << "</p>\n";
   for (const ViewResult& v : views) {
+    if (!v.error.empty()) {
+      errorSection(h, v);
+      continue;
+    }
     const ViewComparison& c = v.comparison;
     h << "<section class=\"view\" id=\"" << escape(v.name) << "\">\n<h2 class=\""
       << (c.pass ? "pass" : "fail") << "\">" << (c.pass ? "PASS " : "FAIL ") << escape(v.scene)
@@ -354,6 +394,7 @@ void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
     j["views"].push_back(toJson(v));
   }
   j["pass"] = pass;
+  j["error"] = runError(views);
   // Names read from files may hold invalid UTF-8, which JSON cannot: replaced by U+FFFD.
   writeTextFile(dir / "report.json",
                 j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

@@ -24,9 +24,14 @@ struct ViewResult {
   Diagnosis diagnosis;
   std::vector<std::string> objectNames;  // by object id, where known
   double seconds = 0.0;                  // render and compare time
-  // Why the view could not be judged (its render failed or timed out: no comparison ran); empty
-  // where it was. junit.xml counts such a view as an error, not a failure.
+  // Why the view could not be judged (its shaders do not compile, its render failed or timed
+  // out, this machine cannot render: no comparison ran); empty where it was. junit.xml counts
+  // such a view as an error, not a failure, of type errorType; errorFile is the file at fault
+  // where one is (a shader), errorLog what the compiler or the driver said (junit.xml's
+  // system-out). docs/REPORTS.md lists the types.
   std::string error;
+  std::string errorType = "render-failed";
+  std::string errorFile, errorLog;
   // Written by writeViewFiles, relative to the report folder.
   std::string exrFile, rasterPng, referencePng, heatPng;
 };

@@ -1,0 +1,106 @@
+#!/usr/bin/env bash
+# `check` and `gate` write their report when a view cannot run (docs/REPORTS.md), through the real
+# CLI: a copy of the project's shaders with a semicolon missing in phong.fs.glsl (the commonest
+# student error) is exit 2 with junit.xml valid against junit.xsd (an <error type="shader-compile">
+# per view, the compiler's log in system-out), report.json naming the error, the file and the
+# log, and index.html saying what failed and where; a machine without EGL is exit 3, reported the
+# same way with type "environment".
+# usage: stopped_report_test.sh TRUELIGHT SOURCE_DIR    (exit 77: no OpenGL context here)
+set -u
+truelight=$1
+source_dir=$2
+schema=$source_dir/reports/junit/junit.xsd
+fail() { echo "FAIL: $*"; exit 1; }
+command -v xmllint >/dev/null ||
+  fail "xmllint is missing: install Debian's libxml2-utils (scripts/install-deps.sh)"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || fail "cannot enter $work"
+size=64x36
+spots=$source_dir/scenes/focused/spot_falloff.json
+
+"$truelight" check "$spots" --camera above --size $size --no-diagnosis --out probe >log 2>&1
+rc=$?
+if [ $rc -eq 3 ]; then echo "SKIP: no OpenGL context here: $(cat log)"; exit 77; fi
+[ $rc -eq 0 ] || fail "check of the project's shaders exited $rc: $(cat log)"
+
+mkdir broken
+cp "$source_dir"/raster_gl/shaders/*.glsl broken/
+# The student's mistake: `sunView.direction = mat3(view) * dirLight.direction` without its ';'.
+sed -i 's/^\(  sunView\.direction = mat3(view) \* dirLight\.direction\);$/\1/' broken/phong.fs.glsl
+cmp -s broken/phong.fs.glsl "$source_dir/raster_gl/shaders/phong.fs.glsl" &&
+  fail "the semicolon was not removed (phong.fs.glsl changed?)"
+
+xpath() { xmllint --xpath "$2" "$1" 2>/dev/null; }
+
+# valid FILE TESTS ERRORS: junit.xml valid against the schema, with these counts, no failure.
+valid() {
+  xmllint --noout --schema "$schema" "$1" >xmllint.log 2>&1 ||
+    fail "$1 is not valid against junit.xsd: $(cat xmllint.log)"
+  [ "$(xpath "$1" 'string(/testsuites/testsuite/@tests)')" = "$2" ] || fail "$1: tests != $2"
+  [ "$(xpath "$1" 'string(/testsuites/testsuite/@errors)')" = "$3" ] || fail "$1: errors != $3"
+  [ "$(xpath "$1" 'string(/testsuites/testsuite/@failures)')" = 0 ] || fail "$1: failures != 0"
+}
+
+# report_names DIR TYPE FILE: report.json's error (and every view's) has TYPE, FILE, a log where
+# it is a compile error; index.html says the same.
+report_names() {
+  python3 - "$1/report.json" "$2" "$3" <<'PY' || fail "$1/report.json: $(head -c 2000 "$1/report.json")"
+import json, sys
+report, kind, file = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3]
+e = report["error"]
+assert report["pass"] is False, "pass is not false"
+assert e["type"] == kind, f"error type {e['type']!r}, expected {kind!r}"
+assert e["file"].endswith(file), f"error file {e['file']!r}, expected ...{file}"
+if kind == "shader-compile":
+    assert "phong.fs.glsl:" in e["log"], f"the log does not locate the error: {e['log']!r}"
+for v in report["views"]:
+    assert v["errorType"] == kind and v["error"], f"view {v['name']}: {v['errorType']!r}"
+print(f"report.json: {e['type']}: {e['message'][:80]!r}; log {e['log'][:80]!r}")
+PY
+  grep -q "could not run ($2)" "$1/index.html" || fail "$1/index.html does not say what failed"
+  [ -z "$3" ] || grep -q "<code>[^<]*$3</code>" "$1/index.html" ||
+    fail "$1/index.html does not name $3"
+}
+
+"$truelight" check "$spots" --camera above --size $size --shaders broken --out check >log 2>&1
+rc=$?
+[ $rc -eq 2 ] || fail "check of the broken shaders exited $rc, expected 2: $(cat log)"
+grep -q "phong.fs.glsl: does not compile" log || fail "check: stderr does not say why: $(cat log)"
+valid check/junit.xml 1 1
+[ "$(xpath check/junit.xml 'string(//error/@type)')" = shader-compile ] ||
+  fail "check: no shader-compile error: $(cat check/junit.xml)"
+xpath check/junit.xml 'string(//testcase/system-out)' | grep -q 'phong.fs.glsl:[0-9]*' ||
+  fail "check: system-out holds no compiler log: $(cat check/junit.xml)"
+report_names check shader-compile broken/phong.fs.glsl
+[ -z "$(find check -name '*.tmp*' -o -name '*.exr' -o -name '*.png')" ] ||
+  fail "check: files other than the report left: $(ls check)"
+echo "check, broken shaders: exit 2, $(xpath check/junit.xml 'string(//error/@message)' | head -c 100)"
+
+cat >suite.json <<JSON
+{"format": "truelight-suite/1", "description": "two scenes", "size": "$size",
+ "thresholds": "$source_dir/tests/suite/thresholds.json",
+ "views": [{"scene": "$spots", "cameras": ["above"]},
+           {"scene": "$source_dir/scenes/focused/cel_bands.json"}]}
+JSON
+"$truelight" gate --suite suite.json --shaders broken --out gate >log 2>&1
+rc=$?
+[ $rc -eq 2 ] || fail "gate of the broken shaders exited $rc, expected 2: $(cat log)"
+views=$(xpath gate/junit.xml 'count(//testcase)')
+[ "$views" -ge 2 ] || fail "gate: $views test cases, expected one per view"
+valid gate/junit.xml "$views" "$views"
+[ "$(xpath gate/junit.xml 'count(//error[@type="shader-compile"])')" = "$views" ] ||
+  fail "gate: not every view is a shader-compile error"
+report_names gate shader-compile broken/phong.fs.glsl
+echo "gate, broken shaders: exit 2, $views views reported as shader-compile errors"
+
+__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$truelight" check "$spots" --camera above \
+  --size $size --out noegl >log 2>&1
+rc=$?
+[ $rc -eq 3 ] || fail "check without EGL exited $rc, expected 3: $(cat log)"
+valid noegl/junit.xml 1 1
+[ "$(xpath noegl/junit.xml 'string(//error/@type)')" = environment ] ||
+  fail "no EGL: no environment error: $(cat noegl/junit.xml)"
+report_names noegl environment ""
+echo "check without EGL: exit 3, $(xpath noegl/junit.xml 'string(//error/@message)' | head -c 100)"
+echo PASS
