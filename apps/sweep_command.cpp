@@ -102,7 +102,8 @@ void addSweepCommand(CLI::App& app, std::function<int()>& run) {
                    "The folder to write into: new, empty, or an earlier sweep's")
       ->required();
   sweep->add_flag("--no-charts", options->noCharts, "Only results.json (no charts.py)");
-  sweep->add_flag("--quiet", options->quiet, "No progress bar");
+  sweep->add_flag("--quiet", options->quiet,
+                  "No progress on stderr (a bar on a terminal, else a line each tenth or 10 s)");
   sweep->callback([options, &run] { run = [options] { return runSweepCommand(*options); }; });
 }
 

@@ -3,6 +3,7 @@
 add_library(sweeps STATIC
   src/config.cpp
   src/image_error.cpp
+  src/progress.cpp
   src/report_section.cpp
   src/runner.cpp
   src/sweep_inputs.cpp)

@@ -33,6 +33,8 @@
 #include "truelight/scenes/scene_loader.hpp"
 #include "truelight/sweeps/image_error.hpp"
 
+#include "progress.hpp"
+
 namespace truelight::sweeps {
 
 namespace {
@@ -236,33 +238,6 @@ json describeChart(const Chart& chart, const reports::Thresholds& thresholds) {
           {"methods", methods}};
 }
 
-class Progress {
- public:
-  Progress(int total, bool enabled) : total_(total), enabled_(enabled) {}
-  void show(int done, const std::string& what) const {
-    if (!enabled_) return;
-    constexpr int kWidth = 30;
-    const int filled = total_ > 0 ? done * kWidth / total_ : kWidth;
-    std::string label = what.size() > 48 ? what.substr(0, 45) + "..." : what;
-    const double elapsed = millisecondsSince(start_) / 1000.0;
-    std::ostringstream eta;
-    if (done > 0 && done < total_) {
-      eta << " ~" << static_cast<int>(elapsed / done * (total_ - done)) << " s left";
-    }
-    std::cerr << "\rsweep [" << std::string(filled, '#') << std::string(kWidth - filled, '.')
-              << "] " << done << "/" << total_ << " " << static_cast<int>(elapsed) << " s"
-              << eta.str() << "  " << std::left << std::setw(48) << label << std::flush;
-  }
-  void finish() const {
-    if (enabled_) std::cerr << "\n";
-  }
-
- private:
-  int total_;
-  bool enabled_;
-  Clock::time_point start_ = Clock::now();
-};
-
 struct ChartRun {
   const Chart& chart;
   json document;  // the scene file, unpatched
@@ -327,7 +302,7 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
   writeJsonAtomically(resultsFile, results);
 
   GlSession gl;
-  const Progress progress(summary.planned, options.progress);
+  Progress progress(summary.planned, Progress::styleForStderr(options.progress), std::cerr);
   const auto stopping = [&] { return options.stop && options.stop->load(); };
 
   for (const Chart& chart : config.charts) {
@@ -402,20 +377,20 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
           point["gate"] = gateStats(measured.image, reference->second.image, config.thresholds);
           ++summary.points;
         } catch (const EnvironmentError&) {
-          progress.finish();
+          progress.abandon();
           throw;
         } catch (const ConfigError&) {
           // The configuration itself is wrong (a camera the scene lacks): exit 2, not a point.
-          progress.finish();
+          progress.abandon();
           throw;
         } catch (const raster_gl::ShaderError& e) {
           // A method's shaders do not compile or link: bad input, exit 2 (the sweep's folder is
           // left as it was), not a point that failed.
-          progress.finish();
+          progress.abandon();
           throw ConfigError(config.file.string() + ": chart " + chart.name + ", method " +
                             method.name + ": " + e.what());
         } catch (const raster_gl::BlockLayoutError& e) {
-          progress.finish();
+          progress.abandon();
           throw ConfigError(config.file.string() + ": chart " + chart.name + ", method " +
                             method.name + ": " + e.what());
         } catch (const std::exception& e) {
@@ -429,8 +404,7 @@ RunSummary runSweep(const SweepConfig& config, const RunOptions& options) {
     }
     if (stopping()) break;
   }
-  progress.show(summary.points + summary.failed, stopping() ? "interrupted" : "done");
-  progress.finish();
+  progress.finish(summary.points + summary.failed, stopping() ? "interrupted" : "done");
   summary.interrupted = stopping();
   summary.seconds = millisecondsSince(started) / 1000.0;
   results["complete"] = !summary.interrupted;

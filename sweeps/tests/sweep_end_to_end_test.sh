@@ -52,6 +52,30 @@ chart["parameter"]["values"] = [1 + i * 5 for i in range(2000)]
 config["charts"] = [chart]
 json.dump(config, open(sys.argv[2], "w"))
 PY
+# stderr is a file, not a terminal: plain progress lines, no '\r' frames, one line per tenth of
+# the points or 10 s at most (and the last one, "done"): for 120 points, at most 12 + s / 10.
+python3 - "$out/long.json" "$out/hundred.json" <<'PY' || exit 1
+import json, sys
+config = json.load(open(sys.argv[1]))
+config["charts"][0]["parameter"]["values"] = config["charts"][0]["parameter"]["values"][:60]
+json.dump(config, open(sys.argv[2], "w"))
+PY
+"$truelight" sweep "$out/hundred.json" --out "$out/hundred" --no-charts 2>"$out/hundred.txt" ||
+  { echo "the 120-point sweep failed:"; cat "$out/hundred.txt"; exit 1; }
+if grep -q $'\r' "$out/hundred.txt"; then
+  echo "a progress bar ('\\r') written to a file:"; cat -A "$out/hundred.txt" | head -5; exit 1
+fi
+lines=$(grep -c '^sweep: ' "$out/hundred.txt")
+points=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['points']))" "$out/hundred/results.json")
+seconds=$(python3 -c "import json,sys; print(int(json.load(open(sys.argv[1]))['seconds']))" "$out/hundred/results.json")
+most=$((12 + seconds / 10))
+if [ "$points" != 120 ] || [ "$lines" -lt 2 ] || [ "$lines" -gt $most ] ||
+  ! grep '^sweep: ' "$out/hundred.txt" | tail -1 | grep -q '^sweep: 120/120 .*: done$'; then
+  echo "progress in a file: $lines lines for $points points in $seconds s, expected 2..$most ending in done:"
+  cat "$out/hundred.txt"; exit 1
+fi
+echo "progress to a file: $lines plain lines for $points points in $seconds s, no '\\r'"
+
 "$truelight" sweep "$out/long.json" --out "$out/interrupted" --no-charts --quiet \
   2>"$out/interrupted.txt" &
 pid=$!
@@ -78,6 +102,9 @@ assert all("error" in p and "time" in p for p in r["points"]), "a point without 
 assert len(r["points"]) < 4000, "not interrupted"
 print(f"ok: interrupted after {len(r['points'])} points, results.json readable")
 PY
+if grep -q '^sweep: \|sweep \[' "$out/interrupted.txt"; then
+  echo "--quiet printed progress:"; head -3 "$out/interrupted.txt"; exit 1
+fi
 
 # The check report links the sweep: `check --sweep DIR` copies the charts into the report folder
 # and shows each with its sentence under "Speed and accuracy / Stability"; in headless Chromium

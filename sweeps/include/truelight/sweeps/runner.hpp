@@ -17,7 +17,7 @@ namespace truelight::sweeps {
 
 struct RunOptions {
   std::filesystem::path out;
-  bool progress = true;                     // a progress bar on stderr
+  bool progress = true;                     // progress on stderr (progress.hpp: a bar or lines)
   const std::atomic<bool>* stop = nullptr;  // set (by SIGINT, say): stop after this point
 };
 
