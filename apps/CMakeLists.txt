@@ -9,6 +9,7 @@ add_executable(truelight
   gate_command.cpp
   grade_command.cpp
   memory_budget.cpp
+  provenance.cpp
   reading_search.cpp
   scene_commands.cpp
   soak.cpp
@@ -18,6 +19,17 @@ add_executable(truelight
 target_link_libraries(truelight PRIVATE files scenes reports raster_gl rt_reference sweeps grading
                                         data_dir CLI11::CLI11 truelight_warnings)
 target_compile_definitions(truelight PRIVATE TRUELIGHT_VERSION="${PROJECT_VERSION}")
+# The commit a report names (docs/REPORTS.md, "Provenance"): `git describe` when configured in a
+# git checkout, else the version; compiled in, so that the installed binary needs no source tree.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE TRUELIGHT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                RESULT_VARIABLE _describe ERROR_QUIET)
+if(NOT _describe EQUAL 0 OR TRUELIGHT_COMMIT STREQUAL "")
+  set(TRUELIGHT_COMMIT "${PROJECT_VERSION}")
+endif()
+set_source_files_properties(provenance.cpp PROPERTIES
+                            COMPILE_DEFINITIONS TRUELIGHT_COMMIT="${TRUELIGHT_COMMIT}")
 install(TARGETS truelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_test(NAME apps.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh

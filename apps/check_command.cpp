@@ -9,6 +9,7 @@
 
 #include "exit_codes.hpp"
 #include "memory_budget.hpp"
+#include "provenance.hpp"
 #include "reading_search.hpp"
 #include "render_rt.hpp"
 #include "soak.hpp"
@@ -65,21 +66,26 @@ int runCheck(const CheckOptions& o) {
   std::tie(settings.width, settings.height) = parseImageSize(o.size);
   checkMemoryBudget("check --size " + o.size, MemoryWork::kCheck, settings.width, settings.height,
                     {o.gl.msaa, false});
-  settings.thresholds = reports::loadThresholds(
+  const std::filesystem::path thresholds =
       o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
-                           : std::filesystem::path(o.thresholds));
+                           : std::filesystem::path(o.thresholds);
+  settings.thresholds = reports::loadThresholds(thresholds);
   settings.diagnose = !o.noDiagnosis;
   const ReportSweep sweep = readReportSweep(o.sweep);
   const scenes::Scene scene = scenes::loadScene(o.scene, o.variant);
   const int camera = findCamera(scene, o.camera, o.scene);
+  const reports::Provenance provenance =
+      runProvenance({thresholds, settings.thresholds, o.gl.shaders, {}});
   // Made only once the view is rendered: a failure before leaves no folder behind. A view whose
   // shaders do not compile, or that this machine cannot render, is still reported (view_stop.hpp)
   // before its error ends the command (exit 2 or 3).
   const auto checkOnce = [&] {
     reports::ReportFolder folder(o.out);
+    folder.setProvenance(provenance);
     reports::ViewResult view = viewOf(scene, camera);
     const std::exception_ptr stopped =
         runView([&] { view = checkView(scene, camera, settings); }, view);
+    addSceneProvenance(view, scene);
     folder.writeView(view);
     folder.writeReport({view}, settings.thresholds, "truelight check " + scene.name,
                        copyReportSweep(sweep, folder.path()));
@@ -152,6 +158,7 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera,
     return view;
   }
   const images::LayeredImage& raster = *rendered;
+  for (const auto& [name, value] : raster.attributes()) view.provenance.set(name, value);
   // Every accepted reading of the statement's open points passes (docs/READINGS.md): judged
   // under the one the raster follows, or, where none matches, under the nearest family.
   const ReadingSearch search = searchReadings(raster, renderReference, settings.thresholds);

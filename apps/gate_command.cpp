@@ -12,6 +12,7 @@
 #include "check_command.hpp"
 #include "exit_codes.hpp"
 #include "memory_budget.hpp"
+#include "provenance.hpp"
 #include "truelight/files/safe_text.hpp"
 #include "truelight/reports/report_folder.hpp"
 #include "truelight/reports/suite.hpp"
@@ -100,9 +101,10 @@ int runGate(const GateOptions& o) {
   std::tie(settings.width, settings.height) = parseImageSize(size);
   checkMemoryBudget("gate --size " + size, MemoryWork::kCheck, settings.width, settings.height,
                     {o.gl.msaa, false});
+  const std::filesystem::path thresholds =
+      o.thresholds.empty() ? suite.thresholds : std::filesystem::path(o.thresholds);
   try {
-    settings.thresholds = reports::loadThresholds(
-        o.thresholds.empty() ? suite.thresholds : std::filesystem::path(o.thresholds));
+    settings.thresholds = reports::loadThresholds(thresholds);
   } catch (const std::invalid_argument& e) {
     throw BadInput(e.what());
   }
@@ -117,6 +119,7 @@ int runGate(const GateOptions& o) {
   // Made only once the first view is rendered: a failure before leaves no folder behind.
   reports::ReportFolder folder(o.out.empty() ? std::filesystem::path("truelight-gate")
                                              : std::filesystem::path(o.out));
+  folder.setProvenance(runProvenance({thresholds, settings.thresholds, o.gl.shaders, suite.file}));
 
   std::vector<reports::ViewResult> results;
   int failures = 0, diagnosed = 0;
@@ -143,6 +146,7 @@ int runGate(const GateOptions& o) {
           runView([&] { view = checkView(scene, camera, settings); }, view);
       if (error && !stopped) stopped = error;
     }
+    addSceneProvenance(view, scene);
     folder.writeView(view);
     if (!view.error.empty()) {
       ++failures;

@@ -1,5 +1,6 @@
 #include "render_gl.hpp"
 
+#include <epoxy/gl.h>
 #include <malloc.h>
 
 #include <iostream>
@@ -87,7 +88,16 @@ images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSe
       std::cout << "state changes: " << raster_gl::describe(stats.counters) << "; draw calls "
                 << stats.drawCalls << "; clears " << stats.clears << "\n";
     }
-    return raster_gl::readRenderLayers(target);
+    images::LayeredImage layers = raster_gl::readRenderLayers(target);
+    // What rendered it, for the report (docs/REPORTS.md, "Provenance"): only the render process
+    // has a context to ask.
+    for (const auto& [name, key] : {std::pair{"gl.vendor", GL_VENDOR},
+                                    {"gl.renderer", GL_RENDERER},
+                                    {"gl.version", GL_VERSION}}) {
+      const GLubyte* text = glGetString(key);
+      layers.setAttribute(name, text != nullptr ? reinterpret_cast<const char*>(text) : "?");
+    }
+    return layers;
   };
   try {
     return raster_gl::renderWithTimeLimit(render, seconds);

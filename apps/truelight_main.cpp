@@ -14,6 +14,7 @@
 #include "exit_codes.hpp"
 #include "gate_command.hpp"
 #include "grade_command.hpp"
+#include "provenance.hpp"
 #include "render_command.hpp"
 #include "render_request.hpp"
 #include "scene_commands.hpp"
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
   // files and end it with 130, 143 or 129 (truelight/files/signal_handling.hpp).
   truelight::files::handleTerminationSignals();
   using namespace truelight::apps;
+  recordCommandLine(argc, argv);
   CLI::App app{
       "truelight: tells a rasterizer's author, pixel by pixel, whether its lighting is "
       "right, by rendering the same scene with OpenGL and with an Embree ray caster."};

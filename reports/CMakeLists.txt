@@ -3,6 +3,7 @@ add_library(reports STATIC
   src/compare.cpp
   src/diagnosis.cpp
   src/junit.cpp
+  src/provenance.cpp
   src/report.cpp
   src/report_folder.cpp
   src/suite.cpp
@@ -48,6 +49,17 @@ add_test(NAME reports.stopped_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/stopped_report_test.sh
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports.stopped_report PROPERTIES LABELS gl TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# What a report and its EXRs say they were made from, read back (the EXR with OpenEXR's API).
+if(BUILD_TESTING)
+  add_executable(exr_attributes tests/exr_attributes.cpp)
+  target_link_libraries(exr_attributes PRIVATE OpenEXR::OpenEXR nlohmann_json::nlohmann_json
+                                               truelight_warnings)
+  add_test(NAME reports.provenance
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/provenance_test.sh
+                   $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:exr_attributes>)
+  set_tests_properties(reports.provenance PROPERTIES LABELS gl TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
 
 # truelight compare and gate on bad input (reference renders only: no GL).
 add_test(NAME reports.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh

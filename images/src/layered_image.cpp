@@ -15,6 +15,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTestFile.h>
 #include <OpenEXR/ImfThreading.h>
 
@@ -29,6 +30,16 @@ LayeredImage::LayeredImage(int width, int height) : width_(width), height_(heigh
     throw std::invalid_argument("image size " + std::to_string(width) + "x" +
                                 std::to_string(height) + " must be positive");
   }
+}
+
+void LayeredImage::setAttribute(const std::string& name, const std::string& value) {
+  for (auto& [existing, text] : attributes_) {
+    if (existing == name) {
+      text = value;
+      return;
+    }
+  }
+  attributes_.emplace_back(name, value);
 }
 
 void LayeredImage::addLayer(const std::string& layer, const std::vector<std::string>& channels) {
@@ -178,6 +189,12 @@ LayeredImage readExr(const std::filesystem::path& file) {
   }
   in.setFrameBuffer(frame);
   in.readPixels(window.min.y, window.max.y);
+  for (auto a = header.begin(); a != header.end(); ++a) {
+    const auto* text = dynamic_cast<const Imf::StringAttribute*>(&a.attribute());
+    if (text == nullptr) continue;
+    if (image.attributes().size() == kMaxExrAttributes) break;
+    image.setAttribute(a.name(), text->value());
+  }
   return image;
 }
 
@@ -206,6 +223,12 @@ void writeExr(const std::filesystem::path& file, const LayeredImage& image,
   useAllCoresForExr();
   Imf::Header header(image.width(), image.height());
   header.compression() = toImf(compression);
+  for (const auto& [name, value] : image.attributes()) {
+    if (header.find(name) != header.end()) {
+      throw ImageIoError(file.string() + ": the attribute '" + name + "' is OpenEXR's own");
+    }
+    header.insert(name, Imf::StringAttribute(value));
+  }
   Imf::FrameBuffer frame;
   for (const std::string& name : names) {
     header.channels().insert(name, Imf::Channel(Imf::FLOAT));

@@ -74,6 +74,29 @@ TEST_F(LayeredImageTest, WritesFloatPizWithLayerDotChannelNames) {
   EXPECT_NE(std::find(names.begin(), names.end(), "mask.Y"), names.end());
 }
 
+TEST_F(LayeredImageTest, AttributesAreStringHeaderAttributes) {
+  LayeredImage image = sampleImage();
+  image.setAttribute("scene.file", "/tmp/a scene.json");
+  image.setAttribute("gl.renderer", "first");
+  image.setAttribute("gl.renderer", "llvmpipe (LLVM 15.0.6, 256 bits)");  // replaces
+  ASSERT_EQ(image.attributes().size(), 2u);
+  const auto file = dir_ / "views.exr";
+  writeExr(file, image);
+  auto in = OIIO::ImageInput::open(file.string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_string_attribute("scene.file"), "/tmp/a scene.json");
+  EXPECT_EQ(in->spec().get_string_attribute("gl.renderer"), "llvmpipe (LLVM 15.0.6, 256 bits)");
+  const LayeredImage back = readImage(file);
+  // An EXR header keeps its attributes in name order.
+  LayeredImage::Attributes sorted = image.attributes();
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(back.attributes(), sorted);
+  // OpenEXR's own attributes are not the image's to write.
+  image.setAttribute("compression", "none");
+  EXPECT_THROW(writeExr(dir_ / "clash.exr", image), ImageIoError);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "clash.exr"));
+}
+
 TEST_F(LayeredImageTest, EveryLosslessCodecRoundTripsExactly) {
   const LayeredImage image = sampleImage();
   const std::pair<ExrCompression, const char*> codecs[] = {{ExrCompression::kPiz, "piz"},

@@ -76,6 +76,11 @@ void sendImage(int fd, const images::LayeredImage& image) {
     const images::Plane& plane = image.channel(name);
     writeAll(fd, plane.data(), plane.size() * sizeof(float));
   }
+  writeValue<std::uint32_t>(fd, static_cast<std::uint32_t>(image.attributes().size()));
+  for (const auto& [name, value] : image.attributes()) {
+    writeText(fd, name);
+    writeText(fd, value);
+  }
 }
 
 void sendError(int fd, Outcome outcome, const char* message) {
@@ -237,6 +242,11 @@ images::LayeredImage receiveImage(ChildReader& reader) {
     image.addLayer(name.substr(0, dot), {name.substr(dot + 1)});
     images::Plane& plane = image.channel(name);
     reader.read(plane.data(), plane.size() * sizeof(float));
+  }
+  const auto attributes = reader.value<std::uint32_t>();
+  for (std::uint32_t a = 0; a < attributes; ++a) {
+    const std::string name = reader.text();
+    image.setAttribute(name, reader.text());
   }
   return image;
 }

@@ -42,13 +42,20 @@ void property(std::ostringstream& x, const std::string& name, const std::string&
   x << "      <property name=\"" << escape(name) << "\" value=\"" << escape(value) << "\"/>\n";
 }
 
-void properties(std::ostringstream& x, const Thresholds& t) {
+void properties(std::ostringstream& x, const Thresholds& t, const Provenance& provenance) {
   x << "    <properties>\n";
   property(x, "truelight.version", TRUELIGHT_VERSION);
   property(x, "thresholds.stableMaxError", number(t.stableMaxError));
   property(x, "thresholds.unstableTolerance", number(t.unstableTolerance));
   property(x, "thresholds.unstableMaxFraction", number(t.unstableMaxFraction));
   property(x, "timestamp.zone", "UTC");
+  for (const auto& [name, value] : provenance.entries) {
+    // Written above already (the same values: the thresholds the run loaded).
+    const bool written = name == "truelight.version" || name == "thresholds.stableMaxError" ||
+                         name == "thresholds.unstableTolerance" ||
+                         name == "thresholds.unstableMaxFraction";
+    if (!written) property(x, name, value);
+  }
   x << "    </properties>\n";
 }
 
@@ -65,13 +72,17 @@ std::string text(const std::string& content) {
 // the files, and the heat map attached on its own line (the form GitLab and Jenkins'
 // junit-attachments parse). For a view that could not be judged, why.
 std::string systemOut(const ViewResult& v, const fs::path& reportDir) {
+  std::string scene;
+  for (const auto& [name, value] : v.provenance.entries) {
+    if (name.rfind("scene.", 0) == 0) scene += name + ": " + value + "\n";
+  }
   if (!v.error.empty()) {
-    std::string out = v.error + "\n";
+    std::string out = v.error + "\n" + scene;
     if (!v.errorFile.empty()) out += "file: " + v.errorFile + "\n";
     if (!v.errorLog.empty()) out += v.errorLog + (v.errorLog.back() == '\n' ? "" : "\n");
     return out;
   }
-  std::string out;
+  std::string out = scene;
   if (!v.diagnosis.reading.empty()) out += "reading: " + v.diagnosis.reading + "\n";
   if (!v.exrFile.empty()) out += "error layers: " + v.exrFile + "\n";
   if (!v.heatPng.empty()) {
@@ -154,7 +165,7 @@ std::string junitXml(const std::vector<ViewResult>& views, const Thresholds& thr
     << "\" timestamp=\"" << junitTimestamp(run.started) << "\" hostname=\""
     << escape(run.hostname.empty() ? junitHostname() : run.hostname)
     << "\" id=\"0\" package=\"truelight\">\n";
-  properties(x, thresholds);
+  properties(x, thresholds, run.provenance);
   for (const ViewResult& v : views) testcase(x, v, thresholds, run.reportDir);
   x << "    <system-out/>\n    <system-err/>\n  </testsuite>\n</testsuites>\n";
   return x.str();

@@ -69,6 +69,12 @@ nlohmann::json toJson(const Diagnosis& d) {
   return j;
 }
 
+nlohmann::json toJson(const Provenance& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : p.entries) j[name] = value;
+  return j;
+}
+
 std::string objectName(const ViewResult& v, int id) {
   if (id < 0) return "sky";
   if (id < static_cast<int>(v.objectNames.size())) return v.objectNames[id];
@@ -96,6 +102,7 @@ nlohmann::json toJson(const ViewResult& v) {
                    {"lodRangePixels", c.lodRange},
                    {"edgeUnstablePixels", c.edgeUnstable},
                    {"diagnosis", toJson(v.diagnosis)},
+                   {"provenance", toJson(v.provenance)},
                    {"files",
                     {{"exr", v.exrFile},
                      {"raster", v.rasterPng},
@@ -159,6 +166,27 @@ void sweepSection(std::ostringstream& h, const SweepSection& sweep) {
   h << "</section>\n";
 }
 
+// What the run was made from, under the summary: one row a key.
+void provenanceTable(std::ostringstream& h, const Provenance& p) {
+  h << "<details id=\"provenance\"><summary>Made from</summary>\n<table class=\"provenance\">\n";
+  for (const auto& [name, value] : p.entries) {
+    h << "<tr><th>" << escape(name) << "</th><td><code>" << escape(value) << "</code></td></tr>\n";
+  }
+  h << "</table></details>\n";
+}
+
+// The view's own provenance (its scene file and hash, the GL strings), one line.
+void viewProvenance(std::ostringstream& h, const ViewResult& v) {
+  if (v.provenance.entries.empty()) return;
+  h << "<p class=\"provenance\">";
+  const char* separator = "";
+  for (const auto& [name, value] : v.provenance.entries) {
+    h << separator << escape(name) << " <code>" << escape(value) << "</code>";
+    separator = "; ";
+  }
+  h << "</p>\n";
+}
+
 // A view that could not run: what stopped it, the file at fault and what the compiler or the
 // driver said, in place of the images and statistics it does not have.
 void errorSection(std::ostringstream& h, const ViewResult& v) {
@@ -170,6 +198,7 @@ void errorSection(std::ostringstream& h, const ViewResult& v) {
     h << "<p class=\"error-file\">file: <code>" << escape(v.errorFile) << "</code></p>\n";
   }
   if (!v.errorLog.empty()) h << "<pre class=\"error-log\">" << escape(v.errorLog) << "</pre>\n";
+  viewProvenance(h, v);
   h << "</section>\n";
 }
 
@@ -187,7 +216,7 @@ nlohmann::json runError(const std::vector<ViewResult>& views) {
 }
 
 std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
-                 const std::string& title, const SweepSection& sweep) {
+                 const std::string& title, const SweepSection& sweep, const Provenance& run) {
   int failures = 0, errors = 0;
   for (const ViewResult& v : views) {
     failures += v.comparison.pass ? 0 : 1;
@@ -215,6 +244,7 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
     << (sweep.charts.empty() ? ""
                              : " <a href=\"#sweep\">Speed and accuracy / Stability charts</a>.")
     << "</p>\n";
+  provenanceTable(h, run);
   for (const ViewResult& v : views) {
     if (!v.error.empty()) {
       errorSection(h, v);
@@ -239,6 +269,7 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
       << "); unstable pixels over tolerance: " << sci(c.unstable.fractionOver) << " (margin "
       << sci(c.unstableMargin) << "). Error layers: <a href=\"" << escape(v.exrFile) << "\">"
       << escape(v.exrFile) << "</a></p>\n";
+    viewProvenance(h, v);
     if (c.aux.present) {
       h << "<p>auxiliary layers: normal angle max " << sci(c.aux.maxNormalAngleDeg)
         << " deg, position max " << sci(c.aux.maxPositionError) << ", uv max "
@@ -317,7 +348,7 @@ std::string viewStem(const std::string& scene, const std::string& variant,
   return files::slug(scene) + "-" + files::slug(variant) + "-" + files::slug(camera);
 }
 
-void writeViewFiles(const fs::path& dir, ViewResult& view) {
+void writeViewFiles(const fs::path& dir, ViewResult& view, const Provenance& run) {
   if (!files::isSafeStem(view.name)) {
     throw std::invalid_argument("'" + files::forTerminal(view.name) +
                                 "' is not a file stem (reports::viewStem makes one)");
@@ -335,6 +366,9 @@ void writeViewFiles(const fs::path& dir, ViewResult& view) {
   view.rasterPng = view.name + "-raster.png";
   view.referencePng = view.name + "-reference.png";
   view.heatPng = view.name + "-heat.png";
+  for (const Provenance* p : {&run, static_cast<const Provenance*>(&view.provenance)}) {
+    for (const auto& [name, value] : p->entries) view.comparison.layers.setAttribute(name, value);
+  }
   const images::LayeredImage& L = view.comparison.layers;
   // The four files are independent: the previews are written while the EXR is compressed (on
   // OpenEXR's threads). RLE: measured on a 1280x720 view's 24 error layers, 164 ms for 30 MB,
@@ -378,9 +412,22 @@ std::string summaryLine(const ViewResult& v, const Thresholds& t) {
   return s.str();
 }
 
+Provenance runProvenance(const Provenance& provenance, const std::vector<ViewResult>& views) {
+  Provenance run = provenance;
+  if (!run.get("gl.renderer").empty()) return run;
+  for (const ViewResult& v : views) {
+    if (v.provenance.get("gl.renderer").empty()) continue;
+    for (const char* key : {"gl.vendor", "gl.renderer", "gl.version"})
+      run.set(key, v.provenance.get(key));
+    break;
+  }
+  return run;
+}
+
 void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
                  const Thresholds& thresholds, const std::string& title, const SweepSection& sweep,
-                 std::chrono::system_clock::time_point started) {
+                 std::chrono::system_clock::time_point started, const Provenance& provenance) {
+  const Provenance run = runProvenance(provenance, views);
   nlohmann::json j{{"schema", kReportSchema},
                    {"title", title},
                    {"thresholds",
@@ -395,11 +442,12 @@ void writeReport(const fs::path& dir, const std::vector<ViewResult>& views,
   }
   j["pass"] = pass;
   j["error"] = runError(views);
+  j["provenance"] = toJson(run);
   // Names read from files may hold invalid UTF-8, which JSON cannot: replaced by U+FFFD.
   writeTextFile(dir / "report.json",
                 j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  writeTextFile(dir / "junit.xml", junitXml(views, thresholds, {title, started, "", dir}));
-  writeTextFile(dir / "index.html", html(views, thresholds, title, sweep));
+  writeTextFile(dir / "junit.xml", junitXml(views, thresholds, {title, started, "", dir, run}));
+  writeTextFile(dir / "index.html", html(views, thresholds, title, sweep, run));
 }
 
 }  // namespace truelight::reports

@@ -33,13 +33,13 @@ void ReportFolder::writeView(ViewResult& view) {
   view.name = stems_.claim(view.name);
   // A view that could not be judged has no images to write; the report says why.
   if (!view.error.empty()) return;
-  writeViewFiles(dir_, view);
+  writeViewFiles(dir_, view, provenance_);
 }
 
 void ReportFolder::writeReport(const std::vector<ViewResult>& views, const Thresholds& thresholds,
                                const std::string& title, const SweepSection& sweep) {
   make();
-  reports::writeReport(dir_, views, thresholds, title, sweep, started_);
+  reports::writeReport(dir_, views, thresholds, title, sweep, started_, provenance_);
 }
 
 }  // namespace truelight::reports

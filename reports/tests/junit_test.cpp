@@ -114,8 +114,11 @@ ViewResult errored() {
 
 JunitRun runAt(const fs::path& reportDir) {
   // 2023-11-14T22:13:20 UTC.
-  return {"truelight gate suite.json", std::chrono::system_clock::from_time_t(1700000000),
-          "ci-runner", reportDir};
+  return {"truelight gate suite.json",
+          std::chrono::system_clock::from_time_t(1700000000),
+          "ci-runner",
+          reportDir,
+          {}};
 }
 
 std::string threeViews() {
@@ -148,6 +151,32 @@ TEST_F(JunitTest, PassFailureAndErrorAreValidAndCounted) {
   EXPECT_EQ(xpath(xml, "string(" + error + "/@message)"), "the shaders did not finish in 2 s");
   EXPECT_EQ(xpath(xml, "string(//property[@name='thresholds.stableMaxError']/@value)"), "0.001");
   EXPECT_EQ(xpath(xml, "string(//property[@name='truelight.version']/@value)"), TRUELIGHT_VERSION);
+}
+
+TEST_F(JunitTest, ShaderCompileErrorCarriesTheLogAndProvenance) {
+  ViewResult v = errored();
+  v.error = "mine/phong.fs.glsl: does not compile";
+  v.errorType = "shader-compile";
+  v.errorFile = "mine/phong.fs.glsl";
+  v.errorLog = "mine/phong.fs.glsl:37: error: syntax error, unexpected '<', expecting ';'";
+  v.provenance.set("scene.sha256", "ab12");
+  JunitRun r = runAt(dir_);
+  r.provenance.set("truelight.version", "not written twice");
+  r.provenance.set("thresholds.stableMaxError", "not written twice");
+  r.provenance.set("gl.renderer", "llvmpipe <&> \"quoted\"");
+  const std::string xml = junitXml({v}, Thresholds{}, r);
+  std::string log;
+  ASSERT_EQ(validate(xml, &log), 0) << log << xml;
+  EXPECT_EQ(xpath(xml, "string(//error/@type)"), "shader-compile");
+  EXPECT_NE(xpath(xml, "string(//error)").find("phong.fs.glsl:37: error"), std::string::npos);
+  const std::string out = xpath(xml, "string(//testcase/system-out)");
+  EXPECT_NE(out.find("file: mine/phong.fs.glsl"), std::string::npos) << out;
+  EXPECT_NE(out.find("expecting ';'"), std::string::npos) << out;
+  EXPECT_NE(out.find("scene.sha256: ab12"), std::string::npos) << out;
+  EXPECT_EQ(xpath(xml, "string(//property[@name='gl.renderer']/@value)"),
+            "llvmpipe <&> \"quoted\"");
+  EXPECT_EQ(xpath(xml, "count(//property[@name='truelight.version'])"), "1");
+  EXPECT_EQ(xpath(xml, "count(//property[@name='thresholds.stableMaxError'])"), "1");
 }
 
 TEST_F(JunitTest, HeatMapAttachedInGitLabsForm) {

@@ -34,20 +34,27 @@ class LayeredImage {
   const Plane& channel(const std::string& fullName) const;
   const std::vector<std::string>& channelNames() const { return names_; }
 
+  // Text attributes carried with the image (what made it: docs/REPORTS.md, "Provenance"), in
+  // the order first set: an EXR's string header attributes. setAttribute replaces a value.
+  using Attributes = std::vector<std::pair<std::string, std::string>>;
+  const Attributes& attributes() const { return attributes_; }
+  void setAttribute(const std::string& name, const std::string& value);
+
  private:
   int width_;
   int height_;
   std::vector<std::string> names_;
   std::vector<Plane> planes_;
+  Attributes attributes_;
 };
 
 // The lossless EXR codecs (the lossy ones, DWAA/DWAB, B44 and PXR24, destroy small errors).
 enum class ExrCompression { kPiz, kZip, kZips, kRle, kNone };
 
 // Writes `image` as one 32-bit float EXR through OpenEXR, its line blocks compressed on every
-// core. The file is written through a files::AtomicFile (a private temporary in the same
-// folder, renamed into place): a failure or an interruption never leaves a half-written file,
-// and a symbolic link at the name is replaced, never followed.
+// core, its attributes as string header attributes. The file is written through a files::AtomicFile
+// (a private temporary in the same folder, renamed into place): a failure or an interruption never
+// leaves a half-written file, and a symbolic link at the name is replaced, never followed.
 void writeExr(const std::filesystem::path& file, const LayeredImage& image,
               ExrCompression compression = ExrCompression::kPiz);
 
@@ -59,7 +66,8 @@ void writePngPreview(const std::filesystem::path& file, const LayeredImage& imag
                      const std::string& layer);
 
 // Reads every channel of an image file as float, its format told by its first bytes: an EXR
-// through OpenEXR (decompressed on every core; deep and multi-part files and subsampled channels
+// through OpenEXR (its string header attributes as the image's attributes, in name order, at most
+// kMaxExrAttributes) (decompressed on every core; deep and multi-part files and subsampled channels
 // are refused), a PNG through libpng (8 or 16-bit v read as v * (1 / (2^n - 1)), alpha as stored:
 // R, G, B[, A] or Y[, A] in the layer "image"; at most 16384 pixels a side, refused from the
 // header). Any other format (JPEG, TIFF...) is an ImageIoError naming the file and the format.
@@ -72,6 +80,7 @@ inline constexpr long long kMaxExrSide = 16384;
 inline constexpr long long kMaxExrPixels = 1ll << 28;
 inline constexpr long long kMaxExrChannels = 1024;
 inline constexpr long long kMaxExrBytes = 1ll << 32;
+inline constexpr std::size_t kMaxExrAttributes = 256;
 
 // Reads two image files at once (each as readImage does): one file's decompression keeps the
 // cores busy while the other's blocks are read and its planes are allocated. Throws the first

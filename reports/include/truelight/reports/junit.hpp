@@ -22,6 +22,7 @@ struct JunitRun {
   // The report folder as the command was given it (--out): attachment paths are this folder's
   // files relative to the working directory (junitAttachment).
   std::filesystem::path reportDir;
+  Provenance provenance;  // each entry a property (after truelight.version and thresholds.*)
 };
 
 // The document: the counts (tests, failures, errors) on testsuites and testsuite, the

@@ -10,6 +10,7 @@
 
 #include "truelight/reports/compare.hpp"
 #include "truelight/reports/diagnosis.hpp"
+#include "truelight/reports/provenance.hpp"
 
 namespace truelight::reports {
 
@@ -32,6 +33,9 @@ struct ViewResult {
   std::string error;
   std::string errorType = "render-failed";
   std::string errorFile, errorLog;
+  // What this view was made from: scene.file, scene.sha256, and the GL strings of its render
+  // (gl.vendor, gl.renderer, gl.version); the run's own provenance is writeReport's.
+  Provenance provenance;
   // Written by writeViewFiles, relative to the report folder.
   std::string exrFile, rasterPng, referencePng, heatPng;
 };
@@ -54,20 +58,27 @@ struct SweepSection {
 std::string viewStem(const std::string& scene, const std::string& variant,
                      const std::string& camera);
 
-// Writes DIR/NAME.exr (every error layer) and DIR/NAME-{raster,reference,heat}.png, each through
-// a files::AtomicFile, and fills the file names of `view`. NAME is view.name, which must be a
-// file stem (files::isSafeStem; std::invalid_argument otherwise).
-void writeViewFiles(const std::filesystem::path& dir, ViewResult& view);
+// Writes DIR/NAME.exr (every error layer; `run`'s and the view's provenance as string header
+// attributes) and DIR/NAME-{raster,reference,heat}.png, each through a files::AtomicFile, and
+// fills the file names of `view`. NAME is view.name, which must be a file stem
+// (files::isSafeStem; std::invalid_argument otherwise).
+void writeViewFiles(const std::filesystem::path& dir, ViewResult& view, const Provenance& run = {});
 
 // Writes report.json, junit.xml and index.html into dir (each through a files::AtomicFile);
 // index.html ends with the sweep's charts where `sweep` has any. Every name is escaped for its
 // format: invalid UTF-8 replaced in JSON; in XML and HTML, the characters XML 1.0 forbids
 // replaced and markup escaped (files::escapeMarkup). `started` is when the run began (junit.xml's
 // timestamp); `dir` as the command named it (junit.xml's attachment paths, junitAttachment).
+// `provenance` (with the GL strings of the first view that has them) is report.json's
+// "provenance", index.html's header table and junit.xml's properties.
 void writeReport(const std::filesystem::path& dir, const std::vector<ViewResult>& views,
                  const Thresholds& thresholds, const std::string& title,
                  const SweepSection& sweep = {},
-                 std::chrono::system_clock::time_point started = std::chrono::system_clock::now());
+                 std::chrono::system_clock::time_point started = std::chrono::system_clock::now(),
+                 const Provenance& provenance = {});
+
+// `provenance` with the GL strings (gl.*) of the first view that has them, where it has none.
+Provenance runProvenance(const Provenance& provenance, const std::vector<ViewResult>& views);
 
 // A line per view for the terminal: PASS/FAIL, the name (control characters written as \xNN),
 // the stable max error and its margin, the unstable fraction over tolerance.

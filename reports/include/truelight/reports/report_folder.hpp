@@ -23,6 +23,9 @@ class ReportFolder {
 
   const std::filesystem::path& path() const { return dir_; }
 
+  // What the run was made from: every view's EXR and the report carry it.
+  void setProvenance(Provenance provenance) { provenance_ = std::move(provenance); }
+
   // Makes the folder (the first time only) and removes an earlier run's report files in it.
   void make();
 
@@ -39,6 +42,7 @@ class ReportFolder {
   std::filesystem::path dir_;
   std::chrono::system_clock::time_point started_ = std::chrono::system_clock::now();
   bool made_ = false;
+  Provenance provenance_;
   files::UniqueStems stems_;
 };
 
