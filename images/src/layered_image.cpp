@@ -15,6 +15,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTestFile.h>
 #include <OpenEXR/ImfThreading.h>
@@ -223,6 +224,9 @@ void writeExr(const std::filesystem::path& file, const LayeredImage& image,
   useAllCoresForExr();
   Imf::Header header(image.width(), image.height());
   header.compression() = toImf(compression);
+  // Every colour truelight writes is linear with Rec.709 primaries and a D65 white (sRGB's), the
+  // default of OpenEXR's Chromaticities: said, so that a viewer need not assume it.
+  Imf::addChromaticities(header, Imf::Chromaticities());
   for (const auto& [name, value] : image.attributes()) {
     if (header.find(name) != header.end()) {
       throw ImageIoError(file.string() + ": the attribute '" + name + "' is OpenEXR's own");

@@ -86,6 +86,13 @@ TEST_F(LayeredImageTest, AttributesAreStringHeaderAttributes) {
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().get_string_attribute("scene.file"), "/tmp/a scene.json");
   EXPECT_EQ(in->spec().get_string_attribute("gl.renderer"), "llvmpipe (LLVM 15.0.6, 256 bits)");
+  // Linear Rec.709 primaries, D65 white: OpenImageIO lists them as 8 floats.
+  const OIIO::ParamValue* chromaticities = in->spec().find_attribute("chromaticities");
+  ASSERT_NE(chromaticities, nullptr);
+  ASSERT_EQ(chromaticities->nvalues() * chromaticities->type().basevalues(), 8);
+  const float* xy = static_cast<const float*>(chromaticities->data());
+  const float rec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+  for (int i = 0; i < 8; ++i) EXPECT_FLOAT_EQ(xy[i], rec709[i]) << i;
   const LayeredImage back = readImage(file);
   // An EXR header keeps its attributes in name order.
   LayeredImage::Attributes sorted = image.attributes();

@@ -17,6 +17,18 @@ constexpr float kNonFiniteError = 1e9f;
 
 const std::array<std::string, 3> kRgb{"R", "G", "B"};
 
+// mask.Y's meaning (images/render_layers.hpp, layers::mask), an EXR header attribute.
+constexpr const char* kMaskMeaning =
+    "the reference's conditioning bits, as a float: 0 stable; else the sum of 1 edge, 2 depth "
+    "tie, 4 spot cone, 8 cel band, 16 nearest texel, 32 outline, 64 terminator, 128 glass, "
+    "256 cube seam, 512 specular power (docs/REPORTS.md)";
+namespace bits = images::layers::mask;
+static_assert(bits::kEdge == 1 && bits::kDepth == 2 && bits::kSpotCone == 4 &&
+                  bits::kCelBand == 8 && bits::kNearestTexel == 16 && bits::kOutline == 32 &&
+                  bits::kTerminator == 64 && bits::kGlass == 128 && bits::kCubeSeam == 256 &&
+                  bits::kSpecularPower == 512,
+              "kMaskMeaning lists the bits of images/render_layers.hpp");
+
 // The loops over pixels run on TBB's threads in fixed blocks of rows: sums kept per block and
 // added in block order come out the same on every run, whatever the threads did.
 constexpr int kRowsPerBlock = 8;
@@ -252,7 +264,7 @@ void addErrorLayers(ViewComparison& out, const images::LayeredImage& raster,
   L.addLayer("relerr", {"Y"});
   L.addLayer("error", {"Y"});
   L.addLayer("heat", {"R", "G", "B"});
-  L.addLayer("mask", {"bits"});
+  L.addLayer("mask", {"Y"});
   float* rel = L.channel("relerr.Y").data();
   const float *r[3], *f[3];
   float *d[3], *a[3], *heat[3];
@@ -264,7 +276,9 @@ void addErrorLayers(ViewComparison& out, const images::LayeredImage& raster,
     heat[k] = L.channel("heat." + kRgb[k]).data();
   }
   L.channel("error.Y").assign(out.error.begin(), out.error.end());
-  std::copy(mask, mask + n, L.channel("mask.bits").begin());
+  std::copy(mask, mask + n, L.channel("mask.Y").begin());
+  // Single-channel layers are `.Y`, as viewers expect; what a value means is in the header.
+  L.setAttribute("layer.mask.Y", kMaskMeaning);
   const std::size_t w = static_cast<std::size_t>(out.width);
   forEachRowBlock(out.height, [&](int, int y0, int y1) {
     for (std::size_t i = y0 * w; i < y1 * w; ++i) {
@@ -302,7 +316,10 @@ void addAuxLayers(ViewComparison& out, const images::LayeredImage& raster,
   AuxStats& s = out.aux;
   s.present = true;
   images::LayeredImage& L = out.layers;
-  L.addLayer("normalAngle", {"deg"});
+  L.addLayer("normalAngle", {"Y"});
+  L.setAttribute("layer.normalAngle.Y",
+                 "degrees between the raster's and the reference's view-space normals (0 where "
+                 "both sides show the sky or they show different objects)");
   L.addLayer("positionError", {"Y"});
   L.addLayer("uvError", {"Y"});
   L.addLayer("objectMismatch", {"Y"});
@@ -326,7 +343,7 @@ void addAuxLayers(ViewComparison& out, const images::LayeredImage& raster,
   const float* ru[2] = {ch(raster, images::layers::kUv, "U"), ch(raster, images::layers::kUv, "V")};
   const float* fu[2] = {ch(reference, images::layers::kUv, "U"),
                         ch(reference, images::layers::kUv, "V")};
-  auto& angle = L.channel("normalAngle.deg");
+  auto& angle = L.channel("normalAngle.Y");
   auto& pos = L.channel("positionError.Y");
   auto& uv = L.channel("uvError.Y");
   auto& mismatch = L.channel("objectMismatch.Y");

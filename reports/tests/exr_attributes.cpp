@@ -1,7 +1,11 @@
 // Prints an EXR's string header attributes as one JSON object, read with OpenEXR's own API (not
-// truelight's reader): what tev, Nuke and OpenImageIO see. usage: exr_attributes FILE.exr
+// truelight's reader): what tev, Nuke and OpenImageIO see; and, under "exr:channels" and
+// "exr:chromaticities", its channel names and its chromaticities (red, green, blue, white x y).
+// usage: exr_attributes FILE.exr
+#include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include <exception>
@@ -21,6 +25,16 @@ int main(int argc, char** argv) {
       if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) {
         attributes[it.name()] = text->value();
       }
+    }
+    nlohmann::json channels = nlohmann::json::array();
+    for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) {
+      channels.push_back(it.name());
+    }
+    attributes["exr:channels"] = channels;
+    if (Imf::hasChromaticities(in.header())) {
+      const Imf::Chromaticities& c = Imf::chromaticities(in.header());
+      attributes["exr:chromaticities"] = {c.red.x,  c.red.y,  c.green.x, c.green.y,
+                                          c.blue.x, c.blue.y, c.white.x, c.white.y};
     }
     std::cout << attributes.dump(1) << "\n";
   } catch (const std::exception& e) {

@@ -4,7 +4,9 @@
 # index.html's table and every EXR's string header attributes (read with OpenEXR's API) agree;
 # the hashes are those of the files (sha256sum, and the shader folder's rule recomputed here);
 # the command line is the one run; the GL strings are the driver's; Embree's version is the
-# installed library's (its header's RTC_VERSION_STRING); the date is now, in UTC.
+# installed library's (its header's RTC_VERSION_STRING); the date is now, in UTC. The EXRs follow
+# viewers' conventions: mask.Y and normalAngle.Y with their meaning in the header, Rec.709
+# chromaticities.
 # usage: provenance_test.sh TRUELIGHT SOURCE_DIR EXR_ATTRIBUTES   (exit 77: no OpenGL context)
 set -u
 truelight=$1
@@ -100,6 +102,16 @@ def check_views(name, report):
         exr = json.load(open(os.path.join(os.path.dirname(name), v["files"]["exr"]) + ".attributes.json"))
         for key, value in list(report["provenance"].items()) + list(p.items()):
             assert exr.get(key) == value, f"{v['files']['exr']}: {key} = {exr.get(key)!r}, expected {value!r}"
+        # Viewer conventions (docs/REPORTS.md, "EXR layers"): single channels as .Y, their
+        # meaning in the header, Rec.709 primaries with a D65 white.
+        channels = exr["exr:channels"]
+        for c in ("mask.Y", "normalAngle.Y", "raster.R", "heat.R", "error.Y"):
+            assert c in channels, f"{v['files']['exr']}: no {c} in {channels}"
+        assert not [c for c in channels if c.endswith((".bits", ".deg"))], channels
+        assert "512 specular power" in exr["layer.mask.Y"], exr["layer.mask.Y"]
+        assert "degrees" in exr["layer.normalAngle.Y"], exr["layer.normalAngle.Y"]
+        rec709 = [0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290]
+        assert all(abs(a - b) < 1e-6 for a, b in zip(exr["exr:chromaticities"], rec709)), exr["exr:chromaticities"]
 
 def check_files(folder, properties_file, command):
     report = json.load(open(os.path.join(work, folder, "report.json")))
