@@ -1,5 +1,6 @@
 #include "render_gl.hpp"
 
+#include <epoxy/gl.h>
 #include <malloc.h>
 
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "truelight/raster_gl/render_time_limit.hpp"
 #include "truelight/raster_gl/scene_renderer.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
+#include "view_stop.hpp"
 
 namespace truelight::apps {
 
@@ -86,16 +88,25 @@ images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSe
       std::cout << "state changes: " << raster_gl::describe(stats.counters) << "; draw calls "
                 << stats.drawCalls << "; clears " << stats.clears << "\n";
     }
-    return raster_gl::readRenderLayers(target);
+    images::LayeredImage layers = raster_gl::readRenderLayers(target);
+    // What rendered it, for the report (docs/REPORTS.md, "Provenance"): only the render process
+    // has a context to ask.
+    for (const auto& [name, key] : {std::pair{"gl.vendor", GL_VENDOR},
+                                    {"gl.renderer", GL_RENDERER},
+                                    {"gl.version", GL_VERSION}}) {
+      const GLubyte* text = glGetString(key);
+      layers.setAttribute(name, text != nullptr ? reinterpret_cast<const char*>(text) : "?");
+    }
+    return layers;
   };
   try {
     return raster_gl::renderWithTimeLimit(render, seconds);
   } catch (const raster_gl::ShaderError& e) {
-    throw BadInput(e.what());
+    throw shaderInputError(e.what());
   } catch (const raster_gl::BlockLayoutError& e) {
-    throw BadInput(e.what());
+    throw RenderInputError(e.what(), "block-layout");
   } catch (const raster_gl::GlLimitError& e) {
-    throw BadInput(e.what());
+    throw RenderInputError(e.what(), "gl-limit");
   }
 }
 
