@@ -1,10 +1,15 @@
 # rt_reference: the Embree ray caster that computes the ground truth on its own path.
 add_library(rt_reference STATIC
   src/camera_model.cpp
+  src/edge_pass.cpp
   src/embree_device.cpp
   src/fragment_readings.cpp
+  src/frame_setup.cpp
   src/hypothesis.cpp
   src/light_rig.cpp
+  src/near_misses.cpp
+  src/output_strips.cpp
+  src/packet_pass.cpp
   src/packet_tracer.cpp
   src/primary_visibility.cpp
   src/ray_scene.cpp

@@ -1,0 +1,349 @@
+#include "packet_pass.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "exact_geometry.hpp"
+#include "fragment_shading.hpp"
+#include "truelight/rt_reference/texture_sampler.hpp"
+
+namespace truelight::rt::detail {
+
+namespace {
+
+// What every pixel starts from; the surface values (position, normal, lighting, uv) are set
+// wherever something is drawn and read nowhere else, so they are not cleared (a packet's 16
+// results are 4 KB: clearing them all was a measurable part of the frame).
+void reset(PixelResult& r) {
+  r.color[0] = r.color[1] = r.color[2] = r.glassSorted = glm::dvec4(0.0);
+  r.object = -1;
+  r.zeroNormal = false;
+  r.mask = 0;
+  r.ids = EdgeIds{};
+}
+
+struct GlassFragment {
+  TriangleRef tri;
+  glm::dvec3 b{0.0};
+  double t = 0.0;
+  int rank = 0;
+  Shaded shaded;
+};
+
+glm::dvec4 skyColor(const Frame& f, const glm::dvec3& direction, unsigned& bits, bool full) {
+  if (f.scene.skybox == scenes::kNoIndex) return kClearColor;
+  const scenes::Cubemap& cube = f.scene.cubemaps[f.scene.skybox];
+  const CubeFaceCoordinates c = cubeFaceCoordinates(direction);
+  if (full) {
+    const double texel = 1.0 / cube.faces[c.face].width;
+    if (std::min({c.st.x, c.st.y, 1.0 - c.st.x, 1.0 - c.st.y}) < texel) bits |= mask::kCubeSeam;
+  }
+  return sampleCubemap(cube, c);
+}
+
+// `glassReadings`: room for the fragments' readings layers (kMaxCollectedHits), or none.
+void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, const HitList& hits,
+                double depth, double sx, double sy, bool full, ReadingValues* glassReadings,
+                PixelResult& r) {
+  std::array<GlassFragment, kMaxCollectedHits> fragments;
+  int count = 0;
+  for (int k = 0; k < hits.count; ++k) {
+    GlassFragment& g = fragments[count];
+    g.tri = triangleOf(f, f.glass, hits.hits[k].surface, hits.hits[k].triangle);
+    const PlaneHit hit = intersectPlane(ray.origin, ray.direction, g.tri.position(0),
+                                        g.tri.position(1), g.tri.position(2));
+    if (!hit.ok) continue;
+    g.b = hit.b;
+    g.t = hit.t;
+    if (!(g.t < depth) || g.t < ray.tnear) continue;
+    // A ray along an edge shared by two triangles of one object meets it twice at one point;
+    // the rasterizer makes one fragment there (and the pixel is on an edge).
+    const bool duplicate =
+        std::any_of(fragments.begin(), fragments.begin() + count, [&](const GlassFragment& other) {
+          return other.tri.surface == g.tri.surface && std::abs(other.t - g.t) <= 1e-9 * g.t;
+        });
+    if (duplicate) {
+      r.mask |= mask::kEdge;
+      continue;
+    }
+    g.rank = f.glassLooks[g.tri.surfaceIndex].drawRank;
+    g.shaded.readings = glassReadings ? &glassReadings[count] : nullptr;
+    if (glassReadings) glassReadings[count].active = false;
+    const SurfaceLook& look = f.glassLooks[g.tri.surfaceIndex];
+    shade(f, look, cache.get(f, f.glass, g.tri.surfaceIndex, g.tri.triangle, look), g.b,
+          surfacePoint(f, g.tri, g.b), sx, sy, full, f.allSpots, g.shaded);
+    if (full && std::abs(g.t - depth) < kDepthSteps * depthStep(f.camera, g.t) * 2.0) {
+      r.mask |= mask::kDepth;
+    }
+    ++count;
+  }
+  if (count == 0) return;
+  r.mask |= mask::kGlass;
+  for (int k = 0; k < count; ++k) r.mask |= fragments[k].shaded.mask;
+
+  // Per pixel, back to front by depth: what sorting cannot get wrong.
+  std::array<int, kMaxCollectedHits> order;
+  for (int k = 0; k < count; ++k) order[k] = k;
+  std::sort(order.begin(), order.begin() + count,
+            [&](int a, int b) { return fragments[a].t > fragments[b].t; });
+  r.glassSorted = r.color[0];
+  for (int k = 0; k < count; ++k)
+    r.glassSorted = blend(fragments[order[k]].shaded.color[0], r.glassSorted);
+
+  // As drawn: objects in rank order, each object's triangles in index order, depth test LESS.
+  std::sort(order.begin(), order.begin() + count, [&](int a, int b) {
+    const GlassFragment &x = fragments[a], &y = fragments[b];
+    return x.rank < y.rank || (x.rank == y.rank && x.tri.triangle < y.tri.triangle);
+  });
+  double current = depth;
+  double nearestDrawn = std::numeric_limits<double>::infinity();
+  // The readings layers, and what an 8-bit framebuffer holds: each fragment clamped on its way in,
+  // the blend of clamped values.
+  const glm::dvec3 kBlack(0.0), kWhite(1.0);
+  glm::dvec3 clampedBlend = glm::clamp(rgbOf(r.color[0]), kBlack, kWhite);
+  bool blended = false;
+  for (int k = 0; k < count; ++k) {
+    const GlassFragment& g = fragments[order[k]];
+    if (!(g.t < current)) continue;
+    if (r.readings) {
+      const glm::dvec4& src = g.shaded.color[0];
+      blendReadings(*g.shaded.readings, rgbOf(src), src.a, rgbOf(r.color[0]), *r.readings);
+      clampedBlend = src.a * glm::clamp(rgbOf(src), kBlack, kWhite) + (1.0 - src.a) * clampedBlend;
+      blended = true;
+    }
+    for (int i = 0; i < 3; ++i) r.color[i] = blend(g.shaded.color[i], r.color[i]);
+    if (f.settings.glassDepthWrites) current = g.t;
+    // Blending is on for the colour target only: the auxiliary targets take the fragment as is.
+    r.positionView = g.shaded.positionView;
+    r.normalView = g.shaded.normalView;
+    r.lighting = g.shaded.lighting;
+    r.uv = g.shaded.uv;
+    r.object = g.tri.surface->object;
+    r.zeroNormal = false;
+    if (g.t < nearestDrawn) {
+      nearestDrawn = g.t;
+      r.ids.glassSurface = g.tri.surfaceIndex;
+      r.ids.glassTriangle = g.tri.triangle;
+    }
+  }
+  if (blended) {
+    ReadingValues& v = *r.readings;
+    v.local[static_cast<int>(LocalReading::ClampedBlend)] = clampedBlend - rgbOf(r.color[0]);
+    v.low = glm::min(v.low, clampedBlend);
+    v.high = glm::max(v.high, clampedBlend);
+  }
+}
+
+// The windows' box is first looked up in the worker's last clear box; where it is not inside,
+// othersNear is asked about the box widened by twice its size on every side (kClearBoxReach),
+// which covers the next packets' boxes on the same triangle, and about the box itself only
+// where that wider one is not clear.
+constexpr double kClearBoxReach = 2.0;
+
+// Whether a packet's depth-fight windows can be seen to meet nothing but their own triangle
+// without tracing them: all on one triangle (95% of the street's packets), and no other
+// triangle meets the box around the windows, widened by 1e-5 of the rays' extent
+// (far above Embree's float rounding of the rays, 6e-8 of it). traceAny could then report only
+// hits on that triangle, which it excludes: its answer is false for every lane.
+bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays, ClearBox& known) {
+  int surface = -1, triangle = -1;
+  glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
+  double scale = 0.0;
+  for (const RaySegment& r : fightRays) {
+    if (!r.active) continue;
+    if (surface < 0) {
+      surface = r.excludeSurface;
+      triangle = r.excludeTriangle;
+    } else if (r.excludeSurface != surface || r.excludeTriangle != triangle) {
+      return false;
+    }
+    for (const double t : {r.tnear, r.tfar}) {
+      const glm::dvec3 p = r.origin + t * r.direction;
+      if (!std::isfinite(p.x + p.y + p.z)) return false;
+      low = glm::min(low, p);
+      high = glm::max(high, p);
+    }
+    scale = std::max(scale,
+                     largestMagnitude(r.origin) + std::abs(r.tfar) * largestMagnitude(r.direction));
+  }
+  if (surface < 0) return true;  // no window
+  const glm::dvec3 margin(1e-5 * scale);
+  const glm::dvec3 boxLow = low - margin, boxHigh = high + margin;
+  if (known.surface == surface && known.triangle == triangle &&
+      glm::all(glm::greaterThanEqual(boxLow, known.low)) &&
+      glm::all(glm::lessThanEqual(boxHigh, known.high))) {
+    return true;
+  }
+  const glm::dvec3 reach = kClearBoxReach * (boxHigh - boxLow);
+  if (!othersNear(f.opaque, boxLow - reach, boxHigh + reach, surface, triangle)) {
+    known = {surface, triangle, boxLow - reach, boxHigh + reach};
+    return true;
+  }
+  return !othersNear(f.opaque, boxLow, boxHigh, surface, triangle);
+}
+
+}  // namespace
+
+void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 offset, bool full,
+                  std::array<PixelResult, kPacketSize>& out) {
+  TriangleCache& cache = worker.cache;
+  const CameraModel& camera = f.camera;
+  SegmentPacket& rays = worker.rays;
+  std::array<double, kPacketSize> sampleX{}, sampleY{};
+  for (int i = 0; i < kPacketSize; ++i) {
+    const int x = x0 + i % kTileW, y = y0 + i / kTileW;
+    sampleX[i] = x + offset.x;
+    sampleY[i] = y + offset.y;
+    rays[i] = segmentOf(f.camera.rayThrough(sampleX[i], sampleY[i]));
+    rays[i].active = x < camera.width() && y < camera.height();
+  }
+  for (PixelResult& r : out) reset(r);
+  if (full && !worker.readings.empty()) {
+    for (int i = 0; i < kPacketSize; ++i) {
+      out[i].readings = &worker.readings[i];
+      out[i].readings->active = false;
+    }
+  }
+
+  std::array<SurfaceHit, kPacketSize> opaqueHits, shellHits;
+  std::array<bool, kPacketSize> fights{};
+  traceNearest(f.opaque, rays, opaqueHits);
+
+  // Exact distances and barycentrics in double; the depth-fight windows. (The packets below are
+  // 1.4 KB each: copied only where traced.)
+  std::array<PlaneHit, kPacketSize> exact;
+  std::array<TriangleRef, kPacketSize> opaqueTri;
+  SegmentPacket& fightRays = worker.fightRays;
+  if (full) fightRays = rays;
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (full) fightRays[i].active = false;
+    if (!rays[i].active || opaqueHits[i].surface < 0) continue;
+    opaqueTri[i] = triangleOf(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle);
+    exact[i] = intersectPlane(rays[i].origin, rays[i].direction, opaqueTri[i].position(0),
+                              opaqueTri[i].position(1), opaqueTri[i].position(2));
+    if (!exact[i].ok) {
+      const double u = opaqueHits[i].u, v = opaqueHits[i].v;
+      exact[i] = {true, opaqueHits[i].t, {1.0 - u - v, u, v}};
+    }
+    if (!full) continue;
+    // kDepthSteps depth steps at the hit's view depth t / k as a distance along the ray (k =
+    // tnear / near, the ray's length per unit of view depth): depthStep is quadratic in the
+    // depth, so that is fightWindowScale t^2 / tnear, one division.
+    const double window = f.fightWindowScale * exact[i].t * exact[i].t / rays[i].tnear;
+    fightRays[i].active = true;
+    fightRays[i].tnear = std::max(rays[i].tnear, exact[i].t - window);
+    fightRays[i].tfar = exact[i].t + window;
+    // The hit triangle itself is left out, not its surface: a thin object's far side within
+    // the window fights with its near side (no face culling), as in the street's lamp posts
+    // seen with a near plane of 1e-3 m.
+    fightRays[i].excludeSurface = opaqueHits[i].surface;
+    fightRays[i].excludeTriangle = opaqueHits[i].triangle;
+    fightRays[i].excludeAt = opaqueHits[i].t;
+  }
+  // The shells where the stencil lets them, in front of the opaque surface; none where no shell
+  // projects. An inactive ray has no hit.
+  if (f.shells.surfaces().empty() || !f.shellTiles->covers(x0 / kTileW, y0 / kTileH)) {
+    for (SurfaceHit& hit : shellHits) hit = SurfaceHit{};
+  } else {
+    SegmentPacket shellRays = rays;
+    for (int i = 0; i < kPacketSize; ++i) {
+      if (!rays[i].active || opaqueHits[i].surface < 0) continue;
+      shellRays[i].active = stencilLetsShells(f, opaqueHits[i]);
+      shellRays[i].tfar = opaqueHits[i].t;
+    }
+    traceNearest(f.shells, shellRays, shellHits);
+  }
+  if (full && !fightWindowsClear(f, fightRays, worker.clearBox)) {
+    traceAny(f.opaque, fightRays, fights);
+  }
+
+  // The opaque fragments' points, and the spots that may reach them, tested once for all
+  // (spotsNear).
+  std::array<SurfacePoint, kPacketSize> opaquePoint;
+  SpotCandidates spots;
+  {
+    glm::dvec3 views[kPacketSize];
+    int count = 0;
+    for (int i = 0; i < kPacketSize; ++i) {
+      if (!rays[i].active || opaqueHits[i].surface < 0) continue;
+      opaquePoint[i] = surfacePoint(f, opaqueTri[i], exact[i].b);
+      views[count++] = opaquePoint[i].view;
+    }
+    spotsNear(f, views, count, spots);
+  }
+
+  std::array<double, kPacketSize> depth{};
+  // The last opaque triangle's entry: neighbouring fragments mostly share it (and nothing else
+  // asks the cache for an entry in this loop, so it stays in place).
+  TriangleData* last = nullptr;
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (!rays[i].active) continue;
+    PixelResult& r = out[i];
+    const double sx = sampleX[i], sy = sampleY[i];
+    depth[i] = std::numeric_limits<double>::infinity();
+    bool drawn = false;
+    if (opaqueHits[i].surface >= 0) {
+      const SurfaceLook& look = f.opaqueLooks[opaqueHits[i].surface];
+      if (!last || last->surface != opaqueHits[i].surface ||
+          last->triangle != opaqueHits[i].triangle) {
+        last = &cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look);
+      }
+      // r.mask is 0 (reset).
+      shade(f, look, *last, exact[i].b, opaquePoint[i], sx, sy, full, spots, r);
+      r.object = opaqueTri[i].surface->object;
+      r.ids.opaqueSurface = opaqueHits[i].surface;
+      r.ids.opaqueTriangle = opaqueHits[i].triangle;
+      depth[i] = exact[i].t;
+      drawn = true;
+      if (full && fights[i]) r.mask |= mask::kDepth;
+    }
+    if (shellHits[i].surface >= 0) {
+      const TriangleRef shell =
+          triangleOf(f, f.shells, shellHits[i].surface, shellHits[i].triangle);
+      const PlaneHit hit = intersectPlane(rays[i].origin, rays[i].direction, shell.position(0),
+                                          shell.position(1), shell.position(2));
+      const double t = hit.ok ? hit.t : shellHits[i].t;
+      if (t < depth[i]) {
+        if (full && std::abs(t - depth[i]) < 2.0 * kDepthSteps * depthStep(camera, t)) {
+          r.mask |= mask::kDepth;
+        }
+        for (glm::dvec4& c : r.color) c = kOutlineColor;
+        if (r.readings) r.readings->active = false;
+        // The edge shader writes the outlined object's id and zero surface values.
+        r.object = shell.surface->object;
+        r.positionView = r.normalView = r.lighting = glm::dvec3(0.0);
+        r.uv = glm::dvec2(0.0);
+        r.zeroNormal = true;
+        depth[i] = t;
+        drawn = true;
+        r.ids.shellSurface = shellHits[i].surface;
+        r.ids.shellTriangle = shellHits[i].triangle;
+      }
+    }
+    if (!drawn) {
+      const glm::dvec4 sky = skyColor(f, rays[i].direction, r.mask, full);
+      for (glm::dvec4& c : r.color) c = sky;
+    }
+    r.glassSorted = r.color[0];
+  }
+
+  if (f.glass.surfaces().empty() || !f.glassTiles->covers(x0 / kTileW, y0 / kTileH)) return;
+  SegmentPacket glassRays = rays;
+  for (int i = 0; i < kPacketSize; ++i) glassRays[i].tfar = std::min(rays[i].tfar, depth[i]);
+  std::array<HitList, kPacketSize>& glassHits = worker.glassHits;
+  traceAll(f.glass, glassRays, glassHits);
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (!rays[i].active || glassHits[i].count == 0) continue;
+    if (glassHits[i].overflow) {
+      throw UnsupportedScene("more than " + std::to_string(kMaxCollectedHits) +
+                             " glass surfaces along one ray: not modelled");
+    }
+    shadeGlass(f, cache, rays[i], glassHits[i], depth[i], sampleX[i], sampleY[i], full,
+               out[i].readings ? worker.glassReadings.data() : nullptr, out[i]);
+  }
+}
+
+}  // namespace truelight::rt::detail
