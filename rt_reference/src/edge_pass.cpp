@@ -161,11 +161,18 @@ bool sameOrContinuous(const Frame& f, const RayScene& set, int surfaceA, int tri
                     triangleOf(f, set, surfaceB, triangleB));
 }
 
-void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
+namespace {
+
+// The three id layers the edge pass compares.
+struct IdLayers {
+  IdPlane opaque, shells, glass;
+};
+
+// The bits that the neighbours' ids and the probes around the centres give, row by row.
+void markNeighbourEdges(const Frame& f, const EdgeIdPlane& pixels, const IdLayers& layers,
+                        float* maskPlane) {
   const int w = f.camera.width(), h = f.camera.height();
-  const IdPlane opaque{&pixels, &EdgeIds::opaqueSurface, &EdgeIds::opaqueTriangle, &f.opaque};
-  const IdPlane shells{&pixels, &EdgeIds::shellSurface, &EdgeIds::shellTriangle, &f.shells};
-  const IdPlane glass{&pixels, &EdgeIds::glassSurface, &EdgeIds::glassTriangle, &f.glass};
+  const IdPlane &opaque = layers.opaque, &shells = layers.shells, &glass = layers.glass;
   // Each pixel's bits are added by the one task that owns its row; the ids it reads are final.
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
@@ -208,6 +215,11 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
       if (count > 0) flush(y);
     }
   });
+}
+
+// The near misses of every layer's triangles (nearMissesOf).
+void markNearMisses(const Frame& f, const IdLayers& layers, float* maskPlane) {
+  const IdPlane &opaque = layers.opaque, &shells = layers.shells, &glass = layers.glass;
   // The near misses of every layer's triangles, in chunks of a surface's triangles on TBB; the
   // bits are ORed in afterwards, so neither the split nor the order matters.
   const NearMissLayer missLayers[3] = {
@@ -240,6 +252,16 @@ void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
       addBits(maskPlane[i], bit);
     }
   }
+}
+
+}  // namespace
+
+void markEdges(const Frame& f, const EdgeIdPlane& pixels, float* maskPlane) {
+  const IdLayers layers{{&pixels, &EdgeIds::opaqueSurface, &EdgeIds::opaqueTriangle, &f.opaque},
+                        {&pixels, &EdgeIds::shellSurface, &EdgeIds::shellTriangle, &f.shells},
+                        {&pixels, &EdgeIds::glassSurface, &EdgeIds::glassTriangle, &f.glass}};
+  markNeighbourEdges(f, pixels, layers, maskPlane);
+  markNearMisses(f, layers, maskPlane);
 }
 
 }  // namespace truelight::rt::detail

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "frame.hpp"
 #include "packet_pass.hpp"
 
@@ -44,6 +46,26 @@ inline void addBits(float& mask, unsigned bits) {
 SurfaceHit nearestAt(const Frame& f, const RayScene& set, double sx, double sy, double tfar);
 bool sameOrContinuous(const Frame& f, const RayScene& set, int surfaceA, int triangleA,
                       int surfaceB, int triangleB);
+// A triangle clipped at depth = near as GL clips it (Sutherland-Hodgman: at most 4 vertices),
+// in image points. n < 2: nothing of it in front of the near plane; finite false: a vertex that
+// does not project.
+struct ClippedTriangle {
+  glm::dvec2 v[4];
+  int n = 0;
+  bool finite = true;
+};
+// `view`: the triangle's vertices in view space.
+ClippedTriangle clipAtNearPlane(const CameraModel& camera, const glm::dvec3 (&view)[3]);
+// Twice the clipped polygon's signed area (positive counter-clockwise in image coordinates).
+double twiceSignedArea(const ClippedTriangle& c);
+// Strictly inside (a centre on an edge is a near miss too: a ray there may miss it); `area`:
+// twiceSignedArea(c).
+bool strictlyInside(const ClippedTriangle& c, double area, glm::dvec2 q);
+// Where a ray meets the triangle just inside edge k, next to `nearest` (a point of that edge):
+// along the edge's inward normal, 1e-3 px or half way across a thinner sliver.
+glm::dvec2 probeInside(const ClippedTriangle& c, double area, int k, glm::dvec2 nearest);
+// The near misses (NearMissLayer) of triangles [firstTriangle, lastTriangle) of surface s, as
+// (pixel index, bit).
 void nearMissesOf(const Frame& f, const NearMissLayer& layer, int s, int firstTriangle,
                   int lastTriangle, std::vector<std::pair<std::size_t, unsigned>>& out);
 // Adds the edge and outline bits of every pixel to maskPlane, from the packets' ids.

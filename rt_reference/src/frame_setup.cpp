@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "exact_geometry.hpp"
+#include "lighting_mask.hpp"
 #include "truelight/rt_reference/readings.hpp"
 #include "truelight/scenes/shading_material.hpp"
 
@@ -157,6 +159,95 @@ std::vector<double> greatestLevelThresholds(const scenes::Scene& scene) {
     out.push_back(std::isfinite(below) ? below : 0.0);
   }
   return out;
+}
+
+namespace {
+
+// Where the camera looks from and how image points map to world-space directions.
+void setUpScreen(Frame& f) {
+  const CameraModel& camera = f.camera;
+  f.view = camera.viewFromWorld();
+  f.eye = glm::dvec3(camera.worldFromView()[3]);
+  f.worldFromViewLinear = glm::dmat3(camera.worldFromView());
+  f.fightWindowScale = kDepthSteps * depthStep(camera, 1.0) * camera.near();
+  f.screenD0 = f.worldFromViewLinear * camera.viewDirectionThrough(0.0, 0.0);
+  f.screenDx = f.worldFromViewLinear * camera.viewDirectionThrough(1.0, 0.0) - f.screenD0;
+  f.screenDy = f.worldFromViewLinear * camera.viewDirectionThrough(0.0, 1.0) - f.screenD0;
+}
+
+// The shading configuration the shaders run under: the settings' reading, after the hypothesis.
+void setUpShading(Frame& f) {
+  const ReferenceSettings& settings = f.settings;
+  f.config.specularModel =
+      settings.hypothesis.kind == Hypothesis::Blinn ? sh::SPECULAR_BLINN : settings.specularModel;
+  f.config.spotModel = settings.spotModel;
+  f.config.celLevels = settings.celLevels;
+  if (settings.hypothesis.kind == Hypothesis::NoCel) f.config.celLevels = 0;
+  if (settings.hypothesis.kind == Hypothesis::CelLevels) {
+    f.config.celLevels = settings.hypothesis.celLevels;
+  }
+  f.config.specularGate = settings.specularGate;
+  f.config.celTerms = settings.celTerms;
+  f.config.spotAmbient = settings.spotAmbient;
+  f.config.textureTint = settings.textureTint;
+  f.config.clampTerms = settings.clampTerms;
+  f.config.twoSided = settings.twoSided ? 1 : 0;
+  f.spotsEverywhere = settings.spotAmbient == sh::SPOT_AMBIENT_UNSCALED ||
+                      settings.spotAmbient == sh::SPOT_AMBIENT_ATTENUATED;
+  f.needFacing = settings.twoSided || settings.readingLayers;
+  f.unbanded = f.config;
+  f.unbanded.celLevels = 0;
+}
+
+// The rig in view space, and what the mask and the spot cull need of each light.
+void setUpLights(Frame& f) {
+  f.rig = makeLightRig(f.scene, f.view, f.settings.hypothesis);
+  const sh::DirectionalLight& sun = f.rig.sun;
+  f.bandsMatter = f.config.celLevels > 0 &&
+                  (glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f);
+  f.sunToLight = sh::safeNormalize(-sun.direction, glm::vec3(0.0f));
+  f.sunLit = glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f;
+  f.sunSpecular = glm::length(sun.specular) > 0.0f;
+  f.sunOn = f.sunLit || glm::length(sun.ambient) > 0.0f;
+  for (int i = 0; i < f.rig.spotCount; ++i) {
+    const sh::SpotLight& spot = f.rig.spots[i];
+    // The cone at every point (the no-attenuation hypothesis moves a spot's position only).
+    const sh::SpotCone& cone = f.spotCones[i] = sh::spotCone(spot);
+    f.spotSpecular[i] = glm::length(spot.specular) > 0.0f;
+    f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
+                              ? sh::direct3DOuterCosine(cone.cosDelta, spot.exponent)
+                              : cone.cosDelta;
+    f.spotBalls[i] = SpotBallTest(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
+                                  f.spotCullCosine[i] - kCullMargin);
+    f.spotInteriors[i] = SpotBallTest(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
+                                      f.spotCullCosine[i] + kConeTolerance + 1e-6);
+    f.allSpots.inside[f.allSpots.count] = f.allSpots.lit[f.allSpots.count] = false;
+    f.allSpots.index[f.allSpots.count++] = i;
+  }
+  f.readingLights = {&f.rig.sun,  f.sunOn,         f.rig.spots,
+                     f.spotCones, f.rig.spotCount, f.rig.globalAmbient};
+}
+
+// Each surface's look, the glass's draw order, and the tiles the shells and the glass may cover.
+void setUpSurfaces(Frame& f) {
+  const std::vector<ObjectLook> objects = objectLooks(f.scene, f.settings.hypothesis.kind);
+  f.opaqueLooks = surfaceLooks(f, f.opaque, objects);
+  f.glassLooks = surfaceLooks(f, f.glass, objects);
+  rankGlass(f, f.glassLooks);
+  f.shellTiles.emplace(f.shells, f.camera, kTileW, kTileH);
+  f.glassTiles.emplace(f.glass, f.camera, kTileW, kTileH);
+}
+
+}  // namespace
+
+void setUpFrame(Frame& f, const std::vector<std::vector<TexelBounds>>& texelBounds,
+                const std::vector<double>& greatestLevelBelowZero) {
+  f.texelBounds = &texelBounds;
+  f.greatestLevelBelowZero = &greatestLevelBelowZero;
+  setUpScreen(f);
+  setUpShading(f);
+  setUpLights(f);
+  setUpSurfaces(f);
 }
 
 }  // namespace truelight::rt::detail

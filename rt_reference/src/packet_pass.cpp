@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 
 #include "exact_geometry.hpp"
@@ -44,11 +45,12 @@ glm::dvec4 skyColor(const Frame& f, const glm::dvec3& direction, unsigned& bits,
   return sampleCubemap(cube, c);
 }
 
+// The glass fragments of a ray's hits in front of `depth`, shaded, into `fragments`; their count.
 // `glassReadings`: room for the fragments' readings layers (kMaxCollectedHits), or none.
-void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, const HitList& hits,
-                double depth, double sx, double sy, bool full, ReadingValues* glassReadings,
-                PixelResult& r) {
-  std::array<GlassFragment, kMaxCollectedHits> fragments;
+int shadeGlassFragments(const Frame& f, TriangleCache& cache, const RaySegment& ray,
+                        const HitList& hits, double depth, double sx, double sy, bool full,
+                        ReadingValues* glassReadings, std::span<GlassFragment> fragments,
+                        PixelResult& r) {
   int count = 0;
   for (int k = 0; k < hits.count; ++k) {
     GlassFragment& g = fragments[count];
@@ -80,20 +82,28 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
     }
     ++count;
   }
-  if (count == 0) return;
-  r.mask |= mask::kGlass;
-  for (int k = 0; k < count; ++k) r.mask |= fragments[k].shaded.mask;
+  return count;
+}
 
-  // Per pixel, back to front by depth: what sorting cannot get wrong.
-  std::array<int, kMaxCollectedHits> order;
+// Per pixel, back to front by depth: what sorting cannot get wrong (the glassSorted layer).
+// `order`: room for the fragments' indices.
+void blendGlassSorted(std::span<const GlassFragment> fragments, std::span<int> order,
+                      PixelResult& r) {
+  const int count = static_cast<int>(fragments.size());
   for (int k = 0; k < count; ++k) order[k] = k;
   std::sort(order.begin(), order.begin() + count,
             [&](int a, int b) { return fragments[a].t > fragments[b].t; });
   r.glassSorted = r.color[0];
   for (int k = 0; k < count; ++k)
     r.glassSorted = blend(fragments[order[k]].shaded.color[0], r.glassSorted);
+}
 
-  // As drawn: objects in rank order, each object's triangles in index order, depth test LESS.
+// The glass as drawn: objects in rank order, each object's triangles in index order, depth test
+// LESS from `depth` (depth writes as the settings say), each blended over the colours; the
+// auxiliary layers take the last fragment drawn, the ids the nearest.
+void blendGlassAsDrawn(const Frame& f, std::span<const GlassFragment> fragments,
+                       std::span<int> order, double depth, PixelResult& r) {
+  const int count = static_cast<int>(fragments.size());
   std::sort(order.begin(), order.begin() + count, [&](int a, int b) {
     const GlassFragment &x = fragments[a], &y = fragments[b];
     return x.rank < y.rank || (x.rank == y.rank && x.tri.triangle < y.tri.triangle);
@@ -135,6 +145,23 @@ void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, con
     v.low = glm::min(v.low, clampedBlend);
     v.high = glm::max(v.high, clampedBlend);
   }
+}
+
+// The glass over a pixel's opaque fragment, shell or sky: its fragments shaded, and blended
+// sorted by depth and as drawn.
+void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, const HitList& hits,
+                double depth, double sx, double sy, bool full, ReadingValues* glassReadings,
+                PixelResult& r) {
+  std::array<GlassFragment, kMaxCollectedHits> fragments;
+  const int count =
+      shadeGlassFragments(f, cache, ray, hits, depth, sx, sy, full, glassReadings, fragments, r);
+  if (count == 0) return;
+  r.mask |= mask::kGlass;
+  for (int k = 0; k < count; ++k) r.mask |= fragments[k].shaded.mask;
+  std::array<int, kMaxCollectedHits> order;
+  const std::span<const GlassFragment> shaded(fragments.data(), count);
+  blendGlassSorted(shaded, order, r);
+  blendGlassAsDrawn(f, shaded, order, depth, r);
 }
 
 // The windows' box is first looked up in the worker's last clear box; where it is not inside,
@@ -185,20 +212,21 @@ bool fightWindowsClear(const Frame& f, const SegmentPacket& fightRays, ClearBox&
   return !othersNear(f.opaque, boxLow, boxHigh, surface, triangle);
 }
 
-}  // namespace
-
-void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 offset, bool full,
-                  std::array<PixelResult, kPacketSize>& out) {
-  TriangleCache& cache = worker.cache;
-  const CameraModel& camera = f.camera;
-  SegmentPacket& rays = worker.rays;
+// A packet's samples and its primary rays (inactive outside the image), its results reset.
+struct PacketRays {
   std::array<double, kPacketSize> sampleX{}, sampleY{};
+  SegmentPacket& rays;
+};
+
+void aimPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 offset, bool full,
+               PacketRays& p, std::array<PixelResult, kPacketSize>& out) {
+  const CameraModel& camera = f.camera;
   for (int i = 0; i < kPacketSize; ++i) {
     const int x = x0 + i % kTileW, y = y0 + i / kTileW;
-    sampleX[i] = x + offset.x;
-    sampleY[i] = y + offset.y;
-    rays[i] = segmentOf(f.camera.rayThrough(sampleX[i], sampleY[i]));
-    rays[i].active = x < camera.width() && y < camera.height();
+    p.sampleX[i] = x + offset.x;
+    p.sampleY[i] = y + offset.y;
+    p.rays[i] = segmentOf(camera.rayThrough(p.sampleX[i], p.sampleY[i]));
+    p.rays[i].active = x < camera.width() && y < camera.height();
   }
   for (PixelResult& r : out) reset(r);
   if (full && !worker.readings.empty()) {
@@ -207,130 +235,149 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       out[i].readings->active = false;
     }
   }
+}
 
-  std::array<SurfaceHit, kPacketSize> opaqueHits, shellHits;
+// What a packet's rays meet before the glass: the nearest opaque hit (Embree's; its exact
+// distance, barycentrics and triangle; its point), whether it fights with another surface, and
+// the nearest shell the stencil lets draw in front of it.
+struct OpaqueHits {
+  std::array<SurfaceHit, kPacketSize> opaque, shells;
   std::array<bool, kPacketSize> fights{};
-  traceNearest(f.opaque, rays, opaqueHits);
-
-  // Exact distances and barycentrics in double; the depth-fight windows. (The packets below are
-  // 1.4 KB each: copied only where traced.)
   std::array<PlaneHit, kPacketSize> exact;
-  std::array<TriangleRef, kPacketSize> opaqueTri;
+  std::array<TriangleRef, kPacketSize> tri;
+  std::array<SurfacePoint, kPacketSize> point;
+};
+
+// Exact distances and barycentrics in double, from Embree's hits; where `full`, the depth-fight
+// windows around them in worker.fightRays. (The packets are 1.4 KB each: copied only where
+// traced.)
+void refineOpaqueHits(const Frame& f, Worker& worker, const SegmentPacket& rays, bool full,
+                      OpaqueHits& h) {
   SegmentPacket& fightRays = worker.fightRays;
   if (full) fightRays = rays;
   for (int i = 0; i < kPacketSize; ++i) {
     if (full) fightRays[i].active = false;
-    if (!rays[i].active || opaqueHits[i].surface < 0) continue;
-    opaqueTri[i] = triangleOf(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle);
-    exact[i] = intersectPlane(rays[i].origin, rays[i].direction, opaqueTri[i].position(0),
-                              opaqueTri[i].position(1), opaqueTri[i].position(2));
-    if (!exact[i].ok) {
-      const double u = opaqueHits[i].u, v = opaqueHits[i].v;
-      exact[i] = {true, opaqueHits[i].t, {1.0 - u - v, u, v}};
+    if (!rays[i].active || h.opaque[i].surface < 0) continue;
+    h.tri[i] = triangleOf(f, f.opaque, h.opaque[i].surface, h.opaque[i].triangle);
+    h.exact[i] = intersectPlane(rays[i].origin, rays[i].direction, h.tri[i].position(0),
+                                h.tri[i].position(1), h.tri[i].position(2));
+    if (!h.exact[i].ok) {
+      const double u = h.opaque[i].u, v = h.opaque[i].v;
+      h.exact[i] = {true, h.opaque[i].t, {1.0 - u - v, u, v}};
     }
     if (!full) continue;
     // kDepthSteps depth steps at the hit's view depth t / k as a distance along the ray (k =
     // tnear / near, the ray's length per unit of view depth): depthStep is quadratic in the
     // depth, so that is fightWindowScale t^2 / tnear, one division.
-    const double window = f.fightWindowScale * exact[i].t * exact[i].t / rays[i].tnear;
+    const double window = f.fightWindowScale * h.exact[i].t * h.exact[i].t / rays[i].tnear;
     fightRays[i].active = true;
-    fightRays[i].tnear = std::max(rays[i].tnear, exact[i].t - window);
-    fightRays[i].tfar = exact[i].t + window;
+    fightRays[i].tnear = std::max(rays[i].tnear, h.exact[i].t - window);
+    fightRays[i].tfar = h.exact[i].t + window;
     // The hit triangle itself is left out, not its surface: a thin object's far side within
     // the window fights with its near side (no face culling), as in the street's lamp posts
     // seen with a near plane of 1e-3 m.
-    fightRays[i].excludeSurface = opaqueHits[i].surface;
-    fightRays[i].excludeTriangle = opaqueHits[i].triangle;
-    fightRays[i].excludeAt = opaqueHits[i].t;
+    fightRays[i].excludeSurface = h.opaque[i].surface;
+    fightRays[i].excludeTriangle = h.opaque[i].triangle;
+    fightRays[i].excludeAt = h.opaque[i].t;
   }
-  // The shells where the stencil lets them, in front of the opaque surface; none where no shell
-  // projects. An inactive ray has no hit.
+}
+
+// The shells where the stencil lets them, in front of the opaque surface; none where no shell
+// projects. An inactive ray has no hit.
+void traceShells(const Frame& f, const SegmentPacket& rays, int x0, int y0, OpaqueHits& h) {
   if (f.shells.surfaces().empty() || !f.shellTiles->covers(x0 / kTileW, y0 / kTileH)) {
-    for (SurfaceHit& hit : shellHits) hit = SurfaceHit{};
-  } else {
-    SegmentPacket shellRays = rays;
-    for (int i = 0; i < kPacketSize; ++i) {
-      if (!rays[i].active || opaqueHits[i].surface < 0) continue;
-      shellRays[i].active = stencilLetsShells(f, opaqueHits[i]);
-      shellRays[i].tfar = opaqueHits[i].t;
-    }
-    traceNearest(f.shells, shellRays, shellHits);
+    for (SurfaceHit& hit : h.shells) hit = SurfaceHit{};
+    return;
   }
-  if (full && !fightWindowsClear(f, fightRays, worker.clearBox)) {
-    traceAny(f.opaque, fightRays, fights);
+  SegmentPacket shellRays = rays;
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (!rays[i].active || h.opaque[i].surface < 0) continue;
+    shellRays[i].active = stencilLetsShells(f, h.opaque[i]);
+    shellRays[i].tfar = h.opaque[i].t;
   }
+  traceNearest(f.shells, shellRays, h.shells);
+}
 
-  // The opaque fragments' points, and the spots that may reach them, tested once for all
-  // (spotsNear).
-  std::array<SurfacePoint, kPacketSize> opaquePoint;
-  SpotCandidates spots;
-  {
-    glm::dvec3 views[kPacketSize];
-    int count = 0;
-    for (int i = 0; i < kPacketSize; ++i) {
-      if (!rays[i].active || opaqueHits[i].surface < 0) continue;
-      opaquePoint[i] = surfacePoint(f, opaqueTri[i], exact[i].b);
-      views[count++] = opaquePoint[i].view;
-    }
-    spotsNear(f, views, count, spots);
+// The opaque fragments' points, and the spots that may reach them, tested once for all
+// (spotsNear).
+void opaquePoints(const Frame& f, const SegmentPacket& rays, OpaqueHits& h, SpotCandidates& spots) {
+  glm::dvec3 views[kPacketSize];
+  int count = 0;
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (!rays[i].active || h.opaque[i].surface < 0) continue;
+    h.point[i] = surfacePoint(f, h.tri[i], h.exact[i].b);
+    views[count++] = h.point[i].view;
   }
+  spotsNear(f, views, count, spots);
+}
 
-  std::array<double, kPacketSize> depth{};
+// Lane i's shell over what is drawn at `depth`, where it is nearer: black, the outlined
+// object's id and zero surface values, as the edge shader writes them.
+bool drawShell(const Frame& f, const SegmentPacket& rays, const OpaqueHits& h, int i, bool full,
+               double& depth, PixelResult& r) {
+  const TriangleRef shell = triangleOf(f, f.shells, h.shells[i].surface, h.shells[i].triangle);
+  const PlaneHit hit = intersectPlane(rays[i].origin, rays[i].direction, shell.position(0),
+                                      shell.position(1), shell.position(2));
+  const double t = hit.ok ? hit.t : h.shells[i].t;
+  if (!(t < depth)) return false;
+  if (full && std::abs(t - depth) < 2.0 * kDepthSteps * depthStep(f.camera, t)) {
+    r.mask |= mask::kDepth;
+  }
+  for (glm::dvec4& c : r.color) c = kOutlineColor;
+  if (r.readings) r.readings->active = false;
+  r.object = shell.surface->object;
+  r.positionView = r.normalView = r.lighting = glm::dvec3(0.0);
+  r.uv = glm::dvec2(0.0);
+  r.zeroNormal = true;
+  depth = t;
+  r.ids.shellSurface = h.shells[i].surface;
+  r.ids.shellTriangle = h.shells[i].triangle;
+  return true;
+}
+
+// Each lane's opaque fragment, the shell over it, or the sky; `depth`: where the glass stops.
+void drawOpaqueAndShells(const Frame& f, Worker& worker, const PacketRays& p, const OpaqueHits& h,
+                         const SpotCandidates& spots, bool full,
+                         std::array<double, kPacketSize>& depth,
+                         std::array<PixelResult, kPacketSize>& out) {
+  const SegmentPacket& rays = p.rays;
   // The last opaque triangle's entry: neighbouring fragments mostly share it (and nothing else
   // asks the cache for an entry in this loop, so it stays in place).
   TriangleData* last = nullptr;
   for (int i = 0; i < kPacketSize; ++i) {
     if (!rays[i].active) continue;
     PixelResult& r = out[i];
-    const double sx = sampleX[i], sy = sampleY[i];
     depth[i] = std::numeric_limits<double>::infinity();
     bool drawn = false;
-    if (opaqueHits[i].surface >= 0) {
-      const SurfaceLook& look = f.opaqueLooks[opaqueHits[i].surface];
-      if (!last || last->surface != opaqueHits[i].surface ||
-          last->triangle != opaqueHits[i].triangle) {
-        last = &cache.get(f, f.opaque, opaqueHits[i].surface, opaqueHits[i].triangle, look);
+    if (h.opaque[i].surface >= 0) {
+      const SurfaceLook& look = f.opaqueLooks[h.opaque[i].surface];
+      if (!last || last->surface != h.opaque[i].surface || last->triangle != h.opaque[i].triangle) {
+        last = &worker.cache.get(f, f.opaque, h.opaque[i].surface, h.opaque[i].triangle, look);
       }
       // r.mask is 0 (reset).
-      shade(f, look, *last, exact[i].b, opaquePoint[i], sx, sy, full, spots, r);
-      r.object = opaqueTri[i].surface->object;
-      r.ids.opaqueSurface = opaqueHits[i].surface;
-      r.ids.opaqueTriangle = opaqueHits[i].triangle;
-      depth[i] = exact[i].t;
+      shade(f, look, *last, h.exact[i].b, h.point[i], p.sampleX[i], p.sampleY[i], full, spots, r);
+      r.object = h.tri[i].surface->object;
+      r.ids.opaqueSurface = h.opaque[i].surface;
+      r.ids.opaqueTriangle = h.opaque[i].triangle;
+      depth[i] = h.exact[i].t;
       drawn = true;
-      if (full && fights[i]) r.mask |= mask::kDepth;
+      if (full && h.fights[i]) r.mask |= mask::kDepth;
     }
-    if (shellHits[i].surface >= 0) {
-      const TriangleRef shell =
-          triangleOf(f, f.shells, shellHits[i].surface, shellHits[i].triangle);
-      const PlaneHit hit = intersectPlane(rays[i].origin, rays[i].direction, shell.position(0),
-                                          shell.position(1), shell.position(2));
-      const double t = hit.ok ? hit.t : shellHits[i].t;
-      if (t < depth[i]) {
-        if (full && std::abs(t - depth[i]) < 2.0 * kDepthSteps * depthStep(camera, t)) {
-          r.mask |= mask::kDepth;
-        }
-        for (glm::dvec4& c : r.color) c = kOutlineColor;
-        if (r.readings) r.readings->active = false;
-        // The edge shader writes the outlined object's id and zero surface values.
-        r.object = shell.surface->object;
-        r.positionView = r.normalView = r.lighting = glm::dvec3(0.0);
-        r.uv = glm::dvec2(0.0);
-        r.zeroNormal = true;
-        depth[i] = t;
-        drawn = true;
-        r.ids.shellSurface = shellHits[i].surface;
-        r.ids.shellTriangle = shellHits[i].triangle;
-      }
-    }
+    if (h.shells[i].surface >= 0 && drawShell(f, rays, h, i, full, depth[i], r)) drawn = true;
     if (!drawn) {
       const glm::dvec4 sky = skyColor(f, rays[i].direction, r.mask, full);
       for (glm::dvec4& c : r.color) c = sky;
     }
     r.glassSorted = r.color[0];
   }
+}
 
+// The glass in front of what each lane drew, where the packet's tile may meet any.
+void drawGlass(const Frame& f, Worker& worker, int x0, int y0, const PacketRays& p, bool full,
+               const std::array<double, kPacketSize>& depth,
+               std::array<PixelResult, kPacketSize>& out) {
   if (f.glass.surfaces().empty() || !f.glassTiles->covers(x0 / kTileW, y0 / kTileH)) return;
+  const SegmentPacket& rays = p.rays;
   SegmentPacket glassRays = rays;
   for (int i = 0; i < kPacketSize; ++i) glassRays[i].tfar = std::min(rays[i].tfar, depth[i]);
   std::array<HitList, kPacketSize>& glassHits = worker.glassHits;
@@ -341,9 +388,29 @@ void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 off
       throw UnsupportedScene("more than " + std::to_string(kMaxCollectedHits) +
                              " glass surfaces along one ray: not modelled");
     }
-    shadeGlass(f, cache, rays[i], glassHits[i], depth[i], sampleX[i], sampleY[i], full,
+    shadeGlass(f, worker.cache, rays[i], glassHits[i], depth[i], p.sampleX[i], p.sampleY[i], full,
                out[i].readings ? worker.glassReadings.data() : nullptr, out[i]);
   }
+}
+
+}  // namespace
+
+void renderPacket(const Frame& f, Worker& worker, int x0, int y0, glm::dvec2 offset, bool full,
+                  std::array<PixelResult, kPacketSize>& out) {
+  PacketRays p{.rays = worker.rays};
+  aimPacket(f, worker, x0, y0, offset, full, p, out);
+  OpaqueHits h;
+  traceNearest(f.opaque, p.rays, h.opaque);
+  refineOpaqueHits(f, worker, p.rays, full, h);
+  traceShells(f, p.rays, x0, y0, h);
+  if (full && !fightWindowsClear(f, worker.fightRays, worker.clearBox)) {
+    traceAny(f.opaque, worker.fightRays, h.fights);
+  }
+  SpotCandidates spots;
+  opaquePoints(f, p.rays, h, spots);
+  std::array<double, kPacketSize> depth{};
+  drawOpaqueAndShells(f, worker, p, h, spots, full, depth, out);
+  drawGlass(f, worker, x0, y0, p, full, depth, out);
 }
 
 }  // namespace truelight::rt::detail

@@ -29,6 +29,62 @@ namespace {
 // three scenes build in about 1 ms; the frame's time is shading, not traversal.
 constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 
+// Where a frame's packets go: the image's planes, the readings layers' planes (none without
+// them), and each pixel's ids for the edge pass.
+struct FrameOutput {
+  const Planes& planes;
+  const std::vector<float*>& readingPlanes;
+  EdgeIdPlane& ids;
+};
+
+// The --spp samples of the packet at (x0, y0), averaged into the supersampled planes.
+void supersamplePacket(const Frame& f, Worker& worker, int x0, int y0, const Planes& planes,
+                       std::array<PixelResult, kPacketSize>& samples) {
+  const int n = f.settings.samplesPerAxis;
+  std::array<glm::dvec4, kPacketSize> sum;
+  sum.fill(glm::dvec4(0.0));
+  for (int sy = 0; sy < n; ++sy) {
+    for (int sx = 0; sx < n; ++sx) {
+      renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
+      for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
+    }
+  }
+  forEachPixelOf(x0, y0, f.camera.width(), f.camera.height(), [&](int i, std::size_t index) {
+    for (int c = 0; c < 4; ++c) {
+      planes.supersampled[c][index] = static_cast<float>(sum[i][c] / (n * n));
+    }
+  });
+}
+
+// The packets of tile rows [first, last), on one worker, left to right along each row (the
+// strip writers' order).
+void tracePacketRows(const Frame& f, const FrameOutput& out, int first, int last) {
+  _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
+  const int width = f.camera.width(), height = f.camera.height();
+  std::array<PixelResult, kPacketSize> results, samples;
+  Worker worker;
+  if (f.settings.readingLayers) {
+    worker.readings.resize(kPacketSize);
+    worker.glassReadings.resize(kMaxCollectedHits);
+  }
+  StripWriter strip(out.planes, width, height);
+  ReadingStripWriter readingStrip(out.readingPlanes, width, height);
+  const int tilesX = (width + kTileW - 1) / kTileW;
+  for (int ty = first; ty != last; ++ty) {
+    const int y0 = ty * kTileH;
+    for (int tx = 0; tx < tilesX; ++tx) {
+      const int x0 = tx * kTileW;
+      renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
+      strip.collect(x0, y0, results);
+      if (!out.readingPlanes.empty()) readingStrip.collect(x0, y0, results);
+      forEachPixelOf(x0, y0, width, height,
+                     [&](int i, std::size_t index) { out.ids[index] = results[i].ids; });
+      if (f.settings.samplesPerAxis > 1) supersamplePacket(f, worker, x0, y0, out.planes, samples);
+    }
+  }
+  _mm_sfence();  // the strips' streaming stores are visible before the task ends
+}
+
 }  // namespace
 
 struct ReferenceRenderer::Geometry {
@@ -73,71 +129,8 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   const ReferenceSettings& settings = settings_;
   validate(scene, cameraIndex, settings);
   const CameraModel camera(scene.cameras[cameraIndex], width, height);
-  const RayScene& opaque = geometry_->opaque;
-  const RayScene& shells = geometry_->shells;
-  const RayScene& glass = geometry_->glass;
-
-  Frame f(scene, camera, settings, opaque, shells, glass);
-  f.texelBounds = &geometry_->texelBounds;
-  f.greatestLevelBelowZero = &geometry_->greatestLevelBelowZero;
-  f.view = camera.viewFromWorld();
-  f.eye = glm::dvec3(camera.worldFromView()[3]);
-  f.worldFromViewLinear = glm::dmat3(camera.worldFromView());
-  f.fightWindowScale = kDepthSteps * depthStep(camera, 1.0) * camera.near();
-  f.screenD0 = f.worldFromViewLinear * camera.viewDirectionThrough(0.0, 0.0);
-  f.screenDx = f.worldFromViewLinear * camera.viewDirectionThrough(1.0, 0.0) - f.screenD0;
-  f.screenDy = f.worldFromViewLinear * camera.viewDirectionThrough(0.0, 1.0) - f.screenD0;
-  f.rig = makeLightRig(scene, f.view, settings.hypothesis);
-  f.config.specularModel =
-      settings.hypothesis.kind == Hypothesis::Blinn ? sh::SPECULAR_BLINN : settings.specularModel;
-  f.config.spotModel = settings.spotModel;
-  f.config.celLevels = settings.celLevels;
-  if (settings.hypothesis.kind == Hypothesis::NoCel) f.config.celLevels = 0;
-  if (settings.hypothesis.kind == Hypothesis::CelLevels) {
-    f.config.celLevels = settings.hypothesis.celLevels;
-  }
-  f.config.specularGate = settings.specularGate;
-  f.config.celTerms = settings.celTerms;
-  f.config.spotAmbient = settings.spotAmbient;
-  f.config.textureTint = settings.textureTint;
-  f.config.clampTerms = settings.clampTerms;
-  f.config.twoSided = settings.twoSided ? 1 : 0;
-  f.spotsEverywhere = settings.spotAmbient == sh::SPOT_AMBIENT_UNSCALED ||
-                      settings.spotAmbient == sh::SPOT_AMBIENT_ATTENUATED;
-  f.needFacing = settings.twoSided || settings.readingLayers;
-  f.unbanded = f.config;
-  f.unbanded.celLevels = 0;
-  const sh::DirectionalLight& sun = f.rig.sun;
-  f.bandsMatter = f.config.celLevels > 0 &&
-                  (glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f);
-  f.sunToLight = sh::safeNormalize(-sun.direction, glm::vec3(0.0f));
-  f.sunLit = glm::length(sun.diffuse) > 0.0f || glm::length(sun.specular) > 0.0f;
-  f.sunSpecular = glm::length(sun.specular) > 0.0f;
-  f.sunOn = f.sunLit || glm::length(sun.ambient) > 0.0f;
-  for (int i = 0; i < f.rig.spotCount; ++i) {
-    const sh::SpotLight& spot = f.rig.spots[i];
-    // The cone at every point (the no-attenuation hypothesis moves a spot's position only).
-    const sh::SpotCone& cone = f.spotCones[i] = sh::spotCone(spot);
-    f.spotSpecular[i] = glm::length(spot.specular) > 0.0f;
-    f.spotCullCosine[i] = f.config.spotModel == sh::SPOT_DIRECT3D
-                              ? sh::direct3DOuterCosine(cone.cosDelta, spot.exponent)
-                              : cone.cosDelta;
-    f.spotBalls[i] = SpotBallTest(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
-                                  f.spotCullCosine[i] - kCullMargin);
-    f.spotInteriors[i] = SpotBallTest(f.rig.spotPositionView[i], f.rig.spotDirectionView[i],
-                                      f.spotCullCosine[i] + kConeTolerance + 1e-6);
-    f.allSpots.inside[f.allSpots.count] = f.allSpots.lit[f.allSpots.count] = false;
-    f.allSpots.index[f.allSpots.count++] = i;
-  }
-  const std::vector<ObjectLook> objects = objectLooks(scene, settings.hypothesis.kind);
-  f.opaqueLooks = surfaceLooks(f, opaque, objects);
-  f.glassLooks = surfaceLooks(f, glass, objects);
-  rankGlass(f, f.glassLooks);
-  f.shellTiles.emplace(shells, camera, kTileW, kTileH);
-  f.glassTiles.emplace(glass, camera, kTileW, kTileH);
-  f.readingLights = {&f.rig.sun,  f.sunOn,         f.rig.spots,
-                     f.spotCones, f.rig.spotCount, f.rig.globalAmbient};
-
+  Frame f(scene, camera, settings, geometry_->opaque, geometry_->shells, geometry_->glass);
+  setUpFrame(f, geometry_->texelBounds, geometry_->greatestLevelBelowZero);
   const bool supersampled = settings.samplesPerAxis > 1;
   if (image.width() != width || image.height() != height ||
       image.channelNames() != referenceImage(1, 1, settings).channelNames()) {
@@ -152,45 +145,10 @@ void ReferenceRenderer::render(int cameraIndex, int width, int height,
   EdgeIdPlane& pixels = keptIds;
   pixels.resize(static_cast<std::size_t>(width) * height);
 
-  const int tilesX = (width + kTileW - 1) / kTileW, tilesY = (height + kTileH - 1) / kTileH;
-  const int n = settings.samplesPerAxis;
-  tbb::parallel_for(tbb::blocked_range<int>(0, tilesY), [&](const tbb::blocked_range<int>& r) {
-    _mm_setcsr(_mm_getcsr() | 0x8040);  // flush to zero, denormals are zero
-    std::array<PixelResult, kPacketSize> results, samples;
-    Worker worker;
-    if (settings.readingLayers) {
-      worker.readings.resize(kPacketSize);
-      worker.glassReadings.resize(kMaxCollectedHits);
-    }
-    StripWriter strip(planes, width, height);
-    ReadingStripWriter readingStrip(readingPlanes, width, height);
-    std::array<glm::dvec4, kPacketSize> sum;
-    for (int ty = r.begin(); ty != r.end(); ++ty) {
-      const int y0 = ty * kTileH;
-      for (int tx = 0; tx < tilesX; ++tx) {
-        const int x0 = tx * kTileW;
-        renderPacket(f, worker, x0, y0, {0.5, 0.5}, true, results);
-        strip.collect(x0, y0, results);
-        if (!readingPlanes.empty()) readingStrip.collect(x0, y0, results);
-        forEachPixelOf(x0, y0, width, height,
-                       [&](int i, std::size_t index) { pixels[index] = results[i].ids; });
-        if (!supersampled) continue;
-        sum.fill(glm::dvec4(0.0));
-        for (int sy = 0; sy < n; ++sy) {
-          for (int sx = 0; sx < n; ++sx) {
-            renderPacket(f, worker, x0, y0, {(sx + 0.5) / n, (sy + 0.5) / n}, false, samples);
-            for (int i = 0; i < kPacketSize; ++i) sum[i] += samples[i].color[0];
-          }
-        }
-        forEachPixelOf(x0, y0, width, height, [&](int i, std::size_t index) {
-          for (int c = 0; c < 4; ++c) {
-            planes.supersampled[c][index] = static_cast<float>(sum[i][c] / (n * n));
-          }
-        });
-      }
-    }
-    _mm_sfence();  // the strips' streaming stores are visible before the task ends
-  });
+  tbb::parallel_for(tbb::blocked_range<int>(0, (height + kTileH - 1) / kTileH),
+                    [&](const tbb::blocked_range<int>& rows) {
+                      tracePacketRows(f, {planes, readingPlanes, pixels}, rows.begin(), rows.end());
+                    });
   markEdges(f, pixels, planes.channel[kPlaneCount - 1]);
 }
 
