@@ -25,6 +25,7 @@
 #include "truelight/files/signal_handling.hpp"
 #include "truelight/images/layered_image.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
+#include "truelight/rt_reference/embree_device.hpp"
 #include "truelight/scenes/scene_loader.hpp"
 #include "view_command.hpp"
 
@@ -104,6 +105,9 @@ int main(int argc, char** argv) {
   try {
     return run ? run() : kExitBadInput;
   } catch (const truelight::EnvironmentError& e) {
+    std::cerr << "truelight: cannot render here: " << e.what() << "\n";
+    return kExitEnvironment;
+  } catch (const truelight::rt::EmbreeError& e) {
     std::cerr << "truelight: cannot render here: " << e.what() << "\n";
     return kExitEnvironment;
   } catch (const truelight::data_dir::DataDirError& e) {

@@ -85,6 +85,15 @@ faces=$(grep -c '^f ' "$tmp/street.obj")
 check "export-obj writes every triangle" grep -qE "total.* $faces triangles" <<<"$info_day"
 check "export-obj into a missing folder exits 2" run 2 scene export-obj "$street" --out "$tmp/no/such/dir.obj"
 
+# An Embree device that cannot be made (a configuration rtcNewDevice refuses) is the
+# environment: exit 3 with Embree's message, and nothing written.
+embree_refuses() {
+  TRUELIGHT_EMBREE_CONFIG=threads=abc "$truelight" render "$src/scenes/focused/outlines.json" \
+    --renderer rt --size 16x16 --out "$tmp/embree" >/dev/null 2>"$tmp/err"
+  [ $? -eq 3 ] && grep -q 'rtcNewDevice("threads=abc") failed' "$tmp/err" && [ ! -e "$tmp/embree" ]
+}
+check "an Embree device error exits 3" embree_refuses
+
 for f in "$src"/scenes/focused/*.json; do
   check "focused scene $(basename "$f") loads" run 0 scene info "$f"
 done

@@ -26,14 +26,6 @@ void reset(PixelResult& r) {
   r.ids = EdgeIds{};
 }
 
-struct GlassFragment {
-  TriangleRef tri;
-  glm::dvec3 b{0.0};
-  double t = 0.0;
-  int rank = 0;
-  Shaded shaded;
-};
-
 glm::dvec4 skyColor(const Frame& f, const glm::dvec3& direction, unsigned& bits, bool full) {
   if (f.scene.skybox == scenes::kNoIndex) return kClearColor;
   const scenes::Cubemap& cube = f.scene.cubemaps[f.scene.skybox];
@@ -46,15 +38,16 @@ glm::dvec4 skyColor(const Frame& f, const glm::dvec3& direction, unsigned& bits,
 }
 
 // The glass fragments of a ray's hits in front of `depth`, shaded, into `fragments`; their count.
-// `glassReadings`: room for the fragments' readings layers (kMaxCollectedHits), or none.
+// `fragments`: room for every hit; `glassReadings`: for the fragments' readings layers, or none.
 int shadeGlassFragments(const Frame& f, TriangleCache& cache, const RaySegment& ray,
                         const HitList& hits, double depth, double sx, double sy, bool full,
                         ReadingValues* glassReadings, std::span<GlassFragment> fragments,
                         PixelResult& r) {
   int count = 0;
-  for (int k = 0; k < hits.count; ++k) {
+  for (const SurfaceHit& h : hits.hits) {
     GlassFragment& g = fragments[count];
-    g.tri = triangleOf(f, f.glass, hits.hits[k].surface, hits.hits[k].triangle);
+    g = GlassFragment{};
+    g.tri = triangleOf(f, f.glass, h.surface, h.triangle);
     const PlaneHit hit = intersectPlane(ray.origin, ray.direction, g.tri.position(0),
                                         g.tri.position(1), g.tri.position(2));
     if (!hit.ok) continue;
@@ -149,16 +142,23 @@ void blendGlassAsDrawn(const Frame& f, std::span<const GlassFragment> fragments,
 
 // The glass over a pixel's opaque fragment, shell or sky: its fragments shaded, and blended
 // sorted by depth and as drawn.
-void shadeGlass(const Frame& f, TriangleCache& cache, const RaySegment& ray, const HitList& hits,
-                double depth, double sx, double sy, bool full, ReadingValues* glassReadings,
-                PixelResult& r) {
-  std::array<GlassFragment, kMaxCollectedHits> fragments;
+void shadeGlass(const Frame& f, Worker& worker, const RaySegment& ray, const HitList& hits,
+                double depth, double sx, double sy, bool full, bool readings, PixelResult& r) {
+  std::vector<GlassFragment>& fragments = worker.glassFragments;
+  std::vector<int>& order = worker.glassOrder;
+  if (fragments.size() < hits.hits.size()) {
+    fragments.resize(hits.hits.size());
+    order.resize(hits.hits.size());
+  }
+  if (readings && worker.glassReadings.size() < hits.hits.size()) {
+    worker.glassReadings.resize(hits.hits.size());
+  }
   const int count =
-      shadeGlassFragments(f, cache, ray, hits, depth, sx, sy, full, glassReadings, fragments, r);
+      shadeGlassFragments(f, worker.cache, ray, hits, depth, sx, sy, full,
+                          readings ? worker.glassReadings.data() : nullptr, fragments, r);
   if (count == 0) return;
   r.mask |= mask::kGlass;
   for (int k = 0; k < count; ++k) r.mask |= fragments[k].shaded.mask;
-  std::array<int, kMaxCollectedHits> order;
   const std::span<const GlassFragment> shaded(fragments.data(), count);
   blendGlassSorted(shaded, order, r);
   blendGlassAsDrawn(f, shaded, order, depth, r);
@@ -383,13 +383,9 @@ void drawGlass(const Frame& f, Worker& worker, int x0, int y0, const PacketRays&
   std::array<HitList, kPacketSize>& glassHits = worker.glassHits;
   traceAll(f.glass, glassRays, glassHits);
   for (int i = 0; i < kPacketSize; ++i) {
-    if (!rays[i].active || glassHits[i].count == 0) continue;
-    if (glassHits[i].overflow) {
-      throw UnsupportedScene("more than " + std::to_string(kMaxCollectedHits) +
-                             " glass surfaces along one ray: not modelled");
-    }
-    shadeGlass(f, worker.cache, rays[i], glassHits[i], depth[i], p.sampleX[i], p.sampleY[i], full,
-               out[i].readings ? worker.glassReadings.data() : nullptr, out[i]);
+    if (!rays[i].active || glassHits[i].hits.empty()) continue;
+    shadeGlass(f, worker, rays[i], glassHits[i], depth[i], p.sampleX[i], p.sampleY[i], full,
+               out[i].readings != nullptr, out[i]);
   }
 }
 

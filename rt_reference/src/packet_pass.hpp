@@ -49,6 +49,15 @@ struct ClearBox {
   glm::dvec3 low{0.0}, high{0.0};
 };
 
+// A glass hit in front of what a pixel drew, shaded.
+struct GlassFragment {
+  TriangleRef tri;
+  glm::dvec3 b{0.0};
+  double t = 0.0;
+  int rank = 0;
+  Shaded shaded;
+};
+
 // A worker's state, kept from packet to packet: the triangles it shaded last, and room for the
 // glass hits (12 KB), the primary and the depth-fight segments (1.4 KB each) of a packet, not to
 // be initialized again for every packet (each is filled before it is read).
@@ -59,6 +68,9 @@ struct Worker {
   // frame writes none).
   std::vector<ReadingValues> readings, glassReadings;
   std::array<HitList, kPacketSize> glassHits;
+  // One pixel's glass fragments and their order (as many as its ray meets).
+  std::vector<GlassFragment> glassFragments = std::vector<GlassFragment>(kCollectedHitsReserved);
+  std::vector<int> glassOrder = std::vector<int>(kCollectedHitsReserved);
   SegmentPacket rays;
   SegmentPacket fightRays;
 };

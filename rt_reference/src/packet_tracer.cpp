@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -22,6 +23,9 @@ struct TraceContext {
   RTCIntersectContext base;
   const SegmentPacket* rays = nullptr;
   std::array<HitList, kPacketSize>* lists = nullptr;
+  // Set by the collecting filter where a list could not grow (an exception must not cross
+  // Embree's C interface): traceAll throws once the traversal is over.
+  mutable bool outOfMemory = false;
 };
 static_assert(offsetof(TraceContext, base) == 0);
 
@@ -49,16 +53,16 @@ void collectFilter(const RTCFilterFunctionNArguments* args) {
     HitList& list = (*context->lists)[id];
     const int surface = static_cast<int>(RTCHitN_geomID(args->hit, args->N, i));
     const int triangle = static_cast<int>(RTCHitN_primID(args->hit, args->N, i));
-    const bool seen = std::any_of(
-        list.hits.begin(), list.hits.begin() + list.count,
-        [&](const SurfaceHit& h) { return h.surface == surface && h.triangle == triangle; });
+    const bool seen = std::any_of(list.hits.begin(), list.hits.end(), [&](const SurfaceHit& h) {
+      return h.surface == surface && h.triangle == triangle;
+    });
     if (seen) continue;
-    if (list.count == kMaxCollectedHits) {
-      list.overflow = true;
-      continue;
+    try {
+      list.hits.push_back({surface, triangle, RTCRayN_tfar(args->ray, args->N, i),
+                           RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)});
+    } catch (const std::bad_alloc&) {
+      context->outOfMemory = true;
     }
-    list.hits[list.count++] = {surface, triangle, RTCRayN_tfar(args->ray, args->N, i),
-                               RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)};
   }
 }
 
@@ -274,21 +278,17 @@ bool othersNear(const RayScene& scene, const glm::dvec3& low, const glm::dvec3& 
 
 void traceAll(const RayScene& scene, const SegmentPacket& rays,
               std::array<HitList, kPacketSize>& out) {
-  for (HitList& list : out) {
-    list.count = 0;
-    list.overflow = false;
-  }
+  for (HitList& list : out) list.hits.clear();
   PreparedPacket p;
   prepare(rays, collectFilter, p);
   p.context.lists = &out;
   rtcIntersect16(p.valid, scene.handle(), &p.context.base, &p.packet);
+  if (p.context.outOfMemory) throw std::bad_alloc();
   for (HitList& list : out) {
-    std::sort(list.hits.begin(), list.hits.begin() + list.count,
-              [](const SurfaceHit& a, const SurfaceHit& b) {
-                return a.t < b.t ||
-                       (a.t == b.t && (a.surface < b.surface ||
-                                       (a.surface == b.surface && a.triangle < b.triangle)));
-              });
+    std::sort(list.hits.begin(), list.hits.end(), [](const SurfaceHit& a, const SurfaceHit& b) {
+      return a.t < b.t || (a.t == b.t && (a.surface < b.surface ||
+                                          (a.surface == b.surface && a.triangle < b.triangle)));
+    });
   }
 }
 

@@ -4,7 +4,9 @@
 #include <xmmintrin.h>
 
 #include <array>
+#include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -65,7 +67,7 @@ void tracePacketRows(const Frame& f, const FrameOutput& out, int first, int last
   Worker worker;
   if (f.settings.readingLayers) {
     worker.readings.resize(kPacketSize);
-    worker.glassReadings.resize(kMaxCollectedHits);
+    worker.glassReadings.resize(kCollectedHitsReserved);
   }
   StripWriter strip(out.planes, width, height);
   ReadingStripWriter readingStrip(out.readingPlanes, width, height);
@@ -88,8 +90,9 @@ void tracePacketRows(const Frame& f, const FrameOutput& out, int first, int last
 }  // namespace
 
 struct ReferenceRenderer::Geometry {
-  Geometry(const scenes::Scene& scene, RTCBuildQuality quality)
-      : opaque(device, scene, quality, SurfaceSet::Opaque),
+  Geometry(const scenes::Scene& scene, const std::string& embreeConfig, RTCBuildQuality quality)
+      : device(embreeConfig),
+        opaque(device, scene, quality, SurfaceSet::Opaque),
         shells(device, scene, quality, SurfaceSet::OutlineShells),
         glass(device, scene, quality, SurfaceSet::Glass),
         texelBounds(texelBoundsOf(scene)),
@@ -102,10 +105,16 @@ struct ReferenceRenderer::Geometry {
   std::vector<double> greatestLevelBelowZero;
 };
 
-ReferenceRenderer::ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings)
+std::string embreeConfigFromEnvironment() {
+  const char* config = std::getenv("TRUELIGHT_EMBREE_CONFIG");
+  return config ? config : "";
+}
+
+ReferenceRenderer::ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings,
+                                     const std::string& embreeConfig)
     : scene_(&scene), settings_(settings) {
   validate(scene, 0, settings);
-  geometry_ = std::make_unique<Geometry>(scene, kBuildQuality);
+  geometry_ = std::make_unique<Geometry>(scene, embreeConfig, kBuildQuality);
 }
 
 ReferenceRenderer::~ReferenceRenderer() = default;

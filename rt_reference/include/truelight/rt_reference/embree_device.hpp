@@ -9,7 +9,9 @@
 
 namespace truelight::rt {
 
-// An Embree call failed; the message names the call and Embree's error.
+// An Embree call failed; the message names the call and Embree's error. Embree fails on the
+// machine, not on the input (an unsupported CPU, no memory, a bad device configuration): the
+// truelight command exits 3 (the environment cannot render).
 class EmbreeError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

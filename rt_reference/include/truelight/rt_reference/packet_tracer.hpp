@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -19,8 +20,9 @@
 namespace truelight::rt {
 
 inline constexpr int kPacketSize = 16;
-// More hits than this along one ray (glass only) are an unmodelled scene state.
-inline constexpr int kMaxCollectedHits = 32;
+// Room for this many hits along one ray is made once per list; a ray that meets more makes more
+// room (traceAll).
+inline constexpr int kCollectedHitsReserved = 32;
 
 struct RaySegment {
   glm::dvec3 origin{0.0};
@@ -44,10 +46,10 @@ struct SurfaceHit {
   float v = 0.0f;
 };
 
+// Every distinct triangle a ray meets in its segment, by distance.
 struct HitList {
-  int count = 0;
-  bool overflow = false;
-  std::array<SurfaceHit, kMaxCollectedHits> hits;
+  HitList() { hits.reserve(kCollectedHitsReserved); }
+  std::vector<SurfaceHit> hits;
 };
 
 using SegmentPacket = std::array<RaySegment, kPacketSize>;
@@ -105,6 +107,8 @@ inline double largestMagnitude(const glm::dvec3& v) {
 // against the box by separating axes. True where unsure (NaNs, infinities).
 bool othersNear(const RayScene& scene, const glm::dvec3& low, const glm::dvec3& high, int surface,
                 int triangle);
+// Every hit of each ray in its segment, however many (glass: a packet's rays cross every glass
+// triangle in front of what they drew). Throws std::bad_alloc where no room can be made.
 void traceAll(const RayScene& scene, const SegmentPacket& rays,
               std::array<HitList, kPacketSize>& out);
 

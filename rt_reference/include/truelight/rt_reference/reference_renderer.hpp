@@ -59,11 +59,20 @@ struct ReferenceSettings {
 
 inline constexpr int kMaxSamplesPerAxis = 16;
 
+// Embree's device configuration for the reference: the environment's TRUELIGHT_EMBREE_CONFIG
+// where set (rtcNewDevice's string, e.g. "threads=2" or "verbose=1"), else "" (Embree's
+// defaults). It changes how Embree builds, never what the reference outputs.
+std::string embreeConfigFromEnvironment();
+
 // The scene's Embree scenes, built once, rendered from any of its cameras. Throws
-// UnsupportedScene or std::invalid_argument (settings) on construction.
+// UnsupportedScene or std::invalid_argument (settings) on construction, and EmbreeError
+// (embree_device.hpp) where Embree cannot make its device or commit a scene: the environment
+// cannot render, whatever the input.
 class ReferenceRenderer {
  public:
-  ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings);
+  // `embreeConfig`: Embree's device configuration (rtcNewDevice's string).
+  ReferenceRenderer(const scenes::Scene& scene, const ReferenceSettings& settings,
+                    const std::string& embreeConfig = embreeConfigFromEnvironment());
   ~ReferenceRenderer();
   ReferenceRenderer(const ReferenceRenderer&) = delete;
   ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
@@ -84,8 +93,8 @@ class ReferenceRenderer {
 
 // ReferenceRenderer(scene, settings).render(camera, width, height), the request checked first.
 // Renders scene.cameras[camera] at width x height. Throws std::invalid_argument (a bad size,
-// camera or setting) or UnsupportedScene before anything is traced. Deterministic: the same
-// bytes whatever the number of threads TBB is given.
+// camera or setting), UnsupportedScene or EmbreeError before anything is traced. Deterministic: the
+// same bytes whatever the number of threads TBB is given.
 images::LayeredImage renderReference(const scenes::Scene& scene, int camera, int width, int height,
                                      const ReferenceSettings& settings);
 
