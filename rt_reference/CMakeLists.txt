@@ -41,5 +41,11 @@ truelight_add_test(rt_reference_test LABEL cpu
           tests/hypothesis_test.cpp tests/reference_renderer_test.cpp tests/spot_cull_test.cpp
           tests/screen_plane_test.cpp tests/texture_sampler_test.cpp
           tests/packet_tracer_test.cpp tests/readings_test.cpp tests/tile_cover_test.cpp
-          tests/uniform_neighbourhoods_test.cpp
+          tests/uniform_neighbourhoods_test.cpp tests/exact_geometry_test.cpp
+          tests/near_plane_clipping_test.cpp tests/lod_bounds_test.cpp
+          tests/lighting_mask_test.cpp tests/frame_setup_test.cpp tests/output_strips_test.cpp
   LIBS rt_reference)
+# The pieces' own tests include the private headers of src/ (frame.hpp and those beside it).
+target_include_directories(rt_reference_test PRIVATE src)
+# As the library: the pieces' inline code compiled as the renderer compiles it.
+target_compile_options(rt_reference_test PRIVATE -ffp-contract=off)
