@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Whether two builds' references write the same bytes: renders the check views (the street day
-# and night from each camera, every focused scene from each camera, eight hypotheses, --spp, odd
+# and night from each camera, every focused scene from each camera, ten hypotheses, --spp, odd
 # sizes, one thread and the default) with BUILD_A's and BUILD_B's `truelight`
 # and compares every EXR file byte for byte. A change that must not change the output (a split,
 # a refactor, a speed-up) is checked with it against a build of the commit before.
@@ -30,6 +30,8 @@ views=(
   "no-attenuation|$street --variant night --camera street --size 160x90 --hypothesis no-attenuation"
   "stale-texture|$street --camera close --size 160x90 --hypothesis stale-texture"
   "cel-levels|scenes/focused/cel_bands.json --size 160x120 --hypothesis cel-levels-3"
+  "no-texture|$street --camera close --size 160x90 --hypothesis no-texture"
+  "blinn|$street --variant night --camera close --size 160x90 --hypothesis blinn"
   "spp3|$street --variant night --camera close --size 161x91 --spp 3"
   "glass-spp2|scenes/focused/glass_stack.json --size 160x120 --spp 2"
 )

@@ -77,7 +77,6 @@ inline void readingsOf(const Frame& f, const SurfaceLook& look, const TriangleDa
 [[gnu::flatten]] inline void shade(const Frame& f, const SurfaceLook& look, TriangleData& t,
                                    const glm::dvec3& b, const SurfacePoint& point, double sx,
                                    double sy, bool full, const SpotCandidates& spots, Shaded& out) {
-  const Hypothesis h = hypothesisOf(f);
   const glm::dvec3& positionWorld = point.world;
   const glm::dvec3& positionView = point.view;
   glm::dvec3 normalView(0.0);
@@ -86,14 +85,14 @@ inline void readingsOf(const Frame& f, const SurfaceLook& look, const TriangleDa
   out.normalView = normalView;
   out.uv = uvAt(t, b);
 
-  const scenes::Texture* texture = h == Hypothesis::NoTexture ? nullptr : look.texture;
+  const scenes::Texture* texture = f.recipe.textured ? look.texture : nullptr;
   const TextureLookup tex =
       texture ? lookUpTexture(f, t, *texture, out.uv, -positionView.z, sx, sy, full, out.mask)
               : TextureLookup{};
 
   sh::LightTerms terms, unbanded;
   TermsRange range;
-  if (h == Hypothesis::Gouraud) {
+  if (f.recipe.perVertexLighting) {
     sh::LightTerms vertexTerms[3], vertexUnbanded[3];
     unsigned ignored = 0;
     TermsRange unused;

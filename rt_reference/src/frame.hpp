@@ -80,6 +80,21 @@ struct SpotCandidates {
   int count = 0;
 };
 
+// What the hypothesis (a deliberate mistake) changes on the fragment path, fixed at set-up
+// (frame_setup.cpp, recipeOf) so that the path reads these and never the hypothesis itself. The
+// defaults are the correct frame. What a hypothesis changes before the trace (the normal matrix,
+// the lights' rig, the shading configuration, stale looks) is applied at set-up.
+struct ShadingRecipe {
+  bool textured = true;            // false: no-texture
+  bool perVertexLighting = false;  // gouraud: lit at the vertices, the terms interpolated
+  bool observerFromWorld = false;  // observer-world: O from the world-space position
+  bool unitVertexNormals = false;  // normalized-per-vertex: unit vertex normals, N not renormalized
+  bool spotsMovedToUnitDistance = false;  // no-attenuation: spots beyond its start at distance 1
+  // Whether a spot's zero attenuation at the fragment means that it adds no specular term there
+  // (not where the lighting comes from the vertices, nor without attenuation).
+  bool attenuationAtFragment = true;
+};
+
 struct Frame {
   Frame(const scenes::Scene& s, const CameraModel& c, const ReferenceSettings& st,
         const RayScene& o, const RayScene& sh, const RayScene& g)
@@ -112,6 +127,7 @@ struct Frame {
   bool spotsEverywhere = false;
   // Whether shading needs each triangle's facing (two-sided lighting, the readings layers).
   bool needFacing = false;
+  ShadingRecipe recipe;
   ReadingLights readingLights;  // where the readings layers are written
   std::vector<SurfaceLook> opaqueLooks;
   std::vector<SurfaceLook> glassLooks;
@@ -133,10 +149,6 @@ struct Frame {
 // The index in f.scene.textures of one of its textures.
 inline std::size_t textureIndex(const Frame& f, const scenes::Texture& texture) {
   return static_cast<std::size_t>(&texture - f.scene.textures.data());
-}
-
-inline Hypothesis hypothesisOf(const Frame& f) {
-  return f.settings.hypothesis.kind;
 }
 
 }  // namespace truelight::rt::detail

@@ -50,7 +50,7 @@ std::vector<SurfaceLook> surfaceLooks(const Frame& f, const RayScene& set,
     look.texture = o.texture == scenes::kNoIndex ? nullptr : &f.scene.textures[o.texture];
     // The inverse transpose of mat3(modelView); view's linear part is a rotation, so that is
     // mat3(view) * inverse transpose of mat3(model).
-    look.normalView = hypothesisOf(f) == Hypothesis::NoNormalMatrix
+    look.normalView = f.settings.hypothesis.kind == Hypothesis::NoNormalMatrix
                           ? viewLinear * glm::dmat3(s.worldFromObject)
                           : viewLinear * s.normalFromObject;
     looks.push_back(look);
@@ -240,10 +240,22 @@ void setUpSurfaces(Frame& f) {
 
 }  // namespace
 
+ShadingRecipe recipeOf(Hypothesis h) {
+  ShadingRecipe r;
+  r.textured = h != Hypothesis::NoTexture;
+  r.perVertexLighting = h == Hypothesis::Gouraud;
+  r.observerFromWorld = h == Hypothesis::ObserverWorldPosition;
+  r.unitVertexNormals = h == Hypothesis::NormalizedPerVertex;
+  r.spotsMovedToUnitDistance = h == Hypothesis::NoAttenuation;
+  r.attenuationAtFragment = h != Hypothesis::NoAttenuation && h != Hypothesis::Gouraud;
+  return r;
+}
+
 void setUpFrame(Frame& f, const std::vector<std::vector<TexelBounds>>& texelBounds,
                 const std::vector<double>& greatestLevelBelowZero) {
   f.texelBounds = &texelBounds;
   f.greatestLevelBelowZero = &greatestLevelBelowZero;
+  f.recipe = recipeOf(f.settings.hypothesis.kind);
   setUpScreen(f);
   setUpShading(f);
   setUpLights(f);

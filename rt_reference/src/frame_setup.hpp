@@ -30,6 +30,8 @@ void validate(const scenes::Scene& scene, int camera, const ReferenceSettings& s
 std::vector<std::vector<TexelBounds>> texelBoundsOf(const scenes::Scene& scene);
 // Per texture, Frame::greatestLevelBelowZero.
 std::vector<double> greatestLevelThresholds(const scenes::Scene& scene);
+// What hypothesis h changes on the fragment path (ShadingRecipe).
+ShadingRecipe recipeOf(Hypothesis h);
 // Sets every member of f that its scene, camera and settings decide (f made with them), before
 // anything is traced: the screen's mapping, the shading configuration, the lights, the surfaces'
 // looks. The bounds are the scene's (texelBoundsOf, greatestLevelThresholds), kept by the caller.

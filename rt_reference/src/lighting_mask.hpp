@@ -121,8 +121,7 @@ inline void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::
       // lighting comes from the vertices, which may lie nearer the spot than the fragment).
       const bool attenuated = !candidates.lit[n] &&
                               sh::distanceAttenuation(static_cast<float>(std::sqrt(d2))) == 0.0f &&
-                              hypothesisOf(f) != Hypothesis::NoAttenuation &&
-                              hypothesisOf(f) != Hypothesis::Gouraud;
+                              f.recipe.attenuationAtFragment;
       const bool coneEdge = !candidates.inside[n] && f.config.spotModel == sh::SPOT_OPENGL;
       const bool specular = f.spotSpecular[i] && !attenuated;
       const double bound = specular ? powerBound(mat, f.rig.spots[i].specular) : 0.0;
@@ -152,7 +151,7 @@ inline void spotsAt(const Frame& f, const SpotCandidates& candidates, const sh::
     out.spots[out.count] = &f.rig.spots[i];
     // no-attenuation: a spot farther than the attenuation start moved along L to distance 1:
     // the same L, cone, Lambert and specular factors, attenuation 1.
-    if (hypothesisOf(f) == Hypothesis::NoAttenuation) {
+    if (f.recipe.spotsMovedToUnitDistance) {
       const double d = std::sqrt(d2);
       if (d > sh::kAttenuationStart) {
         sh::SpotLight& moved = out.moved[out.count];
@@ -260,9 +259,9 @@ void widenAtTerminator(const glm::vec3& N, const glm::vec3& L, const sh::LightTe
   const glm::vec3 p = toFloat(positionView), n = toFloat(normalView);
   const glm::vec3 shaderN = sh::surfaceNormal(n), shaderO = sh::observerDirection(p);
   glm::vec3 N = shaderN, O = shaderO;
-  if (hypothesisOf(f) == Hypothesis::ObserverWorldPosition) {
+  if (f.recipe.observerFromWorld) {
     O = sh::observerDirection(toFloat(positionWorld));
-  } else if (hypothesisOf(f) == Hypothesis::NormalizedPerVertex) {
+  } else if (f.recipe.unitVertexNormals) {
     N = n;  // interpolated unit normals, not renormalized
   }
   ReachingSpots spots;

@@ -115,7 +115,7 @@ class TriangleCache {
     for (int k = 0; k < 3; ++k) {
       const scenes::Vertex& v = d.tri.mesh->vertices[d.tri.index[k]];
       d.normalViewVertex[k] = look.normalView * glm::dvec3(v.normal);
-      if (hypothesisOf(f) == Hypothesis::NormalizedPerVertex) {
+      if (f.recipe.unitVertexNormals) {
         const double length = glm::length(d.normalViewVertex[k]);
         if (length > 0.0) d.normalViewVertex[k] /= length;
       }

@@ -121,3 +121,32 @@ TEST(FrameSetUp, EveryGlassLayerAlongARayIsBlended) {
 
 }  // namespace
 }  // namespace truelight::rt::detail
+
+namespace truelight::rt::detail {
+namespace {
+
+TEST(FrameSetUp, RecipeOfEachHypothesisChangesItsOwnStepOnly) {
+  const ShadingRecipe correct = recipeOf(Hypothesis::None);
+  EXPECT_TRUE(correct.textured);
+  EXPECT_FALSE(correct.perVertexLighting || correct.observerFromWorld ||
+               correct.unitVertexNormals || correct.spotsMovedToUnitDistance);
+  EXPECT_TRUE(correct.attenuationAtFragment);
+  EXPECT_FALSE(recipeOf(Hypothesis::NoTexture).textured);
+  EXPECT_TRUE(recipeOf(Hypothesis::Gouraud).perVertexLighting);
+  EXPECT_FALSE(recipeOf(Hypothesis::Gouraud).attenuationAtFragment);
+  EXPECT_TRUE(recipeOf(Hypothesis::ObserverWorldPosition).observerFromWorld);
+  EXPECT_TRUE(recipeOf(Hypothesis::NormalizedPerVertex).unitVertexNormals);
+  EXPECT_TRUE(recipeOf(Hypothesis::NoAttenuation).spotsMovedToUnitDistance);
+  EXPECT_FALSE(recipeOf(Hypothesis::NoAttenuation).attenuationAtFragment);
+  // The hypotheses applied before the trace leave the fragment path as it is.
+  for (const Hypothesis h : {Hypothesis::NoNormalMatrix, Hypothesis::Blinn, Hypothesis::NoCel,
+                             Hypothesis::StaleMaterial, Hypothesis::LightsIgnoreParent}) {
+    const ShadingRecipe r = recipeOf(h);
+    EXPECT_TRUE(r.textured && r.attenuationAtFragment && !r.perVertexLighting &&
+                !r.observerFromWorld && !r.unitVertexNormals && !r.spotsMovedToUnitDistance)
+        << static_cast<int>(h);
+  }
+}
+
+}  // namespace
+}  // namespace truelight::rt::detail
