@@ -45,7 +45,9 @@ truelight_add_test(rt_reference_test LABEL cpu
           tests/near_plane_clipping_test.cpp tests/lod_bounds_test.cpp
           tests/lighting_mask_test.cpp tests/frame_setup_test.cpp tests/output_strips_test.cpp
   LIBS rt_reference)
-# The pieces' own tests include the private headers of src/ (frame.hpp and those beside it).
-target_include_directories(rt_reference_test PRIVATE src)
-# As the library: the pieces' inline code compiled as the renderer compiles it.
-target_compile_options(rt_reference_test PRIVATE -ffp-contract=off)
+if(TARGET rt_reference_test)
+  # The pieces' own tests include the private headers of src/ (frame.hpp and those beside it),
+  # and compile their inline code as the library does.
+  target_include_directories(rt_reference_test PRIVATE src)
+  target_compile_options(rt_reference_test PRIVATE -ffp-contract=off)
+endif()

@@ -1,6 +1,6 @@
 // Which spots may reach a point, or any point of a sphere: the reference's conservative cull of
 // spots, not a formula. A spot is left out only where its shared terms are exactly 0 (the caller
-// chooses the cosine k with a margin outside the cone, see reference_renderer.cpp), so that the
+// chooses the cosine k with a margin outside the cone, see src/lighting_mask.hpp), so that the
 // sums over the spots kept are those over all, bit for bit.
 #pragma once
 
