@@ -1,10 +1,15 @@
 # rt_reference: the Embree ray caster that computes the ground truth on its own path.
 add_library(rt_reference STATIC
   src/camera_model.cpp
+  src/edge_pass.cpp
   src/embree_device.cpp
   src/fragment_readings.cpp
+  src/frame_setup.cpp
   src/hypothesis.cpp
   src/light_rig.cpp
+  src/near_misses.cpp
+  src/output_strips.cpp
+  src/packet_pass.cpp
   src/packet_tracer.cpp
   src/primary_visibility.cpp
   src/ray_scene.cpp
@@ -36,5 +41,13 @@ truelight_add_test(rt_reference_test LABEL cpu
           tests/hypothesis_test.cpp tests/reference_renderer_test.cpp tests/spot_cull_test.cpp
           tests/screen_plane_test.cpp tests/texture_sampler_test.cpp
           tests/packet_tracer_test.cpp tests/readings_test.cpp tests/tile_cover_test.cpp
-          tests/uniform_neighbourhoods_test.cpp
+          tests/uniform_neighbourhoods_test.cpp tests/exact_geometry_test.cpp
+          tests/near_plane_clipping_test.cpp tests/lod_bounds_test.cpp
+          tests/lighting_mask_test.cpp tests/frame_setup_test.cpp tests/output_strips_test.cpp
   LIBS rt_reference)
+if(TARGET rt_reference_test)
+  # The pieces' own tests include the private headers of src/ (frame.hpp and those beside it),
+  # and compile their inline code as the library does.
+  target_include_directories(rt_reference_test PRIVATE src)
+  target_compile_options(rt_reference_test PRIVATE -ffp-contract=off)
+endif()
