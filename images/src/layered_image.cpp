@@ -139,7 +139,7 @@ class AtomicExrStream : public Imf::OStream {
 // a layer (a plain "R", as in a PNG) goes to the layer "image".
 std::pair<std::string, std::string> splitChannelName(const std::string& name) {
   const auto dot = name.rfind('.');
-  if (dot == std::string::npos) return {"image", name};
+  if (dot == std::string::npos) return {kDefaultLayer, name};
   return {name.substr(0, dot), name.substr(dot + 1)};
 }
 
@@ -234,12 +234,15 @@ void writeExr(const std::filesystem::path& file, const LayeredImage& image,
     header.insert(name, Imf::StringAttribute(value));
   }
   Imf::FrameBuffer frame;
+  const std::string defaultPrefix = std::string(kDefaultLayer) + ".";
   for (const std::string& name : names) {
-    header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    const std::string exrName =
+        name.rfind(defaultPrefix, 0) == 0 ? name.substr(defaultPrefix.size()) : name;
+    header.channels().insert(exrName, Imf::Channel(Imf::FLOAT));
     // OpenEXR only reads from a frame buffer given to an OutputFile.
     char* plane = const_cast<char*>(reinterpret_cast<const char*>(image.channel(name).data()));
-    frame.insert(name, Imf::Slice(Imf::FLOAT, plane, sizeof(float),
-                                  sizeof(float) * static_cast<std::size_t>(image.width())));
+    frame.insert(exrName, Imf::Slice(Imf::FLOAT, plane, sizeof(float),
+                                     sizeof(float) * static_cast<std::size_t>(image.width())));
   }
   try {
     files::AtomicFile out(file);

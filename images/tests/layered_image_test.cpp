@@ -68,6 +68,26 @@ TEST_F(LayeredImageTest, WritesFloatPizWithLayerDotChannelNames) {
   EXPECT_NE(std::find(names.begin(), names.end(), "mask.Y"), names.end());
 }
 
+// The default layer is the file's plain R, G, B (what a viewer shows first) and reads back as
+// itself, the other layers keeping their prefix.
+TEST_F(LayeredImageTest, TheDefaultLayerIsWrittenWithoutAPrefix) {
+  LayeredImage image(2, 1);
+  image.addLayer(kDefaultLayer, {"R", "G", "B"});
+  image.addLayer("raster", {"R"});
+  image.channel(std::string(kDefaultLayer) + ".G") = Plane{0.25f, 0.5f};
+  const auto file = dir_ / "default.exr";
+  writeExr(file, image);
+  auto in = OIIO::ImageInput::open(file.string());
+  ASSERT_TRUE(in);
+  std::vector<std::string> names = in->spec().channelnames;
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"B", "G", "R", "raster.R"}));
+  EXPECT_EQ(in->spec().channelnames[0], "R");  // OIIO lists R, G, B first: the default layer
+  const LayeredImage back = readImage(file);
+  EXPECT_EQ(back.channel(std::string(kDefaultLayer) + ".G"), (Plane{0.25f, 0.5f}));
+  EXPECT_TRUE(back.hasChannel("raster.R"));
+}
+
 TEST_F(LayeredImageTest, AttributesAreStringHeaderAttributes) {
   LayeredImage image = sampleImage();
   image.setAttribute("scene.file", "/tmp/a scene.json");

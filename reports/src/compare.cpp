@@ -263,7 +263,8 @@ void addErrorLayers(ViewComparison& out, const images::LayeredImage& raster,
   L.addLayer("absdiff", {"R", "G", "B"});
   L.addLayer("relerr", {"Y"});
   L.addLayer("error", {"Y"});
-  L.addLayer("heat", {"R", "G", "B"});
+  // The heat map, what the file is for, is the layer a plain viewer shows first.
+  L.addLayer(images::kDefaultLayer, {"R", "G", "B"});
   L.addLayer("mask", {"Y"});
   float* rel = L.channel("relerr.Y").data();
   const float *r[3], *f[3];
@@ -273,7 +274,7 @@ void addErrorLayers(ViewComparison& out, const images::LayeredImage& raster,
     f[k] = L.channel("reference." + kRgb[k]).data();
     d[k] = L.channel("diff." + kRgb[k]).data();
     a[k] = L.channel("absdiff." + kRgb[k]).data();
-    heat[k] = L.channel("heat." + kRgb[k]).data();
+    heat[k] = L.channel(std::string(images::kDefaultLayer) + "." + kRgb[k]).data();
   }
   L.channel("error.Y").assign(out.error.begin(), out.error.end());
   std::copy(mask, mask + n, L.channel("mask.Y").begin());

@@ -374,7 +374,9 @@ void writeViewFiles(const fs::path& dir, ViewResult& view, const Provenance& run
   // OpenEXR's threads). RLE: measured on a 1280x720 view's 24 error layers, 164 ms for 30 MB,
   // where ZIP took 390 ms (level 1) to 900 ms (level 6) for 11 MB and PIZ 1.2 s for 21 MB.
   const std::pair<const std::string*, const char*> pngs[] = {
-      {&view.rasterPng, "raster"}, {&view.referencePng, "reference"}, {&view.heatPng, "heat"}};
+      {&view.rasterPng, "raster"},
+      {&view.referencePng, "reference"},
+      {&view.heatPng, images::kDefaultLayer}};
   std::vector<std::future<void>> previews;
   for (const auto& png : pngs) {
     previews.push_back(std::async(std::launch::async, [&dir, &L, png] {

@@ -55,8 +55,8 @@ TEST(Compare, IdenticalImagesPassWithZeroError) {
   ASSERT_EQ(c.objects.size(), 1u);
   EXPECT_EQ(c.objects[0].id, 0);
   for (const char* name :
-       {"raster.R", "reference.A", "diff.G", "absdiff.B", "relerr.Y", "error.Y", "heat.R", "mask.Y",
-        "normalAngle.Y", "positionError.Y", "uvError.Y", "objectMismatch.Y"}) {
+       {"raster.R", "reference.A", "diff.G", "absdiff.B", "relerr.Y", "error.Y", "image.R",
+        "mask.Y", "normalAngle.Y", "positionError.Y", "uvError.Y", "objectMismatch.Y"}) {
     EXPECT_TRUE(c.layers.hasChannel(name)) << name;
   }
 }

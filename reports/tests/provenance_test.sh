@@ -105,7 +105,7 @@ def check_views(name, report):
         # Viewer conventions (docs/REPORTS.md, "EXR layers"): single channels as .Y, their
         # meaning in the header, Rec.709 primaries with a D65 white.
         channels = exr["exr:channels"]
-        for c in ("mask.Y", "normalAngle.Y", "raster.R", "heat.R", "error.Y"):
+        for c in ("mask.Y", "normalAngle.Y", "raster.R", "R", "G", "B", "error.Y"):
             assert c in channels, f"{v['files']['exr']}: no {c} in {channels}"
         assert not [c for c in channels if c.endswith((".bits", ".deg"))], channels
         assert "512 specular power" in exr["layer.mask.Y"], exr["layer.mask.Y"]

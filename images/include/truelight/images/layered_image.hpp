@@ -18,6 +18,11 @@ class ImageIoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The default layer: its channels are written to an EXR without a prefix (plain `R`, `G`, `B`,
+// the layer a viewer shows first), and a file's channels without a layer (an EXR's plain `R`, a
+// PNG's) are read into it.
+inline constexpr const char* kDefaultLayer = "image";
+
 class LayeredImage {
  public:
   LayeredImage(int width, int height);

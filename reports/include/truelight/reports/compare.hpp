@@ -69,7 +69,8 @@ struct ViewComparison {
   double unstableMargin = 0.0;  // unstableMaxFraction / measured fraction
   // The judged error per pixel: strict on stable pixels, neighbourhood on unstable ones.
   std::vector<float> error;
-  // raster.RGBA, reference.RGBA, diff.RGB, absdiff.RGB, relerr.Y, error.Y, heat.RGB, mask.Y
+  // raster.RGBA, reference.RGBA, diff.RGB, absdiff.RGB, relerr.Y, error.Y, mask.Y, the heat map
+  // as the default layer (images::kDefaultLayer: plain R, G, B in the EXR)
   // and the auxiliary error layers (normalAngle.Y...); the meaning of mask.Y and normalAngle.Y
   // as the attributes layer.mask.Y and layer.normalAngle.Y (docs/REPORTS.md, "EXR layers").
   images::LayeredImage layers{1, 1};
