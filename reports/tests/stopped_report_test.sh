@@ -7,15 +7,7 @@
 # same way with type "environment".
 # usage: stopped_report_test.sh TRUELIGHT SOURCE_DIR    (exit 77: no OpenGL context here)
 set -u
-truelight=$1
-source_dir=$2
-schema=$source_dir/reports/junit/junit.xsd
-fail() { echo "FAIL: $*"; exit 1; }
-command -v xmllint >/dev/null ||
-  fail "xmllint is missing: install Debian's libxml2-utils (scripts/install-deps.sh)"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || fail "cannot enter $work"
+source "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh" "$@"
 size=64x36
 spots=$source_dir/scenes/focused/spot_falloff.json
 
