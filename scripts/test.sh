@@ -119,12 +119,12 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS=suppressions=$TRUELIGHT_ROOT/scripts/lsan.supp:print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 -L cpu -j "$(nproc)"
 # Gates over whole suites, classes and scenes are orchestration over code the unit tests (every
-# raster fault, every hypothesis) and the fuzzers run here: the 18 mutant gates (300 s and
-# more each in this build at load 10), the 27 student sets' gates, the grading matrices and grading.cli (8 and
-# 3 classes through 22 probes) and the asset street's gate (2048-pixel textures) would take
-# well over an hour. Four mutant gates run here (the project's set and the valid Blinn set must
-# pass, a shader mutant and a raster fault other than softpipe's must be diagnosed) and two
-# student sets (an accepted reading and a deviation).
+# raster fault, every hypothesis) and the fuzzers run here: the 18 mutant gates (300 s and more
+# each in this build at load 10), the 27 student sets' gates, the grading matrices and
+# grading.cli (8 and 3 classes through 22 probes) and the asset street's gate (2048-pixel
+# textures) would take well over an hour. Four mutant gates run here (the project's set and the
+# valid Blinn set must pass, a shader mutant and a raster fault other than softpipe's must be
+# diagnosed) and two student sets (an accepted reading and a deviation).
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --timeout 900 -L gl \
   -E '^(reports[.]gate[.].*|student_sets[.].*|grading[.](matrix[.].*|cli)|assets[.]gate)$' \
