@@ -3,8 +3,10 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "exit_codes.hpp"
+#include "provenance.hpp"
 #include "truelight/files/safe_names.hpp"
 #include "truelight/files/safe_text.hpp"
 #include "truelight/reports/report.hpp"
@@ -22,10 +24,15 @@ struct CompareOptions {
 
 int runCompare(const CompareOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  const reports::Thresholds thresholds = reports::loadThresholds(
+  const std::filesystem::path thresholdsFile =
       o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
-                           : std::filesystem::path(o.thresholds));
+                           : std::filesystem::path(o.thresholds);
+  const reports::Thresholds thresholds = reports::loadThresholds(thresholdsFile);
   reports::ReportFolder folder(o.out);  // checked now, made once the comparison is done
+  // No render here: no Embree, GL or shaders to name; the inputs are the two files.
+  reports::Provenance run = toolProvenance();
+  addThresholdsProvenance(run, thresholdsFile, thresholds);
+  folder.setProvenance(std::move(run));
   const auto [raster, reference] = images::readImages(o.raster, o.reference);
   reports::ViewResult view;
   // No scene here: the view is named after the two files.
@@ -33,6 +40,8 @@ int runCompare(const CompareOptions& o) {
   view.variant = std::filesystem::path(o.raster).stem().string();
   view.camera = std::filesystem::path(o.reference).stem().string();
   view.name = files::slug(view.variant) + "-vs-" + files::slug(view.camera);
+  addImageProvenance(view, "raster", o.raster, raster);
+  addImageProvenance(view, "reference", o.reference, reference);
   try {
     view.comparison = reports::compareViews(raster, reference, thresholds);
   } catch (const reports::BadImages& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <ctime>
@@ -68,6 +69,19 @@ std::string shortest(double v) {
   return ec == std::errc() ? std::string(buffer.data(), end) : std::string("nan");
 }
 
+// Letters, digits, '_' and '-' in parts joined by '.', at most kMaxCopiedKeyLength in all.
+bool isDottedName(const std::string& key) {
+  if (key.empty() || key.size() > kMaxCopiedKeyLength || key.front() == '.' || key.back() == '.')
+    return false;
+  char previous = 0;
+  for (const char c : key) {
+    const bool word = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    if (!word && !(c == '.' && previous != '.')) return false;
+    previous = c;
+  }
+  return true;
+}
+
 }  // namespace
 
 void recordCommandLine(int argc, const char* const* argv) {
@@ -116,29 +130,54 @@ std::string embreeVersion() {
          std::to_string(v % 100);
 }
 
-reports::Provenance runProvenance(const RunFiles& files) {
+reports::Provenance toolProvenance() {
   reports::Provenance p;
   p.set("truelight.version", TRUELIGHT_VERSION);
   p.set("truelight.commit", TRUELIGHT_COMMIT);
   p.set("command", commandLine());
   p.set("date", utcNow());
   p.set("host", reports::junitHostname());
+  return p;
+}
+
+void addThresholdsProvenance(reports::Provenance& p, const fs::path& file,
+                             const reports::Thresholds& values) {
+  p.set("thresholds.file", absoluteText(file));
+  p.set("thresholds.sha256", fileHash(file));
+  p.set("thresholds.stableMaxError", shortest(values.stableMaxError));
+  p.set("thresholds.unstableTolerance", shortest(values.unstableTolerance));
+  p.set("thresholds.unstableMaxFraction", shortest(values.unstableMaxFraction));
+}
+
+reports::Provenance runProvenance(const RunFiles& files) {
+  reports::Provenance p = toolProvenance();
   p.set("embree.version", embreeVersion());
   if (!files.suite.empty()) {
     p.set("suite.file", absoluteText(files.suite));
     p.set("suite.sha256", fileHash(files.suite));
   }
-  p.set("thresholds.file", absoluteText(files.thresholds));
-  p.set("thresholds.sha256", fileHash(files.thresholds));
-  p.set("thresholds.stableMaxError", shortest(files.values.stableMaxError));
-  p.set("thresholds.unstableTolerance", shortest(files.values.unstableTolerance));
-  p.set("thresholds.unstableMaxFraction", shortest(files.values.unstableMaxFraction));
+  addThresholdsProvenance(p, files.thresholds, files.values);
   const fs::path shaders =
       files.shaders.empty() ? raster_gl::defaultShaderDir() : fs::path(files.shaders);
   p.set("shaders.folder", absoluteText(shaders));
   // A folder that is not there is the render's to report (BadInput, before any view).
   if (fs::is_directory(shaders)) p.set("shaders.sha256", folderSha256(shaders));
   return p;
+}
+
+void addImageProvenance(reports::ViewResult& view, const std::string& role, const fs::path& file,
+                        const images::LayeredImage& image) {
+  view.provenance.set(role + ".file", absoluteText(file));
+  view.provenance.set(role + ".sha256", fileHash(file));
+  // The attributes come from a stranger's file: only names that read as provenance keys go on,
+  // so that every report format (JSON, HTML, JUnit, an EXR attribute name) can carry them.
+  std::size_t copied = 0;
+  for (const auto& [key, value] : image.attributes()) {
+    if (copied == kMaxCopiedAttributes) break;
+    if (!isDottedName(key)) continue;
+    view.provenance.set(role + "." + key, value);
+    ++copied;
+  }
 }
 
 void addSceneProvenance(reports::ViewResult& view, const scenes::Scene& scene) {

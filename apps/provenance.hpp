@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "truelight/images/layered_image.hpp"
 #include "truelight/reports/provenance.hpp"
 #include "truelight/reports/report.hpp"
 #include "truelight/reports/thresholds.hpp"
@@ -26,9 +27,25 @@ struct RunFiles {
   std::filesystem::path suite;  // gate only
 };
 
-// truelight.version, truelight.commit, command, date (UTC), host, embree.version, thresholds.*,
-// shaders.*, suite.* (where given). Throws BadInput naming a file that cannot be read.
+// truelight.version, truelight.commit, command, date (UTC), host: what every command records.
+reports::Provenance toolProvenance();
+
+// thresholds.file, thresholds.sha256 and the three values loaded from it into `p`.
+void addThresholdsProvenance(reports::Provenance& p, const std::filesystem::path& file,
+                             const reports::Thresholds& values);
+
+// toolProvenance, embree.version, suite.* (where given), thresholds.*, shaders.*. Throws BadInput
+// naming a file that cannot be read.
 reports::Provenance runProvenance(const RunFiles& files);
+
+// What `compare` records of an input image into view.provenance, under ROLE ("raster" or
+// "reference"): ROLE.file, ROLE.sha256 (the file's bytes), and the image's own text attributes as
+// ROLE.KEY (what made it, where its maker recorded that), kept only where KEY is a dotted name of
+// at most kMaxCopiedKeyLength characters, at most kMaxCopiedAttributes of them.
+void addImageProvenance(reports::ViewResult& view, const std::string& role,
+                        const std::filesystem::path& file, const images::LayeredImage& image);
+inline constexpr std::size_t kMaxCopiedKeyLength = 128;
+inline constexpr std::size_t kMaxCopiedAttributes = 64;
 
 // scene.file, scene.variant, scene.sha256 (the file's bytes), scene.contentSha256 (what a render
 // of it reads: grading::sceneContentHash) into view.provenance, before the GL strings.

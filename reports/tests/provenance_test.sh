@@ -34,7 +34,18 @@ cat >suite.json <<JSON
 JSON
 "$truelight" gate --suite suite.json --shaders mine --no-diagnosis --out gate >log 2>&1 ||
   fail "gate exited $?: $(cat log)"
-for exr in "check out"/*.exr gate/*.exr; do
+# compare: two renders made by `render`, no render of its own; it names the two files.
+for r in gl rt; do
+  "$truelight" render "$spots" --renderer $r --camera above --size 64x36 --out renders >log 2>&1 ||
+    fail "render --renderer $r exited $?: $(cat log)"
+done
+raster_exr=$(ls renders/*-gl.exr) && reference_exr=$(ls renders/*-rt.exr) ||
+  fail "render wrote $(ls renders)"
+"$truelight" compare "$raster_exr" "$reference_exr" --thresholds limits.json --out compared \
+  >log 2>&1
+rc=$?
+[ $rc -le 1 ] || fail "compare exited $rc: $(cat log)"
+for exr in "check out"/*.exr gate/*.exr compared/*.exr "$raster_exr"; do
   "$exr_attributes" "$exr" >"$exr.attributes.json" || fail "$exr: not readable by OpenEXR"
 done
 xmllint --xpath '//properties/property' "check out/junit.xml" >check.properties 2>/dev/null ||
@@ -138,6 +149,30 @@ gate = check_files("gate", os.path.join(work, "gate.properties"),
 assert gate["provenance"]["suite.sha256"] == sha256(os.path.join(work, "suite.json"))
 scenes = {v["provenance"]["scene.file"] for v in gate["views"]}
 assert len(scenes) == 2, f"gate: the views name {scenes}"
+# compare names what it compared, and what made each file where the file says so (the raster's
+# GL strings); it renders nothing, so it names no shaders, Embree or scene.
+compared = json.load(open(os.path.join(work, "compared", "report.json")))
+run = compared["provenance"]
+for key in ("thresholds.file", "thresholds.sha256", "host", "truelight.version"):
+    assert run.get(key) == expected_run[key], f"compare: {key} = {run.get(key)!r}"
+assert run["command"].startswith(f"{truelight} compare "), run["command"]
+assert not [k for k in run if k.startswith(("shaders.", "embree.", "gl.", "scene."))], run
+(view,) = compared["views"]
+p = view["provenance"]
+raster_file = glob.glob(os.path.join(work, "renders", "*-gl.exr"))[0]
+reference_file = glob.glob(os.path.join(work, "renders", "*-rt.exr"))[0]
+for role, path in (("raster", raster_file), ("reference", reference_file)):
+    assert p[f"{role}.file"] == path, f"compare: {role}.file = {p.get(role + '.file')!r}"
+    assert p[f"{role}.sha256"] == sha256(path), f"compare: {role}.sha256"
+made = json.load(open(raster_file + ".attributes.json"))
+assert made.get("gl.renderer"), f"render's EXR carries no gl.renderer: {made}"
+assert p["raster.gl.renderer"] == made["gl.renderer"], p
+exr = json.load(open(os.path.join(work, "compared", view["files"]["exr"]) + ".attributes.json"))
+for key, value in list(run.items()) + list(p.items()):
+    assert exr.get(key) == value, f"compare EXR: {key} = {exr.get(key)!r}, expected {value!r}"
+page = open(os.path.join(work, "compared", "index.html")).read()
+assert html.escape(sha256(reference_file)) in page, "compare: index.html does not name the reference's hash"
+
 print(f"provenance: {len(gate['provenance'])} run keys agree in report.json, junit.xml, "
       f"index.html and {len(glob.glob(os.path.join(work, '*', '*.exr')))} EXRs; "
       f"commit {gate['provenance']['truelight.commit']}, {gate['provenance']['gl.renderer']}")
