@@ -69,6 +69,48 @@ report_names check shader-compile broken/phong.fs.glsl
   fail "check: files other than the report left: $(ls check)"
 echo "check, broken shaders: exit 2, $(xpath check/junit.xml 'string(//error/@message)' | head -c 100)"
 
+# The page as a browser builds it (headless Chromium's DOM, not the bytes): the ERROR section
+# holds the message, the file and the compiler's log whole (a log with '<' or '&' must not break
+# the markup), and the "Made from" table its rows.
+if [ -x /usr/bin/chromium ]; then
+  /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$work/chromium" --dump-dom "file://$work/check/index.html" \
+    >check/dom.html 2>/dev/null || fail "chromium could not open check/index.html"
+  python3 - check/dom.html check/report.json <<'PY' || fail "check/index.html in Chromium"
+import html.parser, json, sys
+dom, report = open(sys.argv[1]).read(), json.load(open(sys.argv[2]))
+
+class Page(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.stack, self.text, self.rows = [], {}, []
+    def handle_starttag(self, tag, attrs):
+        self.stack.append((tag, dict(attrs).get("class", ""), dict(attrs).get("id", "")))
+    def handle_endtag(self, tag):
+        while self.stack and self.stack.pop()[0] != tag:
+            pass
+    def handle_data(self, data):
+        for tag, cls, ident in self.stack:
+            self.text[cls] = self.text.get(cls, "") + data if cls else self.text.get(cls, "")
+        if any(ident == "provenance" for _, _, ident in self.stack) and self.stack[-1][0] == "th":
+            self.rows.append(data)
+
+page = Page()
+page.feed(dom)
+error = report["error"]
+assert "could not run (shader-compile)" in page.text.get("error", ""), page.text.get("error")
+assert page.text.get("error-log", "").strip() == error["log"].strip(), \
+    f"the log in the DOM differs from report.json's: {page.text.get('error-log', '')[:200]!r}"
+assert error["file"] in page.text.get("error-file", ""), page.text.get("error-file")
+for key in report["provenance"]:
+    assert key in page.rows, f"the Made from table has no row {key}: {page.rows}"
+print(f"chromium: ERROR section with {len(error['log'])} bytes of log, {len(page.rows)} rows made from")
+PY
+else
+  echo "note: /usr/bin/chromium absent, the page was not opened in a browser"
+fi
+
 cat >suite.json <<JSON
 {"format": "truelight-suite/1", "description": "two scenes", "size": "$size",
  "thresholds": "$source_dir/tests/suite/thresholds.json",
