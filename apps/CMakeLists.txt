@@ -8,6 +8,7 @@ add_executable(truelight
   check_command.cpp
   gate_command.cpp
   grade_command.cpp
+  huge_pages.cpp
   memory_budget.cpp
   provenance.cpp
   reading_search.cpp
@@ -53,6 +54,9 @@ add_test(NAME apps.hostile_names
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/hostile_names_test.py
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(apps.hostile_names PROPERTIES LABELS gl TIMEOUT 900)
+add_test(NAME apps.huge_pages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/huge_pages_test.sh
+                                      $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.huge_pages PROPERTIES LABELS cpu TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME apps.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/soak_test.sh
                                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(apps.soak PROPERTIES LABELS gl TIMEOUT 600 SKIP_RETURN_CODE 77 COST 85)

@@ -14,6 +14,7 @@
 #include "exit_codes.hpp"
 #include "gate_command.hpp"
 #include "grade_command.hpp"
+#include "huge_pages.hpp"
 #include "provenance.hpp"
 #include "render_command.hpp"
 #include "render_request.hpp"
@@ -60,7 +61,9 @@ void refuseUnknownSubcommand(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // First, before any thread exists: SIGINT, SIGTERM and SIGHUP remove the command's temporary
+  // Before anything else: the process may be replaced by itself with a huge-page heap.
+  truelight::apps::reexecWithHugePageHeap(argc, argv);
+  // Then, before any thread exists: SIGINT, SIGTERM and SIGHUP remove the command's temporary
   // files and end it with 130, 143 or 129 (truelight/files/signal_handling.hpp).
   truelight::files::handleTerminationSignals();
   using namespace truelight::apps;
