@@ -174,7 +174,8 @@ void addImageProvenance(reports::ViewResult& view, const std::string& role, cons
   std::size_t copied = 0;
   for (const auto& [key, value] : image.attributes()) {
     if (copied == kMaxCopiedAttributes) break;
-    if (!isDottedName(key)) continue;
+    // What a layer means (`layer.mask.Y`) is not what made the file.
+    if (!isDottedName(key) || key.rfind("layer.", 0) == 0) continue;
     view.provenance.set(role + "." + key, value);
     ++copied;
   }

@@ -1,5 +1,5 @@
 // Compares a rasterizer render with the reference, layer by layer, on the reference's stable
-// pixels (mask.bits == 0) and on all pixels: worst and mean absolute difference per channel, the
+// pixels (mask.Y == 0) and on all pixels: worst and mean absolute difference per channel, the
 // worst pixel, and the pixels where the colour differs by more than a threshold. A measuring
 // tool for the reference's precision, not the comparison the reports module makes.
 //   rt_layer_diff RASTER.exr REFERENCE.exr [THRESHOLD]
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sizes differ\n");
     return 2;
   }
-  const auto& mask = reference.channel("mask.bits");
+  const auto& mask = reference.channel("mask.Y");
   const std::size_t n = mask.size();
   std::size_t stable = 0;
   for (float m : mask) stable += (m == 0.0f) ? 1 : 0;

@@ -16,10 +16,10 @@ namespace {
 images::LayeredImage image(float value) {
   images::LayeredImage out(8, 4);
   out.addLayer("color", {"R", "G", "B", "A"});
-  out.addLayer("mask", {"bits"});
+  out.addLayer("mask", {"Y"});
   for (std::size_t i = 0; i < 32; ++i) {
     out.channel("color.R")[i] = value + static_cast<float>(i) * 1e-7f;
-    out.channel("mask.bits")[i] = static_cast<float>(i % 3);
+    out.channel("mask.Y")[i] = static_cast<float>(i % 3);
   }
   return out;
 }

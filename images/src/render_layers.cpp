@@ -1,6 +1,7 @@
 #include "truelight/images/render_layers.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace truelight::images::layers {
 
@@ -19,7 +20,9 @@ LayeredImage makeRenderImage(int width, int height) {
 
 LayeredImage makeReferenceImage(int width, int height, bool supersampled) {
   LayeredImage image = makeRenderImage(width, height);
-  image.addLayer(kMask, {"bits"});
+  image.addLayer(kMask, {"Y"});
+  // Single-channel layers are `.Y`, as viewers expect; what the value means is in the header.
+  image.setAttribute(std::string("layer.") + kMask + ".Y", mask::kMeaning);
   image.addLayer(kGlassSorted, {"R", "G", "B", "A"});
   image.addLayer(kColorLodMin, {"R", "G", "B", "A"});
   image.addLayer(kColorLodMax, {"R", "G", "B", "A"});

@@ -18,16 +18,6 @@ constexpr float kNonFiniteError = 1e9f;
 const std::array<std::string, 3> kRgb{"R", "G", "B"};
 
 // mask.Y's meaning (images/render_layers.hpp, layers::mask), an EXR header attribute.
-constexpr const char* kMaskMeaning =
-    "the reference's conditioning bits, as a float: 0 stable; else the sum of 1 edge, 2 depth "
-    "tie, 4 spot cone, 8 cel band, 16 nearest texel, 32 outline, 64 terminator, 128 glass, "
-    "256 cube seam, 512 specular power (docs/REPORTS.md)";
-namespace bits = images::layers::mask;
-static_assert(bits::kEdge == 1 && bits::kDepth == 2 && bits::kSpotCone == 4 &&
-                  bits::kCelBand == 8 && bits::kNearestTexel == 16 && bits::kOutline == 32 &&
-                  bits::kTerminator == 64 && bits::kGlass == 128 && bits::kCubeSeam == 256 &&
-                  bits::kSpecularPower == 512,
-              "kMaskMeaning lists the bits of images/render_layers.hpp");
 
 // The loops over pixels run on TBB's threads in fixed blocks of rows: sums kept per block and
 // added in block order come out the same on every run, whatever the threads did.
@@ -279,7 +269,7 @@ void addErrorLayers(ViewComparison& out, const images::LayeredImage& raster,
   L.channel("error.Y").assign(out.error.begin(), out.error.end());
   std::copy(mask, mask + n, L.channel("mask.Y").begin());
   // Single-channel layers are `.Y`, as viewers expect; what a value means is in the header.
-  L.setAttribute("layer.mask.Y", kMaskMeaning);
+  L.setAttribute("layer.mask.Y", images::layers::mask::kMeaning);
   const std::size_t w = static_cast<std::size_t>(out.width);
   forEachRowBlock(out.height, [&](int, int y0, int y1) {
     for (std::size_t i = y0 * w; i < y1 * w; ++i) {
@@ -512,7 +502,7 @@ struct MaskOf {
   std::vector<float> none;
   const float* bits;
   MaskOf(const images::LayeredImage& reference, std::size_t n) {
-    const std::string name = channelOf(images::layers::kMask, "bits");
+    const std::string name = channelOf(images::layers::kMask, "Y");
     if (!reference.hasChannel(name)) none.assign(n, 0.0f);
     bits = none.empty() ? reference.channel(name).data() : none.data();
   }

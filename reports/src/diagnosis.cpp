@@ -47,7 +47,7 @@ void addRegionCauses(const images::LayeredImage& raster, const images::LayeredIm
                      const ViewComparison& comparison, const std::vector<float>& base,
                      std::vector<Candidate>& out) {
   const std::size_t n = comparison.error.size();
-  const std::string maskName = std::string(images::layers::kMask) + ".bits";
+  const std::string maskName = std::string(images::layers::kMask) + ".Y";
   if (!reference.hasChannel(maskName)) return;
   const auto& mask = reference.channel(maskName);
   std::vector<char> glass(n, 0), outline(n, 0);

@@ -91,13 +91,13 @@ TEST(Compare, UnstablePixelPassesWhenANeighbourMatches) {
         }
       }
     }
-    reference.channel("mask.bits")[at(3, y)] = float(images::layers::mask::kEdge);
+    reference.channel("mask.Y")[at(3, y)] = float(images::layers::mask::kEdge);
   }
   const ViewComparison c = compareViews(raster, reference, Thresholds{});
   EXPECT_TRUE(c.pass);
   EXPECT_EQ(c.unstable.max, 0.0);
   // The same pixel marked stable fails strictly.
-  std::fill(reference.channel("mask.bits").begin(), reference.channel("mask.bits").end(), 0.0f);
+  std::fill(reference.channel("mask.Y").begin(), reference.channel("mask.Y").end(), 0.0f);
   const ViewComparison strict = compareViews(raster, reference, Thresholds{});
   EXPECT_FALSE(strict.pass);
   EXPECT_NEAR(strict.stable.max, 0.5, 1e-6);
@@ -234,7 +234,7 @@ TEST(Compare, PassesAgreesWithCompareViews) {
       images::LayeredImage ref = reference;
       for (int y = 0; y < kH; ++y) {
         for (int x = 0; x < unstableColumns; ++x) {
-          ref.channel("mask.bits")[at(x, y)] = float(images::layers::mask::kEdge);
+          ref.channel("mask.Y")[at(x, y)] = float(images::layers::mask::kEdge);
         }
       }
       images::LayeredImage raster = grey(0.5f, false);

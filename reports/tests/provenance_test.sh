@@ -45,7 +45,7 @@ raster_exr=$(ls renders/*-gl.exr) && reference_exr=$(ls renders/*-rt.exr) ||
   >log 2>&1
 rc=$?
 [ $rc -le 1 ] || fail "compare exited $rc: $(cat log)"
-for exr in "check out"/*.exr gate/*.exr compared/*.exr "$raster_exr"; do
+for exr in "check out"/*.exr gate/*.exr compared/*.exr "$raster_exr" "$reference_exr"; do
   "$exr_attributes" "$exr" >"$exr.attributes.json" || fail "$exr: not readable by OpenEXR"
 done
 xmllint --xpath '//properties/property' "check out/junit.xml" >check.properties 2>/dev/null ||
@@ -167,6 +167,13 @@ for role, path in (("raster", raster_file), ("reference", reference_file)):
 made = json.load(open(raster_file + ".attributes.json"))
 assert made.get("gl.renderer"), f"render's EXR carries no gl.renderer: {made}"
 assert p["raster.gl.renderer"] == made["gl.renderer"], p
+# The reference's own EXR follows the viewers' conventions too: its mask is mask.Y, its meaning in
+# the header; a layer's meaning is not provenance, so compare does not copy it.
+rt = json.load(open(reference_file + ".attributes.json"))
+assert "mask.Y" in rt["exr:channels"], rt["exr:channels"]
+assert not [c for c in rt["exr:channels"] if c.endswith((".bits", ".deg"))], rt["exr:channels"]
+assert "512 specular power" in rt["layer.mask.Y"], rt.get("layer.mask.Y")
+assert not [k for k in p if k.startswith(("raster.layer.", "reference.layer."))], p
 exr = json.load(open(os.path.join(work, "compared", view["files"]["exr"]) + ".attributes.json"))
 for key, value in list(run.items()) + list(p.items()):
     assert exr.get(key) == value, f"compare EXR: {key} = {exr.get(key)!r}, expected {value!r}"

@@ -24,7 +24,7 @@ Planes planesOf(images::LayeredImage& image, bool supersampled) {
   p.channel[k++] = plane(image, layers::kUv, "U");
   p.channel[k++] = plane(image, layers::kUv, "V");
   p.channel[k++] = plane(image, layers::kObject, "id");
-  p.channel[k++] = plane(image, layers::kMask, "bits");
+  p.channel[k++] = plane(image, layers::kMask, "Y");
   for (int c = 0; c < 4; ++c) {
     p.supersampled[c] = supersampled ? plane(image, layers::kColorSupersampled, rgba[c]) : nullptr;
   }

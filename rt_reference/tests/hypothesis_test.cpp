@@ -130,7 +130,7 @@ TEST(Hypothesis, NoAttenuationChangesOnlyPixelsFartherThanSevenFromASpot) {
   // Glass pixels blend a window over the surface behind it, whose distance is not in the layers.
   const auto allowed = [&](int x, int y) {
     return far(x, y) ||
-           (static_cast<unsigned>(value(nominal, "mask.bits", x, y)) & layers::mask::kGlass);
+           (static_cast<unsigned>(value(nominal, "mask.Y", x, y)) & layers::mask::kGlass);
   };
   EXPECT_GT(changedPixels(nominal, changed, allowed, "no-attenuation"), 0);
 }
@@ -162,7 +162,7 @@ TEST(Hypothesis, StaleMaterialChangesOnlyObjectsWhosePredecessorDiffers) {
            scene.objects[previous[id]].material != scene.objects[id].material;
   };
   const auto allowed = [&](int x, int y) {
-    const unsigned bits = static_cast<unsigned>(value(nominal, "mask.bits", x, y));
+    const unsigned bits = static_cast<unsigned>(value(nominal, "mask.Y", x, y));
     return differs(static_cast<int>(value(nominal, "object.id", x, y))) ||
            (bits & layers::mask::kGlass) != 0 || (bits & layers::mask::kOutline) != 0;
   };

@@ -65,7 +65,7 @@ void writeAndCheck(int width, int height) {
       ASSERT_EQ(at("lighting.B"), static_cast<float>(0.125 * y)) << x << "," << y;
       ASSERT_EQ(at("uv.U"), static_cast<float>(x / 64.0)) << x << "," << y;
       ASSERT_EQ(at("object.id"), static_cast<float>(r.object)) << x << "," << y;
-      ASSERT_EQ(at("mask.bits"), static_cast<float>(r.mask)) << x << "," << y;
+      ASSERT_EQ(at("mask.Y"), static_cast<float>(r.mask)) << x << "," << y;
     }
   }
 }

@@ -87,7 +87,7 @@ TEST(ReferenceRenderer, VeryShinyHighlightIsMaskedAsIllConditioned) {
     scene.materials[0].shininess = shininess;
     scene.lights.sun->specular = glm::vec3(1.0f);
     const images::LayeredImage image = renderReference(scene, 0, 33, 33, {});
-    return static_cast<unsigned>(value(image, "mask.bits", x, y)) & layers::mask::kSpecularPower;
+    return static_cast<unsigned>(value(image, "mask.Y", x, y)) & layers::mask::kSpecularPower;
   };
   EXPECT_NE(powerBits(10000.0f, 16, 16), 0u);  // the highlight's centre: x^s near 1
   EXPECT_EQ(powerBits(10000.0f, 11, 11), 0u);  // 5 pixels off the axis: x^s below 1e-30
@@ -116,7 +116,7 @@ TEST(ReferenceRenderer, TerminatorRangeHoldsBothSidesOfIt) {
   for (int y = 0; y < 33; ++y) {
     for (int x = 0; x < 33; ++x) {
       if (value(grazing, "object.id", x, y) < 0) continue;
-      const unsigned bits = static_cast<unsigned>(value(grazing, "mask.bits", x, y));
+      const unsigned bits = static_cast<unsigned>(value(grazing, "mask.Y", x, y));
       ASSERT_NE(bits & layers::mask::kTerminator, 0u) << x << "," << y;
       ++flagged;
       // Each render's range holds both sides' colours (N.L = +-5e-5 is flagged too).
@@ -161,9 +161,9 @@ TEST(ReferenceRenderer, SpotBeyondItsAttenuationSetsNoTerminatorBit) {
     for (int x = 0; x < 33; ++x) {
       if (value(farSpot, "object.id", x, y) < 0) continue;
       ++covered;
-      const unsigned nearBits = static_cast<unsigned>(value(nearSpot, "mask.bits", x, y));
+      const unsigned nearBits = static_cast<unsigned>(value(nearSpot, "mask.Y", x, y));
       if (nearBits & layers::mask::kTerminator) ++nearFlagged;
-      const unsigned farBits = static_cast<unsigned>(value(farSpot, "mask.bits", x, y));
+      const unsigned farBits = static_cast<unsigned>(value(farSpot, "mask.Y", x, y));
       EXPECT_EQ(farBits & layers::mask::kTerminator, 0u) << x << "," << y;
       EXPECT_EQ(pixel(farSpot, layers::kColorLodMin, x, y), pixel(farSpot, layers::kColor, x, y));
       EXPECT_EQ(pixel(farSpot, layers::kColorLodMax, x, y), pixel(farSpot, layers::kColor, x, y));
@@ -190,7 +190,7 @@ TEST(ReferenceRenderer, ThinObjectFightsWithItselfAtATinyNearPlane) {
       for (int x = 6; x <= 10; ++x) {
         EXPECT_GE(value(image, "object.id", x, y), 0.0f);
         flagged +=
-            (static_cast<unsigned>(value(image, "mask.bits", x, y)) & layers::mask::kDepth) != 0;
+            (static_cast<unsigned>(value(image, "mask.Y", x, y)) & layers::mask::kDepth) != 0;
       }
     }
     return flagged;
@@ -218,7 +218,7 @@ TEST(ReferenceRenderer, HiddenDecalFightsExactlyWhereItLies) {
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
       const bool behindDecal = x + 0.5 > 41.6 && x + 0.5 < 54.4 && y + 0.5 > 25.6 && y + 0.5 < 38.4;
-      const unsigned bits = static_cast<unsigned>(value(image, "mask.bits", x, y));
+      const unsigned bits = static_cast<unsigned>(value(image, "mask.Y", x, y));
       EXPECT_EQ((bits & layers::mask::kDepth) != 0, behindDecal) << x << "," << y;
       flagged += behindDecal;
     }
@@ -260,7 +260,7 @@ int sliverEdgePixels(double gap, bool hidden) {
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
       sliverPixels += value(image, "object.id", x, y) == 0.0f;
-      const unsigned bits = static_cast<unsigned>(value(image, "mask.bits", x, y));
+      const unsigned bits = static_cast<unsigned>(value(image, "mask.Y", x, y));
       if (bits & layers::mask::kEdge) {
         ++flagged;
         EXPECT_TRUE(x == 32 && y == 32) << x << "," << y;
@@ -304,7 +304,7 @@ int wedgeFlags(bool throughNearPlane) {
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
       EXPECT_LT(value(image, "object.id", x, y), 0.0f) << x << "," << y;  // no centre sees it
-      if (static_cast<unsigned>(value(image, "mask.bits", x, y)) & layers::mask::kEdge) {
+      if (static_cast<unsigned>(value(image, "mask.Y", x, y)) & layers::mask::kEdge) {
         ++flagged;
         EXPECT_EQ(y, 32) << x;
       }
@@ -352,7 +352,7 @@ TEST(ReferenceRenderer, SpotConeEdgeBitIsTheRingWhereItsCosineIsNear) {
                          value(image, "position.Z", x, y));
       const double off = std::abs(-p.z / glm::length(p) - cosDelta);  // axis (0, 0, 1)
       if (std::abs(off - 1e-4) < 2e-6) continue;  // at the band's edge: the position is a float
-      const unsigned bits = static_cast<unsigned>(value(image, "mask.bits", x, y));
+      const unsigned bits = static_cast<unsigned>(value(image, "mask.Y", x, y));
       EXPECT_EQ((bits & layers::mask::kSpotCone) != 0, off < 1e-4) << x << "," << y;
       flagged += off < 1e-4;
       inside += -p.z / glm::length(p) > cosDelta + 1e-4;
@@ -412,7 +412,7 @@ TEST(ReferenceRenderer, GlassPixelIsTheBlendFormulaOverWhatLiesBehind) {
       EXPECT_NEAR(sorted[k], expected[k], kExact) << x << "," << y << " channel " << k;
     }
   }
-  EXPECT_TRUE(static_cast<unsigned>(value(image, "mask.bits", 8, 8)) & layers::mask::kGlass);
+  EXPECT_TRUE(static_cast<unsigned>(value(image, "mask.Y", 8, 8)) & layers::mask::kGlass);
   // The auxiliary layers take the last glass drawn, the near one (blending is colour only).
   EXPECT_EQ(value(image, "object.id", 8, 8), 1.0f);
 }
@@ -616,7 +616,7 @@ TEST(ReferenceRenderer, RenderingIntoAUsedImageLeavesNothingOfTheLastFrame) {
   images::LayeredImage other(4, 4);  // another layout is replaced
   renderer.render(close, 160, 90, other);
   EXPECT_EQ(other.channelNames(), fresh.channelNames());
-  EXPECT_EQ(other.channel("mask.bits"), fresh.channel("mask.bits"));
+  EXPECT_EQ(other.channel("mask.Y"), fresh.channel("mask.Y"));
 }
 
 TEST(ReferenceRenderer, RefusesBadInputWithAClearMessage) {

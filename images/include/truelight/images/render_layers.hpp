@@ -33,8 +33,8 @@ inline constexpr const char* kColorLodMax = "colorLodMax";
 // R G B A: the mean of N x N stratified samples per pixel (`--spp N`, N > 1 only).
 inline constexpr const char* kColorSupersampled = "colorSupersampled";
 
-// The bits of mask.bits: why the exact answer at a pixel is ill-conditioned (a tiny
-// perturbation changes it a lot). A pixel with no bit set is stable.
+// The bits of mask.Y (a float holding their sum): why the exact answer at a pixel is
+// ill-conditioned (a tiny perturbation changes it a lot). A pixel with no bit set is stable.
 namespace mask {
 inline constexpr unsigned kEdge = 1u << 0;           // centre within 0.01 px of an edge that
                                                      // changes the visible surface
@@ -50,6 +50,15 @@ inline constexpr unsigned kGlass = 1u << 7;          // glass blended here (aux 
 inline constexpr unsigned kCubeSeam = 1u << 8;       // sky within one texel of a cubemap face edge
 inline constexpr unsigned kSpecularPower = 1u << 9;  // shininess x specular term x 2^-22 > 1e-4:
                                                      // x^s magnifies float rounding (s >= 419)
+// What mask.Y holds, in words: the header attribute `layer.mask.Y` of every EXR with the mask.
+inline constexpr const char* kMeaning =
+    "the reference's conditioning bits, as a float: 0 stable; else the sum of 1 edge, 2 depth "
+    "tie, 4 spot cone, 8 cel band, 16 nearest texel, 32 outline, 64 terminator, 128 glass, "
+    "256 cube seam, 512 specular power (docs/REPORTS.md)";
+static_assert(kEdge == 1 && kDepth == 2 && kSpotCone == 4 && kCelBand == 8 && kNearestTexel == 16 &&
+                  kOutline == 32 && kTerminator == 64 && kGlass == 128 && kCubeSeam == 256 &&
+                  kSpecularPower == 512,
+              "kMeaning lists the bits above");
 }  // namespace mask
 
 // An image of the given size with the layers both renderers write, all zero but object.id (-1).

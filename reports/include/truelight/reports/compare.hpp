@@ -89,7 +89,7 @@ struct ReadingView {
 };
 
 // Compares a raster render with a reference render of the same size (render_layers.hpp). The
-// reference's mask.bits, colorLodMin/Max and the auxiliary layers are used where present, and
+// reference's mask.Y, colorLodMin/Max and the auxiliary layers are used where present, and
 // the layers `reading` names. Colours are judged as the course's 8-bit framebuffer stores them,
 // clamped to [0, 1] on both sides (a colour above 1 shows as 1 on the student's screen); the
 // error layers and the statistics' colours keep the unclamped values. Throws BadImages for

@@ -18,7 +18,7 @@
 //     triangles in index order; depth test LESS, depth writes on (ReferenceSettings), blending
 //     SRC_ALPHA, ONE_MINUS_SRC_ALPHA on all four channels; no face culling anywhere.
 // The auxiliary layers (position, normal, uv, object, lighting) describe the nearest opaque
-// surface; mask.bits says where shells or glass cover it.
+// surface; mask.Y says where shells or glass cover it.
 #pragma once
 
 #include <memory>
