@@ -4,10 +4,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 namespace truelight::files {
 
@@ -15,7 +17,7 @@ namespace {
 
 const char* kindOf(mode_t mode) {
   if (S_ISDIR(mode)) return "a folder";
-  if (S_ISFIFO(mode)) return "a pipe";
+  if (S_ISFIFO(mode)) return "a named pipe (FIFO)";
   if (S_ISCHR(mode)) return "a character device";
   if (S_ISBLK(mode)) return "a block device";
   if (S_ISSOCK(mode)) return "a socket";
@@ -86,47 +88,78 @@ std::size_t maxResultsBytes() {
   return limitFromEnvironment("TRUELIGHT_MAX_RESULTS_BYTES", kDefaultMaxResultsBytes);
 }
 
-std::string readBoundedFile(const std::filesystem::path& file, std::size_t limit,
-                            const std::string& what) {
+RegularFileRead readRegularFile(const std::filesystem::path& file, std::uint64_t limit) {
+  RegularFileRead r;
   // O_NONBLOCK: opening a FIFO with no writer would otherwise wait for one.
   const Descriptor fd(open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY));
-  if (fd.get() < 0) {
-    throw InputFileError(file.string() + ": cannot read " + what + ": " + std::strerror(errno));
-  }
   struct stat info {};
-  if (fstat(fd.get(), &info) != 0) {
-    throw InputFileError(file.string() + ": cannot read " + what + ": " + std::strerror(errno));
+  if (fd.get() < 0 || fstat(fd.get(), &info) != 0) {
+    r.outcome = RegularFileRead::Outcome::kCannotOpen;
+    r.error = errno;
+    return r;
   }
   if (!S_ISREG(info.st_mode)) {
-    throw InputFileError(file.string() + ": " + what + " is " + kindOf(info.st_mode) +
-                         ", not a file");
+    r.outcome = RegularFileRead::Outcome::kNotRegular;
+    r.type = kindOf(info.st_mode);
+    return r;
   }
-  const auto tooLarge = [&](const std::string& size) {
-    return InputFileError(file.string() + ": " + what + " is " + size +
-                          " bytes, over the limit of " + std::to_string(limit) +
-                          " bytes (docs/SECURITY.md says how to raise it)");
-  };
-  if (static_cast<unsigned long long>(info.st_size) > limit) {
-    throw tooLarge(std::to_string(info.st_size));
+  r.size = static_cast<std::uint64_t>(info.st_size);
+  if (r.size > limit) {
+    r.outcome = RegularFileRead::Outcome::kTooLarge;
+    return r;
   }
-  std::string content(static_cast<std::size_t>(info.st_size), '\0');
+  // The size fstat gave, and one byte more: a file that grows while it is read shows it.
+  r.content.assign(static_cast<std::size_t>(r.size) + 1, '\0');
   std::size_t got = 0;
   for (;;) {
-    if (got == content.size()) {
-      if (content.size() > limit) throw tooLarge("more than " + std::to_string(limit));
-      content.resize(std::min(limit + 1, std::max<std::size_t>(content.size() * 2, 4096)));
+    if (got == r.content.size()) {
+      if (got > limit) {
+        r.outcome = RegularFileRead::Outcome::kTooLarge;
+        r.grew = true;
+        r.content.clear();
+        return r;
+      }
+      // got <= limit here, so limit + 1 does not wrap.
+      r.content.resize(std::min<std::uint64_t>(limit + 1, std::max<std::size_t>(got * 2, 4096)));
     }
-    const ssize_t n = read(fd.get(), content.data() + got, content.size() - got);
+    const ssize_t n = read(fd.get(), r.content.data() + got, r.content.size() - got);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
-      throw InputFileError(file.string() + ": cannot read " + what + ": " + std::strerror(errno));
+      r.outcome = RegularFileRead::Outcome::kCannotRead;
+      r.error = errno;
+      r.content.clear();
+      return r;
     }
     if (n == 0) break;
     got += static_cast<std::size_t>(n);
   }
-  content.resize(got);
-  if (got > limit) throw tooLarge("more than " + std::to_string(limit));
-  return content;
+  r.content.resize(got);
+  if (got > limit) {
+    r.outcome = RegularFileRead::Outcome::kTooLarge;
+    r.grew = true;
+    r.content.clear();
+  }
+  return r;
+}
+
+std::string readBoundedFile(const std::filesystem::path& file, std::size_t limit,
+                            const std::string& what) {
+  RegularFileRead r = readRegularFile(file, limit);
+  const std::string name = file.string();
+  switch (r.outcome) {
+    case RegularFileRead::Outcome::kRead:
+      return std::move(r.content);
+    case RegularFileRead::Outcome::kCannotOpen:
+    case RegularFileRead::Outcome::kCannotRead:
+      throw InputFileError(name + ": cannot read " + what + ": " + std::strerror(r.error));
+    case RegularFileRead::Outcome::kNotRegular:
+      throw InputFileError(name + ": " + what + " is " + r.type + ", not a file");
+    case RegularFileRead::Outcome::kTooLarge:
+      break;
+  }
+  const std::string size = r.grew ? "more than " + std::to_string(limit) : std::to_string(r.size);
+  throw InputFileError(name + ": " + what + " is " + size + " bytes, over the limit of " +
+                       std::to_string(limit) + " bytes (docs/SECURITY.md says how to raise it)");
 }
 
 }  // namespace truelight::files

@@ -44,7 +44,8 @@ TEST(BoundedRead, RefusesWhatIsNotAFileWithoutReadingIt) {
   const test_support::TempFolder folder("bounded");
   const fs::path fifo = folder / "fifo";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_NE(errorOf(fifo, 1024).find("is a pipe"), std::string::npos) << errorOf(fifo, 1024);
+  EXPECT_NE(errorOf(fifo, 1024).find("is a named pipe (FIFO)"), std::string::npos)
+      << errorOf(fifo, 1024);
   EXPECT_NE(
       errorOf(folder / "none.json", 1024).find("none.json: cannot read the suite file: No such"),
       std::string::npos);

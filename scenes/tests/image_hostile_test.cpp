@@ -351,7 +351,7 @@ TEST(ImageFiles, NonRegularFilesAreRefused) {
   ASSERT_EQ(::mkfifo((folder / "pipe.png").c_str(), 0600), 0);
   EXPECT_EQ(imageError(folder / "tex.png"),
             (folder / "tex.png").string() +
-                ": is a directory, not an image file (only regular files are read)");
+                ": is a folder, not an image file (only regular files are read)");
   EXPECT_NE(imageError(folder / "pipe.png").find("is a named pipe (FIFO)"), std::string::npos);
   EXPECT_NE(imageError("/dev/zero").find("/dev/zero: is a character device"), std::string::npos);
   EXPECT_EQ(imageError(folder / "missing.png"),

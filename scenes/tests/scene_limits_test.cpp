@@ -54,7 +54,7 @@ TEST(SceneLimits, SceneFilesMustBeRegularFiles) {
   ASSERT_EQ(::mkfifo((folder / "pipe.json").c_str(), 0600), 0);
   EXPECT_EQ(loadError(folder / "scene.json"),
             (folder / "scene.json").string() +
-                ": is a directory, not a scene file (only regular files are read)");
+                ": is a folder, not a scene file (only regular files are read)");
   EXPECT_NE(loadError(folder / "pipe.json").find("is a named pipe (FIFO), not a scene file"),
             std::string::npos);
   EXPECT_EQ(loadError("/dev/zero"),

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -27,6 +28,25 @@ std::size_t maxJsonBytes();
 // writes megabytes): 64 MiB, or TRUELIGHT_MAX_RESULTS_BYTES.
 inline constexpr std::size_t kDefaultMaxResultsBytes = std::size_t{64} << 20;
 std::size_t maxResultsBytes();
+
+// What reading a file within a limit found, for callers that word its problems their own way
+// (readBoundedFile below; scenes' input files): the one place that opens, checks and reads.
+struct RegularFileRead {
+  enum class Outcome { kRead, kCannotOpen, kNotRegular, kTooLarge, kCannotRead };
+  Outcome outcome = Outcome::kRead;
+  std::string content;  // kRead: the file's bytes
+  int error = 0;        // kCannotOpen, kCannotRead: errno
+  std::string type;     // kNotRegular: what it is instead ("a folder", "a named pipe (FIFO)", ...)
+  // kTooLarge: the size fstat gave, and whether the file grew past the limit while it was read
+  // (its size then is more than `size`, how much more unknown).
+  std::uint64_t size = 0;
+  bool grew = false;
+};
+
+// Opens `file` without waiting (a FIFO with no writer), refuses what is not a regular file from
+// fstat and a file over `limit` bytes from its size, both before reading anything, then reads it
+// whole, refusing it when it grows past `limit` on the way. Throws nothing of its own.
+RegularFileRead readRegularFile(const std::filesystem::path& file, std::uint64_t limit);
 
 // A byte count "1048576", "512K", "64M", "2G" (powers of 1024); throws std::invalid_argument.
 std::size_t parseByteCount(const std::string& text);
