@@ -72,9 +72,9 @@ grep -q '^GL: softpipe, 3\.3 (Core Profile)' build/softpipe-parity.log || {
 # The student sets (27 gates) likewise: one accepted reading and one deviation run here.
 # grading.matrix.shaders grades the 13 shader mutants through 22 probes (312 s on llvmpipe in
 # CI, about three times that here): left to llvmpipe; the six raster-fault matrices run.
-# assets.gate is a known false alarm on softpipe (2 of the asset street's 8 views over the
-# stable threshold, 2.1e-3 and 6.3e-3, our own shaders): the tolerances are llvmpipe's until the
-# per-driver calibration of issue 24 exists; it runs on llvmpipe only.
+# assets.gate fails on softpipe through a softpipe error (2 of the asset street's 8 views, on the
+# grass: its lookups at the 32-texel seams of its texture cache's tiles read wrong texels; the
+# reference and llvmpipe agree: docs/PERFORMANCE.md, "softpipe"): it runs on llvmpipe only.
 GALLIUM_DRIVER=softpipe ctest --test-dir build --output-on-failure --timeout 900 -L gl \
   -E '^(reports[.]gate[.]|student_sets[.]|grading[.]matrix[.]shaders$|assets[.]gate$)' \
   -j "$(nproc)"
