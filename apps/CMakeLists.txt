@@ -54,8 +54,14 @@ add_test(NAME apps.hostile_names
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/hostile_names_test.py
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(apps.hostile_names PROPERTIES LABELS gl TIMEOUT 900)
+if(TRUELIGHT_SANITIZE)
+  set(truelight_sanitized sanitized)
+else()
+  set(truelight_sanitized plain)
+endif()
 add_test(NAME apps.huge_pages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/huge_pages_test.sh
-                                      $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+                                      $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR}
+                                      ${truelight_sanitized})
 set_tests_properties(apps.huge_pages PROPERTIES LABELS cpu TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME apps.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/soak_test.sh
                                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})

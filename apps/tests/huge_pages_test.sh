@@ -4,11 +4,13 @@
 # GLIBC_TUNABLES=glibc.malloc.hugetlb=1 added to what the user set; none for --version, none
 # where the user set the tunable (=0 keeps the plain heap); the command's result unchanged; and
 # glibc does ask the kernel for huge pages on the heap (madvise MADV_HUGEPAGE) where it did not.
-# usage: huge_pages_test.sh TRUELIGHT SOURCE_DIR   (exit 77: this kernel has no transparent huge
-# pages, so nothing re-executes)
+# A sanitizer build (its allocator is the sanitizer's) must not re-execute at all.
+# usage: huge_pages_test.sh TRUELIGHT SOURCE_DIR plain|sanitized   (exit 77: this kernel has no
+# transparent huge pages, so nothing re-executes)
 set -u
 truelight=$1
 source_dir=$2
+build=$3
 fail() { echo "FAIL: $*"; exit 1; }
 command -v strace >/dev/null || fail "strace is missing (scripts/install-deps.sh installs it)"
 if grep -q '\[never\]' /sys/kernel/mm/transparent_hugepage/enabled 2>/dev/null ||
@@ -33,6 +35,16 @@ execs() { grep -c 'execve(' "$1.trace"; }
 hugepage_calls() { grep -c 'MADV_HUGEPAGE' "$1.trace"; }
 
 unset GLIBC_TUNABLES
+if [ "$build" = sanitized ]; then
+  # LeakSanitizer stops the process's threads with ptrace, which strace holds: leaks are the
+  # other tests' to find.
+  export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0
+  traced plain render "$scene" --renderer rt --camera above --size 64x36 --out plain-out
+  [ "$(execs plain)" = 1 ] || fail "a sanitizer build re-executed: $(execs plain) execs"
+  echo "sanitizer build: no re-execution"
+  echo PASS
+  exit 0
+fi
 traced plain render "$scene" --renderer rt --camera above --size 64x36 --out plain-out
 [ "$(execs plain)" = 2 ] || fail "render: $(execs plain) execs, expected 2: $(grep execve plain.trace | cut -c1-300)"
 second=$(grep 'execve(' plain.trace | sed -n 2p)
