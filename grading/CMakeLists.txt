@@ -40,6 +40,15 @@ add_test(NAME grading.cli
 set_tests_properties(grading.cli PROPERTIES LABELS gl TIMEOUT 1200 SKIP_RETURN_CODE 77
                                              COST 65)
 
+# Student-style sets whose interfaces differ (tests/student_sets/interfaces/): spot arrays of 8
+# and 12, renamed blocks, samplers and attributes, the course's starter, a set that does not
+# compile; through the gate and grade (docs/GRADING.md, "Interfaces"). Exit 77: no EGL here.
+add_test(NAME grading.interfaces
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/interfaces_test.sh $<TARGET_FILE:truelight>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(grading.interfaces PROPERTIES LABELS gl TIMEOUT 1200 SKIP_RETURN_CODE 77
+                                                   COST 40)
+
 truelight_add_fuzzer(archive_reader_fuzzer
   SOURCES fuzz/archive_reader_fuzzer.cpp
   LIBS grading
