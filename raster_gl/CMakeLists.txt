@@ -13,6 +13,7 @@ add_library(raster_gl STATIC
   src/framebuffer.cpp
   src/state_cache.cpp
   src/block_layout.cpp
+  src/program_interface.cpp
   src/fault.cpp
   src/scene_renderer.cpp
   src/render_time_limit.cpp

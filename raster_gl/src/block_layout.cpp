@@ -24,6 +24,13 @@ int spotSlot(const std::string& name) {
 
 }  // namespace
 
+SpotSlotsError::SpotSlotsError(int slots, int needed)
+    : BlockLayoutError("program 'phong', block LightingBlock: member spotLights has " +
+                       std::to_string(slots) + " slots, the scene has " + std::to_string(needed) +
+                       " spots"),
+      slots_(slots),
+      needed_(needed) {}
+
 std::string glslTypeName(GLenum type) {
   switch (type) {
     case GL_FLOAT:
@@ -145,10 +152,7 @@ std::vector<std::byte> BlockLayout::pack(const shading::LightingBlock& lights, i
                                          SpotAngleUnits units) const {
   std::vector<std::byte> bytes(dataSize_);
   if (!present_) return bytes;
-  if (spotCount > spotSlots_) {
-    throw BlockLayoutError(where_ + ": member spotLights has " + std::to_string(spotSlots_) +
-                           " slots, the scene has " + std::to_string(spotCount) + " spots");
-  }
+  if (spotCount > spotSlots_) throw SpotSlotsError(spotSlots_, spotCount);
   write(bytes, "dirLight.ambient", &lights.dirLight.ambient.x, 3);
   write(bytes, "dirLight.diffuse", &lights.dirLight.diffuse.x, 3);
   write(bytes, "dirLight.specular", &lights.dirLight.specular.x, 3);

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "truelight/raster_gl/block_layout.hpp"
 #include "truelight/raster_gl/environment_error.hpp"
@@ -35,6 +36,7 @@ enum class Outcome : std::uint8_t {
   kImage,
   kShaderError,
   kBlockLayoutError,
+  kSpotSlotsError,  // the message: "SLOTS NEEDED"
   kGlLimitError,
   kGlError,
   kEnvironmentError,
@@ -101,6 +103,9 @@ void sendError(int fd, Outcome outcome, const char* message) {
     sendImage(fd, render());
   } catch (const ShaderError& e) {
     sendError(fd, Outcome::kShaderError, e.what());
+  } catch (const SpotSlotsError& e) {
+    sendError(fd, Outcome::kSpotSlotsError,
+              (std::to_string(e.slots()) + " " + std::to_string(e.needed())).c_str());
   } catch (const BlockLayoutError& e) {
     sendError(fd, Outcome::kBlockLayoutError, e.what());
   } catch (const GlLimitError& e) {
@@ -218,6 +223,11 @@ class ChildReader {
       throw ShaderError(message);
     case Outcome::kBlockLayoutError:
       throw BlockLayoutError(message);
+    case Outcome::kSpotSlotsError: {
+      int slots = 0, needed = 0;
+      std::istringstream(message) >> slots >> needed;
+      throw SpotSlotsError(slots, needed);
+    }
     case Outcome::kGlLimitError:
       throw GlLimitError(message);
     case Outcome::kGlError:

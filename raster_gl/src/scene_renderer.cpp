@@ -83,25 +83,24 @@ struct ExpectedUniform {
   const char* name;
   GLenum type;
   GLint Uniforms::*slot;
-  bool truelightOnly;  // ours: a foreign set need not have it, so no note
 };
 
 const ExpectedUniform kPhongUniforms[] = {
-    {"mvp", GL_FLOAT_MAT4, &Uniforms::mvp, false},
-    {"view", GL_FLOAT_MAT4, &Uniforms::view, false},
-    {"modelView", GL_FLOAT_MAT4, &Uniforms::modelView, false},
-    {"normalMatrix", GL_FLOAT_MAT3, &Uniforms::normalMatrix, false},
-    {"nSpotLights", GL_INT, &Uniforms::nSpotLights, false},
-    {"globalAmbient", GL_FLOAT_VEC3, &Uniforms::globalAmbient, false},
-    {"objectId", GL_INT, &Uniforms::objectId, true},
-    {"celLevels", GL_INT, &Uniforms::celLevels, true},
+    {"mvp", GL_FLOAT_MAT4, &Uniforms::mvp},
+    {"view", GL_FLOAT_MAT4, &Uniforms::view},
+    {"modelView", GL_FLOAT_MAT4, &Uniforms::modelView},
+    {"normalMatrix", GL_FLOAT_MAT3, &Uniforms::normalMatrix},
+    {"nSpotLights", GL_INT, &Uniforms::nSpotLights},
+    {"globalAmbient", GL_FLOAT_VEC3, &Uniforms::globalAmbient},
+    {"objectId", GL_INT, &Uniforms::objectId},
+    {"celLevels", GL_INT, &Uniforms::celLevels},
 };
 const ExpectedUniform kEdgeUniforms[] = {
-    {"mvp", GL_FLOAT_MAT4, &Uniforms::mvp, false},
-    {"objectId", GL_INT, &Uniforms::objectId, true},
+    {"mvp", GL_FLOAT_MAT4, &Uniforms::mvp},
+    {"objectId", GL_INT, &Uniforms::objectId},
 };
 const ExpectedUniform kSkyUniforms[] = {
-    {"mvp", GL_FLOAT_MAT4, &Uniforms::mvp, false},
+    {"mvp", GL_FLOAT_MAT4, &Uniforms::mvp},
 };
 
 // The program's active uniforms by name (array elements under their first element's name:
@@ -133,20 +132,16 @@ std::map<std::string, ActiveUniform> activeUniforms(GLuint program) {
 // Reads the uniforms' locations and checks their types; points every sampler at its unit
 // (sampler2D: the diffuse unit, samplerCube: the sky's), whatever the shader set calls it.
 template <std::size_t N>
-Uniforms readUniforms(const ShaderProgram& program, const ExpectedUniform (&expected)[N],
-                      std::vector<std::string>& notes) {
+Uniforms readUniforms(const ShaderProgram& program, const ExpectedUniform (&expected)[N]) {
   Uniforms uniforms;
   const GLuint id = program.id();
   const std::map<std::string, ActiveUniform> active = activeUniforms(id);
   for (const ExpectedUniform& u : expected) {
     const auto found = active.find(u.name);
-    if (found == active.end()) {
-      if (!u.truelightOnly) {
-        notes.push_back("program '" + program.name() + "': uniform " + u.name +
-                        " is not active (unused by the shaders, or absent); not set");
-      }
-      continue;
-    }
+    // Absent, or unused (the driver dropped it): not set, silently, as the course's program
+    // does (glGetUniformLocation gives -1, glUniform* on -1 does nothing). Whether a criterion
+    // needs it is grade's question (program_interface.hpp).
+    if (found == active.end()) continue;
     if (found->second.type != u.type) {
       throw BlockLayoutError("program '" + program.name() + "': uniform " + u.name + " is " +
                              glslTypeName(found->second.type) + ", expected " +
@@ -332,9 +327,9 @@ SceneRenderer::SceneRenderer(const scenes::Scene& scene, RendererOptions options
   if (anyOutlined) r.edge.emplace(r.options.shaderDir, "edge");
   if (scene.skybox != scenes::kNoIndex) r.sky.emplace(r.options.shaderDir, "sky");
 
-  r.phongUniforms = readUniforms(r.phong, kPhongUniforms, r.notes);
-  if (r.edge) r.edgeUniforms = readUniforms(*r.edge, kEdgeUniforms, r.notes);
-  if (r.sky) r.skyUniforms = readUniforms(*r.sky, kSkyUniforms, r.notes);
+  r.phongUniforms = readUniforms(r.phong, kPhongUniforms);
+  if (r.edge) r.edgeUniforms = readUniforms(*r.edge, kEdgeUniforms);
+  if (r.sky) r.skyUniforms = readUniforms(*r.sky, kSkyUniforms);
   r.written = writtenOutputs(r.phong);
   r.materialLayout.emplace(r.phong.id(), "phong", "MaterialBlock", shading::kMaterialBlockBinding);
   r.lightingLayout.emplace(r.phong.id(), "phong", "LightingBlock", shading::kLightingBlockBinding);
@@ -343,10 +338,8 @@ SceneRenderer::SceneRenderer(const scenes::Scene& scene, RendererOptions options
   }
   if (r.lightingLayout->present() &&
       static_cast<int>(scene.lights.spots.size()) > r.lightingLayout->spotSlots()) {
-    throw BlockLayoutError("program 'phong', block LightingBlock: member spotLights has " +
-                           std::to_string(r.lightingLayout->spotSlots()) +
-                           " slots, the scene has " + std::to_string(scene.lights.spots.size()) +
-                           " spots");
+    throw SpotSlotsError(r.lightingLayout->spotSlots(),
+                         static_cast<int>(scene.lights.spots.size()));
   }
 
   for (const scenes::Mesh& mesh : scene.meshes) {

@@ -1,10 +1,12 @@
 // The shader interface: our phong program's blocks match the C++ std140 structs; foreign TP2
 // shader sets are filled at the offsets their own linked program reports; what cannot work is
 // refused with a message naming the member or the file and line.
+#include <algorithm>
 #include <cstddef>
 
 #include "gl_test_support.hpp"
 #include "truelight/raster_gl/block_layout.hpp"
+#include "truelight/raster_gl/program_interface.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
 #include "truelight/shading/uniforms.hpp"
 
@@ -125,11 +127,10 @@ TEST_F(InterfaceTest, NineSlotSpotArrayWorks) {
   options.spotAngleUnits = SpotAngleUnits::Radians;
   const scenes::Scene scene = threeSpotScene();
   SceneRenderer renderer(scene, options);
-  // The foreign set reads no modelView, normalMatrix... : notes, not errors.
-  bool noted = false;
+  // The foreign set reads no modelView, normalMatrix... : skipped silently, as the course's
+  // program does (glUniform* on location -1).
   for (const std::string& note : renderer.notes())
-    noted |= note.find("normalMatrix") != std::string::npos;
-  EXPECT_TRUE(noted);
+    EXPECT_EQ(note.find("uniform"), std::string::npos) << note;
   Framebuffer target(16, 16, false, "nine");
   renderer.draw(target, CameraPose::from(scene.cameras[0]));
   image_.emplace(readRenderLayers(target));
@@ -179,11 +180,77 @@ TEST_F(InterfaceTest, TooFewSlotsFailsNamingTheMember) {
   try {
     SceneRenderer renderer(threeSpotScene(), options);
     FAIL() << "a 2-slot block accepted 3 spots";
-  } catch (const BlockLayoutError& e) {
+  } catch (const SpotSlotsError& e) {
     EXPECT_NE(std::string(e.what()).find("spotLights has 2 slots, the scene has 3"),
               std::string::npos)
         << e.what();
+    EXPECT_EQ(e.slots(), 2);
+    EXPECT_EQ(e.needed(), 3);
   }
+}
+
+// A 12-slot array (a student's MAX_SPOTS) with the scene's 3 spots: the slots past them are
+// zero, whatever the shader reads there (a loop over the whole array sees no light from them).
+TEST_F(InterfaceTest, SlotsPastTheScenesSpotsAreOff) {
+  const std::string vs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+  const std::string fs = R"(#version 330 core
+struct SpotLight { vec3 ambient; vec3 diffuse; vec3 specular; vec3 position; vec3 direction;
+  float exponent; float openingAngle; };
+struct DirectionalLight { vec3 ambient; vec3 diffuse; vec3 specular; vec3 direction; };
+layout(std140) uniform LightingBlock { DirectionalLight dirLight; SpotLight spotLights[12]; }
+  lights;
+out vec4 FragColor;
+void main() {
+  vec4 past = vec4(0.0);
+  for (int i = 3; i < lights.spotLights.length(); i++) {
+    past += vec4(lights.spotLights[i].ambient + lights.spotLights[i].diffuse +
+                 lights.spotLights[i].specular + lights.spotLights[i].position +
+                 lights.spotLights[i].direction,
+                 lights.spotLights[i].exponent + lights.spotLights[i].openingAngle);
+  }
+  FragColor = vec4(abs(past.rgb), 0.0) + vec4(0.0, 0.0, 0.0, abs(past.a)) +
+              vec4(0.0, lights.spotLights[2].diffuse.y, 0.0, 0.0);
+}
+)";
+  RendererOptions options;
+  options.shaderDir = writeShaderSet("twelve", {{"phong.vs.glsl", vs}, {"phong.fs.glsl", fs}});
+  const scenes::Scene scene = threeSpotScene();
+  SceneRenderer renderer(scene, options);
+  Framebuffer target(16, 16, false, "twelve");
+  renderer.draw(target, CameraPose::from(scene.cameras[0]));
+  image_.emplace(readRenderLayers(target));
+  const glm::vec4 c = pixel(*image_, "color", 8, 8);
+  EXPECT_FLOAT_EQ(c.g, 0.5f) << "the third spot is there";
+  EXPECT_EQ(glm::vec3(c.r, 0.0f, c.b), glm::vec3(0.0f)) << "slots 3 to 11 hold colours";
+  EXPECT_EQ(c.a, 0.0f) << "slots 3 to 11 hold an exponent or an opening angle";
+}
+
+// What a program reads, as the driver says: the uniforms and blocks its shaders use, not those
+// they only declare; blocks by block name, whatever their instance names.
+TEST_F(InterfaceTest, InterfaceListsWhatTheShadersRead) {
+  const auto dir = writeShaderSet(
+      "reads", {{"phong.vs.glsl",
+                 "#version 330 core\nlayout(location = 0) in vec3 p;\nuniform mat4 mvp;\n"
+                 "uniform mat3 normalMatrix;\nvoid main() { gl_Position = mvp * "
+                 "vec4(p, 1.0); }\n"},
+                {"phong.fs.glsl",
+                 "#version 330 core\nuniform sampler2D tex;\nuniform samplerCube unused;\n"
+                 "layout(std140) uniform MaterialBlock { vec3 emission; } material;\n"
+                 "layout(std140) uniform LightingBlock { vec3 ambient; };\nout vec4 c;\n"
+                 "void main() { c = texture(tex, vec2(0.5)) + vec4(material.emission, 1.0); }\n"}});
+  ShaderProgram program(dir, "phong");
+  const ProgramInterface interface = readProgramInterface(program.id());
+  std::vector<std::string> uniforms;
+  for (const ProgramInterface::Uniform& u : interface.uniforms)
+    uniforms.push_back(u.name + " " + u.type);
+  std::sort(uniforms.begin(), uniforms.end());  // the driver's order is its own
+  EXPECT_EQ(uniforms, (std::vector<std::string>{"mvp mat4", "tex sampler2D"}));
+  EXPECT_EQ(interface.blocks, std::vector<std::string>{"MaterialBlock"});
+  EXPECT_NE(interfaceText(interface).find("block MaterialBlock\n"), std::string::npos);
 }
 
 TEST_F(InterfaceTest, WronglyTypedMemberFailsNamingTheMember) {

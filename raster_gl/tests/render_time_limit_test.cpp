@@ -87,6 +87,14 @@ TEST(RenderTimeLimitTest, ErrorsComeBackWithTheirTypes) {
   } catch (const ShaderError& e) {
     EXPECT_STREQ(e.what(), "phong.fs.glsl:4: syntax error");
   }
+  try {
+    renderWithTimeLimit(thrown(SpotSlotsError(8, 9)), 30.0);
+    FAIL() << "no exception";
+  } catch (const SpotSlotsError& e) {
+    EXPECT_EQ(e.slots(), 8);
+    EXPECT_EQ(e.needed(), 9);
+    EXPECT_STREQ(e.what(), SpotSlotsError(8, 9).what());
+  }
   expectNoChildren();
 }
 

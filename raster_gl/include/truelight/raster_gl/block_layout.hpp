@@ -1,7 +1,9 @@
 // Filling a linked program's uniform blocks at the offsets the program itself reports
 // (glGetActiveUniformsiv: GL_UNIFORM_OFFSET, GL_UNIFORM_TYPE; GL_UNIFORM_BLOCK_DATA_SIZE), so
 // that any TP2-compatible shader set works, not only one that matches our std140 structs byte for
-// byte: a spot array of 9 or 12 slots is fine as long as the scene's spots fit.
+// byte: a spot array of any size is fine as long as the scene's spots fit. The slots past the
+// scene's spots are zero (colours black, opening angle 0: off), as the course's program leaves
+// them, so a shader that loops over the whole array sees no light from them.
 //
 // Checked when the layout is read: every member of the course's structs must be there with its
 // type (vec3 or float); otherwise BlockLayoutError names the member. A whole block the driver
@@ -24,6 +26,18 @@ class BlockLayoutError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The shaders' spot array is smaller than the spots a scene needs: that scene cannot be judged
+// with these shaders, other scenes can (docs/GRADING.md, "Interfaces").
+class SpotSlotsError : public BlockLayoutError {
+ public:
+  SpotSlotsError(int slots, int needed);
+  int slots() const { return slots_; }
+  int needed() const { return needed_; }
+
+ private:
+  int slots_, needed_;
+};
+
 enum class SpotAngleUnits { Degrees, Radians };
 
 class BlockLayout {
@@ -41,7 +55,8 @@ class BlockLayout {
   // The block's bytes for a material (MaterialBlock).
   std::vector<std::byte> pack(const shading::Material& material) const;
   // The block's bytes for the lights (LightingBlock): the sun and spots[0 .. spotCount-1], the
-  // opening angle in `units`. Throws BlockLayoutError if the block has fewer slots than spots.
+  // opening angle in `units`, every other slot zero. Throws SpotSlotsError if the block has
+  // fewer slots than spots.
   std::vector<std::byte> pack(const shading::LightingBlock& lights, int spotCount,
                               SpotAngleUnits units) const;
 
