@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <tuple>
 
 #include "check_command.hpp"
@@ -85,6 +86,15 @@ std::vector<View> expand(const reports::Suite& suite) {
   return views;
 }
 
+// Whether a view that could not run is a verdict on the shaders under test (exit 1) rather than
+// bad input (exit 2): they do not compile or link, or cannot hold the view's spots
+// (docs/GRADING.md, "Interfaces"). A missing shader file or an unresolved #include stays bad
+// input: the folder is not a shader set.
+bool failsTheShaders(const reports::ViewResult& view) {
+  return view.errorType == "shader-compile" || view.errorType == "shader-link" ||
+         view.errorType == "spot-slots";
+}
+
 int runGate(const GateOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   reports::Suite suite;
@@ -144,15 +154,22 @@ int runGate(const GateOptions& o) {
     } else {
       const std::exception_ptr error =
           runView([&] { view = checkView(scene, camera, settings); }, view);
-      if (error && !stopped) stopped = error;
+      if (error && !stopped && !failsTheShaders(view)) stopped = error;
     }
     addSceneProvenance(view, scene);
     folder.writeView(view);
     if (!view.error.empty()) {
       ++failures;
-      std::cout << "ERROR " << files::forTerminal(view.scene) << "/"
-                << files::forTerminal(view.variant) << "/" << files::forTerminal(view.camera)
+      std::cout << (failsTheShaders(view) ? "FAIL " : "ERROR ") << files::forTerminal(view.scene)
+                << "/" << files::forTerminal(view.variant) << "/" << files::forTerminal(view.camera)
                 << "  " << view.errorType << ": " << files::forTerminal(view.error) << "\n";
+      // The compiler's log once, where the run goes on past it (no error message ends the run).
+      if (!stopsAll && failsTheShaders(view) && !view.errorLog.empty()) {
+        std::istringstream log(view.errorLog);
+        for (std::string line; std::getline(log, line);) {
+          std::cout << "  " << files::forTerminal(line) << "\n";
+        }
+      }
       if (!stopsAll && stopsEveryView(view)) stopsAll = results.size();
       results.push_back(std::move(view));
       continue;

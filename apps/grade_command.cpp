@@ -18,9 +18,11 @@
 #include "truelight/grading/evidence.hpp"
 #include "truelight/grading/probe_set.hpp"
 #include "truelight/grading/render_cache.hpp"
+#include "truelight/grading/set_interface.hpp"
 #include "truelight/grading/submission.hpp"
 #include "truelight/grading/temp_dir.hpp"
 #include "truelight/raster_gl/egl_context.hpp"
+#include "truelight/raster_gl/program_interface.hpp"
 #include "truelight/raster_gl/render_time_limit.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
 #include "truelight/reports/report.hpp"
@@ -97,33 +99,54 @@ std::string referenceKey(const Run& run, const LoadedProbe& p, const rt::Referen
   return key.str();
 }
 
-// The compiler's or linker's message for the first of the three programs that fails, with the
-// private folder's path written as the submission's; "" when all three link.
+// What building a set's three programs says: the compiler's or linker's message for the first
+// that fails, with the private folder's path written as the submission's ("" when all three
+// link), and else what each program reads (the driver's view, raster_gl/program_interface.hpp).
 // The programs are built in a render process of their own, as every render is: a process that
 // has made an EGL context cannot fork a render process that makes one again (Mesa's state and
 // epoxy's dispatch do not survive the fork), and a compiler that never returns is stopped there.
-std::string compileError(const fs::path& shaderDir, const std::string& shownAs,
-                         double renderTimeout) {
+// What each program reads comes back as an attribute of the (1x1) image the process returns.
+constexpr const char* kPrograms[] = {"phong", "edge", "sky"};
+
+struct BuiltSet {
+  std::string problem;
+  grading::SetInterface interface;
+};
+
+BuiltSet buildPrograms(const fs::path& shaderDir, const std::string& shownAs,
+                       double renderTimeout) {
+  BuiltSet built;
   try {
-    raster_gl::renderWithTimeLimit(
+    const images::LayeredImage image = raster_gl::renderWithTimeLimit(
         [&shaderDir] {
           raster_gl::EglContext context;
-          for (const char* name : {"phong", "edge", "sky"})
-            raster_gl::ShaderProgram program(shaderDir, name);
-          return images::LayeredImage(1, 1);
+          images::LayeredImage out(1, 1);
+          for (const char* name : kPrograms) {
+            const raster_gl::ShaderProgram program(shaderDir, name);
+            out.setAttribute(
+                std::string("interface.") + name,
+                raster_gl::interfaceText(raster_gl::readProgramInterface(program.id())));
+          }
+          return out;
         },
         renderTimeout < 0.0 ? raster_gl::renderTimeLimitFromEnvironment() : renderTimeout);
+    for (const auto& [key, text] : image.attributes()) {  // one per program
+      const std::string prefix = "interface.";
+      if (key.rfind(prefix, 0) == 0) {
+        built.interface[key.substr(prefix.size())] = grading::parseProgramReads(text);
+      }
+    }
   } catch (const raster_gl::ShaderError& e) {
     std::string message = e.what();
     const std::string prefix = shaderDir.string() + "/";
     for (std::size_t at; (at = message.find(prefix)) != std::string::npos;) {
       message.replace(at, prefix.size(), shownAs);
     }
-    return message;
+    built.problem = message;
   } catch (const raster_gl::RenderFailed& e) {
-    return std::string("building the programs: ") + e.what();
+    built.problem = std::string("building the programs: ") + e.what();
   }
-  return "";
+  return built;
 }
 
 void fillEvidence(ProbeOutcome& o, const reports::ViewResult& view, const fs::path& probeDir,
@@ -216,6 +239,7 @@ struct Pending {
   grading::SubmissionResult result;
   std::unique_ptr<grading::TempDir> work;
   fs::path shaderDir, dir;
+  grading::SetInterface interface;  // what its programs read
   bool runsProbes = false;
   double seconds = 0.0;
 };
@@ -242,7 +266,9 @@ Pending prepareOne(const grading::SubmissionInput& input, const fs::path& dir) {
     s.shaderDir = prepared.shaderDir;
     const std::string shownAs = s.result.source + (input.archive ? ":" : "/") +
                                 (s.result.folder.empty() ? "" : s.result.folder + "/");
-    s.result.problem = compileError(prepared.shaderDir, shownAs, -1.0);
+    BuiltSet built = buildPrograms(prepared.shaderDir, shownAs, -1.0);
+    s.result.problem = std::move(built.problem);
+    s.interface = std::move(built.interface);
     if (!s.result.problem.empty()) {
       s.result.criteria =
           grading::failAll("the shaders do not compile or link: " + s.result.problem);
@@ -279,6 +305,7 @@ void runProbes(const Run& run, std::vector<Pending>& submissions) {
 void finish(const Run& run, Pending& s) {
   if (s.runsProbes) {
     s.result.criteria = grading::judgeCriteria(run.set, s.result.probes);
+    grading::applyMissingInputs(s.result.criteria, grading::missingInputs(s.interface));
     s.result.specularModel = grading::specularReading(s.result.probes);
   }
   s.result.seconds = s.seconds;

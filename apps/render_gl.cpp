@@ -103,6 +103,11 @@ images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSe
     return raster_gl::renderWithTimeLimit(render, seconds);
   } catch (const raster_gl::ShaderError& e) {
     throw shaderInputError(e.what());
+  } catch (const raster_gl::SpotSlotsError& e) {
+    // The view needs more spots than the shaders hold: it cannot be judged, other views can.
+    throw RenderInputError("cannot judge: the shaders hold " + std::to_string(e.slots()) +
+                               " spots, this needs " + std::to_string(e.needed()),
+                           "spot-slots");
   } catch (const raster_gl::BlockLayoutError& e) {
     throw RenderInputError(e.what(), "block-layout");
   } catch (const raster_gl::GlLimitError& e) {

@@ -16,6 +16,7 @@ add_library(grading STATIC
   src/output_files.cpp
   src/probe_set.cpp
   src/render_cache.cpp
+  src/set_interface.cpp
   src/shader_folder.cpp
   src/submission.cpp
   src/submission_report.cpp
@@ -27,7 +28,7 @@ target_link_libraries(grading PUBLIC reports scenes images
                                       truelight_warnings)
 
 truelight_add_test(grading_test LABEL cpu
-                   SOURCES tests/archive_test.cpp tests/render_cache_test.cpp
+                   SOURCES tests/archive_test.cpp tests/render_cache_test.cpp tests/set_interface_test.cpp
                            tests/shader_folder_test.cpp tests/submission_test.cpp
                            tests/summary_test.cpp tests/verdict_test.cpp tests/zip_writer.cpp
                    LIBS grading PkgConfig::LIBZIP)

@@ -1,7 +1,6 @@
 #include "truelight/grading/evidence.hpp"
 
 #include <algorithm>
-#include <regex>
 
 namespace truelight::grading {
 
@@ -55,12 +54,8 @@ images::LayeredImage rasterAsRender(const images::LayeredImage& layers) {
 }
 
 std::string describeRefusal(const std::string& message) {
-  static const std::regex kSpots("has ([0-9]+) slots, the scene has ([0-9]+) spots");
-  std::smatch m;
-  if (std::regex_search(message, m, kSpots)) {
-    return "the shaders hold " + m[1].str() + " spots, this needs " + m[2].str();
-  }
-  return message;
+  const std::string cannotJudge = "cannot judge: ";
+  return message.rfind(cannotJudge, 0) == 0 ? message.substr(cannotJudge.size()) : message;
 }
 
 }  // namespace truelight::grading
