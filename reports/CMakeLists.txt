@@ -51,7 +51,8 @@ add_test(NAME reports.junit_schema
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports.junit_schema PROPERTIES LABELS gl TIMEOUT 600 SKIP_RETURN_CODE 77)
 
-# check and gate still report a view that cannot run: broken shaders (exit 2), no EGL (exit 3).
+# check and gate still report a view that cannot run: broken shaders (check exit 2, gate exit
+# 1), no EGL (exit 3).
 add_test(NAME reports.stopped_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/stopped_report_test.sh
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})

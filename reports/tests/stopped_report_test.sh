@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # `check` and `gate` write their report when a view cannot run (docs/REPORTS.md), through the real
 # CLI: a copy of the project's shaders with a semicolon missing in phong.fs.glsl (the commonest
-# student error) is exit 2 with junit.xml valid against junit.xsd (an <error type="shader-compile">
-# per view, the compiler's log in system-out), report.json naming the error, the file and the
-# log, and index.html saying what failed and where; a machine without EGL is exit 3, reported the
-# same way with type "environment".
+# student error) is exit 2 for check, 1 for gate, with junit.xml valid against junit.xsd (an
+# <error type="shader-compile"> per view, the compiler's log in system-out), report.json naming
+# the error, the file and the log, and index.html saying what failed and where; a machine without
+# EGL is exit 3, reported the same way with type "environment".
 # usage: stopped_report_test.sh TRUELIGHT SOURCE_DIR    (exit 77: no OpenGL context here)
 set -u
 source "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh" "$@"
@@ -77,14 +77,14 @@ cat >suite.json <<JSON
 JSON
 "$truelight" gate --suite suite.json --shaders broken --out gate >log 2>&1
 rc=$?
-[ $rc -eq 2 ] || fail "gate of the broken shaders exited $rc, expected 2: $(cat log)"
+[ $rc -eq 1 ] || fail "gate of the broken shaders exited $rc, expected 1: $(cat log)"
 views=$(xpath gate/junit.xml 'count(//testcase)')
 [ "$views" -ge 2 ] || fail "gate: $views test cases, expected one per view"
 valid gate/junit.xml "$views" "$views"
 [ "$(xpath gate/junit.xml 'count(//error[@type="shader-compile"])')" = "$views" ] ||
   fail "gate: not every view is a shader-compile error"
 report_names gate shader-compile broken/phong.fs.glsl
-echo "gate, broken shaders: exit 2, $views views reported as shader-compile errors"
+echo "gate, broken shaders: exit 1, $views views reported as shader-compile errors"
 
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$truelight" check "$spots" --camera above \
   --size $size --out noegl >log 2>&1
