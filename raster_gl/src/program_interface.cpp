@@ -22,8 +22,11 @@ ProgramInterface readProgramInterface(GLuint program) {
     GLint size = 0;
     GLenum type = 0;
     glGetActiveUniform(program, index, maxLength, &length, &size, &type, name.data());
-    out.uniforms.push_back({std::string(name.data(), static_cast<std::size_t>(std::max(length, 0))),
-                            glslTypeName(type)});
+    // One word: a type glslTypeName does not know reads "GL type N".
+    std::string typeName = glslTypeName(type);
+    std::replace(typeName.begin(), typeName.end(), ' ', '_');
+    out.uniforms.push_back(
+        {std::string(name.data(), static_cast<std::size_t>(std::max(length, 0))), typeName});
   }
   GLint blocks = 0, maxBlockLength = 0;
   glGetProgramiv(program, GL_ACTIVE_UNIFORM_BLOCKS, &blocks);

@@ -239,16 +239,20 @@ TEST_F(InterfaceTest, InterfaceListsWhatTheShadersRead) {
                  "vec4(p, 1.0); }\n"},
                 {"phong.fs.glsl",
                  "#version 330 core\nuniform sampler2D tex;\nuniform samplerCube unused;\n"
+                 "uniform ivec2 odd;\n"
                  "layout(std140) uniform MaterialBlock { vec3 emission; } material;\n"
                  "layout(std140) uniform LightingBlock { vec3 ambient; };\nout vec4 c;\n"
-                 "void main() { c = texture(tex, vec2(0.5)) + vec4(material.emission, 1.0); }\n"}});
+                 "void main() { c = texture(tex, vec2(odd)) + vec4(material.emission, 1.0); }\n"}});
   ShaderProgram program(dir, "phong");
   const ProgramInterface interface = readProgramInterface(program.id());
   std::vector<std::string> uniforms;
   for (const ProgramInterface::Uniform& u : interface.uniforms)
     uniforms.push_back(u.name + " " + u.type);
   std::sort(uniforms.begin(), uniforms.end());  // the driver's order is its own
-  EXPECT_EQ(uniforms, (std::vector<std::string>{"mvp mat4", "tex sampler2D"}));
+  ASSERT_EQ(uniforms.size(), 3u);
+  EXPECT_EQ(uniforms[0], "mvp mat4");
+  EXPECT_EQ(uniforms[1].rfind("odd GL_type_", 0), 0u) << uniforms[1] << ": one word";
+  EXPECT_EQ(uniforms[2], "tex sampler2D");
   EXPECT_EQ(interface.blocks, std::vector<std::string>{"MaterialBlock"});
   EXPECT_NE(interfaceText(interface).find("block MaterialBlock\n"), std::string::npos);
 }

@@ -18,7 +18,7 @@ namespace truelight::raster_gl {
 struct ProgramInterface {
   struct Uniform {
     std::string name;  // "mvp"; an array's first element as the driver names it: "weights[0]"
-    std::string type;  // GLSL: "mat4", "sampler2D"
+    std::string type;  // GLSL: "mat4", "sampler2D"; one word ("GL_type_N" for others)
   };
   std::vector<Uniform> uniforms;    // the default block's, in the driver's order
   std::vector<std::string> blocks;  // read by a stage, by block name, whatever the instance
