@@ -204,8 +204,8 @@ void addGateCommand(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<GateOptions>();
   CLI::App* c = app.add_subcommand(
       "gate",
-      "Check every scene, variant and camera of a suite (exit 0 all pass, 1 lighting wrong, 2 "
-      "bad input, 3 cannot render)");
+      "Check every scene, variant and camera of a suite (exit 0 all pass, 1 lighting wrong or "
+      "the shaders fail to compile or hold a view's spots, 2 bad input, 3 cannot render)");
   c->footer(
       exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment}));
   c->add_option("--suite", o->suite,
