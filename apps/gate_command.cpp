@@ -155,6 +155,10 @@ int runGate(const GateOptions& o) {
       const std::exception_ptr error =
           runView([&] { view = checkView(scene, camera, settings); }, view);
       if (error && !stopped && !failsTheShaders(view)) stopped = error;
+      if (view.errorType == "spot-slots") {
+        view.error = "cannot judge: " + view.error;
+        view.diagnosis.summary = view.error;
+      }
     }
     addSceneProvenance(view, scene);
     folder.writeView(view);

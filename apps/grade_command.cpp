@@ -214,7 +214,7 @@ ProbeOutcome runProbe(const Run& run, const LoadedProbe& p, const fs::path& shad
     reports::writeViewFiles(probeDir, view);
   } catch (const BadInput& e) {
     o.status = ProbeOutcome::Status::NotRun;
-    o.reason = grading::describeRefusal(e.what());
+    o.reason = e.what();
     return o;
   }
   o.status = view.comparison.pass ? ProbeOutcome::Status::Pass : ProbeOutcome::Status::Fail;

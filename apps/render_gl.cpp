@@ -104,9 +104,9 @@ images::LayeredImage renderWithGl(const RenderRequest& request, const GlRenderSe
   } catch (const raster_gl::ShaderError& e) {
     throw shaderInputError(e.what());
   } catch (const raster_gl::SpotSlotsError& e) {
-    // The view needs more spots than the shaders hold: it cannot be judged, other views can.
-    throw RenderInputError("cannot judge: the shaders hold " + std::to_string(e.slots()) +
-                               " spots, this needs " + std::to_string(e.needed()),
+    // The view needs more spots than the shaders hold: gate and grade judge the other views.
+    throw RenderInputError("the shaders hold " + std::to_string(e.slots()) + " spots, this needs " +
+                               std::to_string(e.needed()),
                            "spot-slots");
   } catch (const raster_gl::BlockLayoutError& e) {
     throw RenderInputError(e.what(), "block-layout");

@@ -53,9 +53,4 @@ images::LayeredImage rasterAsRender(const images::LayeredImage& layers) {
   return out;
 }
 
-std::string describeRefusal(const std::string& message) {
-  const std::string cannotJudge = "cannot judge: ";
-  return message.rfind(cannotJudge, 0) == 0 ? message.substr(cannotJudge.size()) : message;
-}
-
 }  // namespace truelight::grading

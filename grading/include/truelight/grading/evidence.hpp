@@ -22,8 +22,4 @@ CropFiles writeCrops(const std::filesystem::path& dir, const std::string& stem,
 // The comparison's raster.RGBA as a render's color.RGBA (nothing else).
 images::LayeredImage rasterAsRender(const images::LayeredImage& layers);
 
-// Why a probe could not run, for its verdicts: the render's message without its "cannot judge: "
-// ("the shaders hold 8 spots, this needs 9": a spot array smaller than the probe's spots).
-std::string describeRefusal(const std::string& message);
-
 }  // namespace truelight::grading
