@@ -16,6 +16,7 @@ add_library(grading STATIC
   src/output_files.cpp
   src/probe_set.cpp
   src/render_cache.cpp
+  src/set_interface.cpp
   src/shader_folder.cpp
   src/submission.cpp
   src/submission_report.cpp
@@ -27,7 +28,7 @@ target_link_libraries(grading PUBLIC reports scenes images
                                       truelight_warnings)
 
 truelight_add_test(grading_test LABEL cpu
-                   SOURCES tests/archive_test.cpp tests/render_cache_test.cpp
+                   SOURCES tests/archive_test.cpp tests/render_cache_test.cpp tests/set_interface_test.cpp
                            tests/shader_folder_test.cpp tests/submission_test.cpp
                            tests/summary_test.cpp tests/verdict_test.cpp tests/zip_writer.cpp
                    LIBS grading PkgConfig::LIBZIP)
@@ -39,6 +40,15 @@ add_test(NAME grading.cli
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(grading.cli PROPERTIES LABELS gl TIMEOUT 1200 SKIP_RETURN_CODE 77
                                              COST 65)
+
+# Student-style sets whose interfaces differ (tests/student_sets/interfaces/): spot arrays of 8
+# and 12, renamed blocks, samplers and attributes, the course's starter, a set that does not
+# compile; through the gate and grade (docs/GRADING.md, "Interfaces"). Exit 77: no EGL here.
+add_test(NAME grading.interfaces
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/interfaces_test.sh $<TARGET_FILE:truelight>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(grading.interfaces PROPERTIES LABELS gl TIMEOUT 1200 SKIP_RETURN_CODE 77
+                                                   COST 40)
 
 truelight_add_fuzzer(archive_reader_fuzzer
   SOURCES fuzz/archive_reader_fuzzer.cpp
