@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include <tbb/parallel_for.h>
 
@@ -630,10 +631,12 @@ ViewComparison compareViews(const images::LayeredImage& raster,
     out.objects.push_back(
         {static_cast<int>(slot) - 1, objects[slot].first.finish(), objects[slot].second.finish()});
   }
-  out.stableMargin = out.stable.max > 0.0 ? thresholds.stableMaxError / out.stable.max : 1e9;
+  constexpr double kNothingOver = std::numeric_limits<double>::infinity();
+  out.stableMargin =
+      out.stable.max > 0.0 ? thresholds.stableMaxError / out.stable.max : kNothingOver;
   out.unstableMargin = out.unstable.fractionOver > 0.0
                            ? thresholds.unstableMaxFraction / out.unstable.fractionOver
-                           : 1e9;
+                           : kNothingOver;
   out.pass = out.stable.max <= thresholds.stableMaxError &&
              out.unstable.fractionOver <= thresholds.unstableMaxFraction;
   addErrorLayers(out, raster, referenceColor, mask);

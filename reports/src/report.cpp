@@ -36,6 +36,12 @@ void writeTextFile(const fs::path& file, const std::string& text) {
   }
 }
 
+// A margin (or PSNR) where it is a number; null where nothing was measured against it (no error,
+// no pixel): a report says so rather than print a stand-in number.
+nlohmann::json numberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 // JSON has no infinity: a huge finite stand-in keeps every figure a number.
 double finite(double v) {
   return std::isfinite(v) ? v : 1e30;
@@ -49,7 +55,7 @@ nlohmann::json toJson(const ErrorStats& s) {
           {"maxPixel", {s.maxX, s.maxY}},
           {"maxRaster", {finite(s.maxRaster[0]), finite(s.maxRaster[1]), finite(s.maxRaster[2])}},
           {"maxReference", {s.maxReference[0], s.maxReference[1], s.maxReference[2]}},
-          {"psnr", finite(s.psnr)},
+          {"psnr", s.pixels > 0 && s.rms > 0.0 ? nlohmann::json(s.psnr) : nlohmann::json(nullptr)},
           {"fractionOver", s.fractionOver}};
 }
 
@@ -97,8 +103,8 @@ nlohmann::json toJson(const ViewResult& v) {
                    {"seconds", v.seconds},
                    {"stable", toJson(c.stable)},
                    {"unstable", toJson(c.unstable)},
-                   {"stableMargin", finite(c.stableMargin)},
-                   {"unstableMargin", finite(c.unstableMargin)},
+                   {"stableMargin", numberOrNull(c.stableMargin)},
+                   {"unstableMargin", numberOrNull(c.unstableMargin)},
                    {"lodRangePixels", c.lodRange},
                    {"edgeUnstablePixels", c.edgeUnstable},
                    {"diagnosis", toJson(v.diagnosis)},
@@ -136,12 +142,23 @@ std::string sci(double v) {
   return s.str();
 }
 
-void statsCells(std::ostringstream& h, const ErrorStats& s) {
-  h << "<td>" << s.pixels << "</td><td>" << sci(s.mean) << "</td><td>" << sci(s.rms) << "</td><td>"
-    << sci(s.max);
+// An object's row for its stable or unstable pixels ("stable", "unstable"): where it has none, one
+// cell says so (a PSNR of 0 would read as the worst score); an exact match has no PSNR either.
+void statsCells(std::ostringstream& h, const ErrorStats& s, const char* kind) {
+  h << "<td>" << s.pixels << "</td>";
+  if (s.pixels == 0) {
+    h << "<td colspan=\"5\" class=\"none\">no " << kind << " pixels</td>";
+    return;
+  }
+  h << "<td>" << sci(s.mean) << "</td><td>" << sci(s.rms) << "</td><td>" << sci(s.max);
   if (s.maxX >= 0) h << " @(" << s.maxX << "," << s.maxY << ")";
-  h << "</td><td>" << std::fixed << std::setprecision(1) << finite(s.psnr) << std::defaultfloat
-    << "</td><td>" << sci(s.fractionOver) << "</td>";
+  h << "</td><td>";
+  if (s.rms > 0.0) {
+    h << std::fixed << std::setprecision(1) << s.psnr << std::defaultfloat;
+  } else {
+    h << "exact";
+  }
+  h << "</td><td>" << sci(s.fractionOver) << "</td>";
 }
 
 // The sweep's charts, speed-accuracy first, each linked to its SVG with its sentence.
@@ -215,6 +232,62 @@ nlohmann::json runError(const std::vector<ViewResult>& views) {
   return nullptr;
 }
 
+// The views as a report lists them: those that could not run, then those that fail, then those
+// that pass, each group in the suite's order.
+std::vector<const ViewResult*> triageOrder(const std::vector<ViewResult>& views) {
+  std::vector<const ViewResult*> order;
+  for (int group = 0; group < 3; ++group) {
+    for (const ViewResult& v : views) {
+      const int g = !v.error.empty() ? 0 : !v.comparison.pass ? 1 : 2;
+      if (g == group) order.push_back(&v);
+    }
+  }
+  return order;
+}
+
+// What went wrong in a view, in one line: the error, or the diagnosis' first sentence, or the
+// figure over its limit.
+std::string causeLine(const ViewResult& v, const Thresholds& t) {
+  if (!v.error.empty()) return "could not run (" + v.errorType + "): " + v.error;
+  const ViewComparison& c = v.comparison;
+  if (c.pass) return "passes";
+  const std::string& d = v.diagnosis.summary;
+  if (v.diagnosis.ran && !d.empty())
+    return d.substr(0, d.find(". ") == std::string::npos ? d.size() : d.find(". ") + 1);
+  return c.stable.max > t.stableMaxError
+             ? "stable max " + againstLimit(c.stable.max, t.stableMaxError)
+             : "unstable over tolerance " +
+                   againstLimit(c.unstable.fractionOver, t.unstableMaxFraction);
+}
+
+// The summary at the top: every view that fails or could not run, first, each a link to its
+// section with its cause; the passing ones folded after them.
+void triageList(std::ostringstream& h, const std::vector<const ViewResult*>& order,
+                const Thresholds& t) {
+  h << "<nav id=\"triage\"><ol class=\"failing\">\n";
+  std::size_t passing = 0;
+  for (const ViewResult* v : order) {
+    if (v->error.empty() && v->comparison.pass) {
+      ++passing;
+      continue;
+    }
+    h << "<li class=\"fail\"><a href=\"#" << escape(v->name) << "\">"
+      << (v->error.empty() ? "FAIL " : "ERROR ") << escape(v->scene) << " / " << escape(v->variant)
+      << " / " << escape(v->camera) << "</a>: " << escape(causeLine(*v, t)) << "</li>\n";
+  }
+  h << "</ol>\n";
+  if (passing > 0) {
+    h << "<details class=\"passing\"><summary>" << passing << " passing</summary><ul>\n";
+    for (const ViewResult* v : order) {
+      if (!v->error.empty() || !v->comparison.pass) continue;
+      h << "<li class=\"pass\"><a href=\"#" << escape(v->name) << "\">PASS " << escape(v->scene)
+        << " / " << escape(v->variant) << " / " << escape(v->camera) << "</a></li>\n";
+    }
+    h << "</ul></details>\n";
+  }
+  h << "</nav>\n";
+}
+
 std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
                  const std::string& title, const SweepSection& sweep, const Provenance& run) {
   int failures = 0, errors = 0;
@@ -245,12 +318,22 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
                              : " <a href=\"#sweep\">Speed and accuracy / Stability charts</a>.")
     << "</p>\n";
   provenanceTable(h, run);
-  for (const ViewResult& v : views) {
+  const std::vector<const ViewResult*> order = triageOrder(views);
+  triageList(h, order, t);
+  bool folded = false;
+  for (const ViewResult* view : order) {
+    const ViewResult& v = *view;
     if (!v.error.empty()) {
       errorSection(h, v);
       continue;
     }
     const ViewComparison& c = v.comparison;
+    if (c.pass && !folded) {
+      // The passing views after the failures, folded: a failure is never under them.
+      h << "<details id=\"passing\"><summary>" << views.size() - failures
+        << " passing views</summary>\n";
+      folded = true;
+    }
     h << "<section class=\"view\" id=\"" << escape(v.name) << "\">\n<h2 class=\""
       << (c.pass ? "pass" : "fail") << "\">" << (c.pass ? "PASS " : "FAIL ") << escape(v.scene)
       << " / " << escape(v.variant) << " / " << escape(v.camera) << "</h2>\n"
@@ -265,10 +348,12 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
       << escape(v.heatPng) << "\" alt=\"heat map\"><img class=\"ref\" src=\"" << escape(v.rasterPng)
       << "\" alt=\"raster\"></div><figcaption>error heat map, log 1e-6 (blue) to 1 (red) (hover: "
       << "raster)</figcaption></figure>\n</div>\n"
-      << "<p>stable pixels: max " << sci(c.stable.max) << " (margin " << sci(c.stableMargin)
-      << "); unstable pixels over tolerance: " << sci(c.unstable.fractionOver) << " (margin "
-      << sci(c.unstableMargin) << "). Error layers: <a href=\"" << escape(v.exrFile) << "\">"
-      << escape(v.exrFile) << "</a></p>\n";
+      << "<p class=\"figures\">stable pixels: max "
+      << escape(againstLimit(c.stable.max, t.stableMaxError))
+      << "; unstable pixels over tolerance: "
+      << escape(againstLimit(c.unstable.fractionOver, t.unstableMaxFraction))
+      << ". Error layers: <a href=\"" << escape(v.exrFile) << "\">" << escape(v.exrFile)
+      << "</a></p>\n";
     viewProvenance(h, v);
     if (c.aux.present) {
       h << "<p>auxiliary layers: normal angle max " << sci(c.aux.maxNormalAngleDeg)
@@ -296,12 +381,13 @@ std::string html(const std::vector<ViewResult>& views, const Thresholds& t,
     h << "</tr>\n";
     for (const ObjectStats& o : c.objects) {
       h << "<tr><td>" << escape(objectName(v, o.id)) << "</td>";
-      statsCells(h, o.stable);
-      statsCells(h, o.unstable);
+      statsCells(h, o.stable, "stable");
+      statsCells(h, o.unstable, "unstable");
       h << "</tr>\n";
     }
     h << "</table>\n</section>\n";
   }
+  if (folded) h << "</details>\n";
   if (!sweep.charts.empty()) sweepSection(h, sweep);
   h << "</body></html>\n";
   return h.str();
@@ -399,18 +485,26 @@ void writeViewFiles(const fs::path& dir, ViewResult& view, const Provenance& run
   if (failure) std::rethrow_exception(failure);
 }
 
+std::string againstLimit(double measured, double limit) {
+  std::ostringstream s;
+  if (!(measured > 0.0)) {
+    s << (measured == 0.0 ? "0" : sci(measured)) << ", under the limit " << sci(limit);
+    return s.str();
+  }
+  const bool over = measured > limit;
+  const double factor = over ? measured / limit : limit / measured;
+  s << sci(measured) << ", " << std::setprecision(3) << factor << "x " << (over ? "over" : "under")
+    << " the limit " << sci(limit);
+  return s.str();
+}
+
 std::string summaryLine(const ViewResult& v, const Thresholds& t) {
   const ViewComparison& c = v.comparison;
   std::ostringstream s;
-  // The factor to the threshold: under it for a pass, over it for a failure.
-  const auto factor = [](double margin) {
-    return margin >= 1.0 ? "x" + sci(margin) + " under" : "x" + sci(1.0 / margin) + " over";
-  };
   s << (c.pass ? "PASS " : "FAIL ") << files::forTerminal(v.scene) << "/"
     << files::forTerminal(v.variant) << "/" << files::forTerminal(v.camera) << "  stable max "
-    << sci(c.stable.max) << " (" << factor(c.stableMargin) << " " << sci(t.stableMaxError)
-    << ")  unstable over tolerance " << sci(c.unstable.fractionOver) << " ("
-    << factor(c.unstableMargin) << " " << sci(t.unstableMaxFraction) << ")";
+    << againstLimit(c.stable.max, t.stableMaxError) << "; unstable over tolerance "
+    << againstLimit(c.unstable.fractionOver, t.unstableMaxFraction);
   return s.str();
 }
 

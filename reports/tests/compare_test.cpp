@@ -336,7 +336,7 @@ TEST(Report, WritesJsonJunitHtmlAndViewFiles) {
   }
   std::ifstream in(dir / "report.json");
   const auto j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["schema"], "truelight-report/2");
+  EXPECT_EQ(j["schema"], "truelight-report/3");
   EXPECT_FALSE(j["pass"].get<bool>());
   EXPECT_EQ(j["views"][0]["objects"][0]["name"], "floor");
   EXPECT_EQ(j["views"][0]["stable"]["maxPixel"][0], 0);

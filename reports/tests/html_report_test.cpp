@@ -57,8 +57,16 @@ TEST(HtmlReport, OpensFromDiskInHeadlessChromium) {
     v.camera = k == 0 ? "front" : "side";
     v.name = "plane-default-" + v.camera;
     v.objectNames = {"floor"};
-    v.comparison =
-        compareViews(gradient(false, k == 0 ? 0.0f : 0.2f), gradient(true, 0.0f), Thresholds{});
+    images::LayeredImage raster = gradient(false, k == 0 ? 0.0f : 0.2f);
+    images::LayeredImage reference = gradient(true, 0.0f);
+    if (k == 1) {
+      // The floor covers a few pixels that are all unstable (an edge): it has no stable pixel.
+      for (const int i : {5, 6, 7, 69, 70, 71}) {
+        raster.channel("object.id")[i] = reference.channel("object.id")[i] = 0.0f;
+        reference.channel("mask.Y")[i] = static_cast<float>(images::layers::mask::kEdge);
+      }
+    }
+    v.comparison = compareViews(raster, reference, Thresholds{});
     if (k == 1)
       v.diagnosis = {true,
                      0.1,
@@ -87,7 +95,30 @@ TEST(HtmlReport, OpensFromDiskInHeadlessChromium) {
   EXPECT_NE(s.find("FAIL plane / default / side"), std::string::npos);
   EXPECT_NE(s.find("most likely no-attenuation"), std::string::npos);
   EXPECT_NE(s.find("plane-default-side-heat.png"), std::string::npos);
-  EXPECT_NE(s.find("<td>sky</td>"), std::string::npos);  // object.id -1 everywhere
+  EXPECT_NE(s.find("<td>sky</td>"), std::string::npos);  // object.id -1 nearly everywhere
+  // The summary lists the failure first, linked to its section; the pass is folded after it.
+  const std::size_t triage = s.find("<nav id=\"triage\">");
+  ASSERT_NE(triage, std::string::npos) << s.substr(0, 2000);
+  const std::size_t failing =
+      s.find("<a href=\"#plane-default-side\">FAIL plane / default / side</a>", triage);
+  const std::size_t passing =
+      s.find("<a href=\"#plane-default-front\">PASS plane / default / front", triage);
+  EXPECT_NE(failing, std::string::npos) << s.substr(triage, 1500);
+  EXPECT_NE(passing, std::string::npos) << s.substr(triage, 1500);
+  EXPECT_LT(failing, passing);
+  EXPECT_NE(s.find("most likely no-attenuation", triage), std::string::npos);
+  // The sections in the same order: the failing view's before the passing one's, which is folded.
+  EXPECT_LT(s.find("id=\"plane-default-side\""), s.find("id=\"plane-default-front\""));
+  EXPECT_LT(s.find("<details id=\"passing\">"), s.find("id=\"plane-default-front\""));
+  // One wording for figures against their limits, and no stand-in numbers.
+  EXPECT_NE(s.find("x over the limit 1.000e-03"), std::string::npos);
+  EXPECT_NE(s.find("0, under the limit"), std::string::npos);  // the pass: no error at all
+  EXPECT_EQ(s.find("1.000e+09"), std::string::npos);
+  EXPECT_EQ(s.find("1.000e+30"), std::string::npos);
+  EXPECT_EQ(s.find("(margin "), std::string::npos);
+  // An object with no stable pixel says so, where a PSNR of 0.0 read as the worst score.
+  EXPECT_NE(s.find("no stable pixels"), std::string::npos);
+  EXPECT_NE(s.find(">exact<"), std::string::npos);  // the passing view's exact match
 
   ASSERT_EQ(std::system(chromium(dir / "p2", "--screenshot=" + shot.string() +
                                                  " --window-size=1280,900 file://" + page.string())

@@ -33,7 +33,7 @@ struct ErrorStats {
   int maxX = -1, maxY = -1;  // the pixel of the maximum (-1: no pixel)
   std::array<float, 3> maxRaster{};
   std::array<float, 3> maxReference{};
-  double psnr = 0.0;          // dB, peak 1, from the RMS (capped at 200 for an exact match)
+  double psnr = 0.0;  // dB, peak 1, from the RMS (capped at 200: 200 is also an exact match)
   double fractionOver = 0.0;  // the fraction over the threshold that applies to the set
 };
 
@@ -65,8 +65,9 @@ struct ViewComparison {
   long long lodRange = 0;
   long long edgeUnstable = 0;
   bool pass = false;
-  double stableMargin = 0.0;    // threshold / measured (large: far from failing)
-  double unstableMargin = 0.0;  // unstableMaxFraction / measured fraction
+  // threshold / measured (large: far from failing); +infinity where the measured value is 0.
+  double stableMargin = 0.0;
+  double unstableMargin = 0.0;  // unstableMaxFraction / measured fraction, the same way
   // The judged error per pixel: strict on stable pixels, neighbourhood on unstable ones.
   std::vector<float> error;
   // raster.RGBA, reference.RGBA, diff.RGB, absdiff.RGB, relerr.Y, error.Y, mask.Y, the heat map

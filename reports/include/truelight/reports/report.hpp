@@ -1,5 +1,5 @@
 // The report of a comparison run: per view one multi-layer error EXR and PNG previews, and for
-// the whole run report.json (schema "truelight-report/2"), junit.xml (junit.hpp: one test case per
+// the whole run report.json (schema "truelight-report/3"), junit.xml (junit.hpp: one test case per
 // view) and index.html (self-contained: opens from disk, images linked by relative paths).
 #pragma once
 
@@ -14,7 +14,7 @@
 
 namespace truelight::reports {
 
-inline constexpr const char* kReportSchema = "truelight-report/2";
+inline constexpr const char* kReportSchema = "truelight-report/3";
 
 struct ViewResult {
   std::string scene, variant, camera;
@@ -83,6 +83,12 @@ Provenance runProvenance(const Provenance& provenance, const std::vector<ViewRes
 // A line per view for the terminal: PASS/FAIL, the name (control characters written as \xNN),
 // the stable max error and its margin, the unstable fraction over tolerance.
 std::string summaryLine(const ViewResult& view, const Thresholds& thresholds);
+
+// A measured value against its limit, in the words the terminal and the HTML both use:
+// "1.276e-03, 1.28x over the limit 1.000e-03", "6.600e-07, 1.52e+03x under the limit 1.000e-03",
+// "0, under the limit 1.000e-03" (report.json has the factor as the margin, limit / measured:
+// null for 0).
+std::string againstLimit(double measured, double limit);
 
 // Creates dir if needed and checks it can be written (a probe file); throws images::ImageIoError
 // naming the folder otherwise.
