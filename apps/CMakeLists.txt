@@ -5,6 +5,7 @@ add_executable(truelight
   render_gl.cpp
   render_rt.cpp
   compare_command.cpp
+  compare_inputs.cpp
   check_command.cpp
   gate_command.cpp
   grade_command.cpp
@@ -63,6 +64,10 @@ add_test(NAME apps.huge_pages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/hug
                                       $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR}
                                       ${truelight_sanitized})
 set_tests_properties(apps.huge_pages PROPERTIES LABELS cpu TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME apps.compare_images
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/compare_images_test.sh
+                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.compare_images PROPERTIES LABELS gl TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME apps.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/soak_test.sh
                                 $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(apps.soak PROPERTIES LABELS gl TIMEOUT 600 SKIP_RETURN_CODE 77 COST 85)

@@ -1,10 +1,13 @@
 #include "compare_command.hpp"
 
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <utility>
 
+#include "compare_inputs.hpp"
 #include "exit_codes.hpp"
 #include "provenance.hpp"
 #include "truelight/files/safe_names.hpp"
@@ -20,6 +23,7 @@ namespace {
 
 struct CompareOptions {
   std::string raster, reference, out, thresholds;
+  std::string layer, rasterLayer, referenceLayer, encoding = "linear";
 };
 
 int runCompare(const CompareOptions& o) {
@@ -27,13 +31,32 @@ int runCompare(const CompareOptions& o) {
   const std::filesystem::path thresholdsFile =
       o.thresholds.empty() ? reports::defaultSuiteFile().parent_path() / "thresholds.json"
                            : std::filesystem::path(o.thresholds);
-  const reports::Thresholds thresholds = reports::loadThresholds(thresholdsFile);
+  reports::Thresholds thresholds = reports::loadThresholds(thresholdsFile);
   reports::ReportFolder folder(o.out);  // checked now, made once the comparison is done
   // No render here: no Embree, GL or shaders to name; the inputs are the two files.
   reports::Provenance run = toolProvenance();
   addThresholdsProvenance(run, thresholdsFile, thresholds);
+  const InputEncoding encoding =
+      o.encoding == "srgb" ? InputEncoding::kSrgb : InputEncoding::kLinear;
+  const CompareInput rasterInput =
+      readCompareInput(o.raster, o.rasterLayer.empty() ? o.layer : o.rasterLayer, encoding);
+  const CompareInput referenceInput = readCompareInput(
+      o.reference, o.referenceLayer.empty() ? o.layer : o.referenceLayer, encoding);
+  const images::LayeredImage& raster = rasterInput.image;
+  const images::LayeredImage& reference = referenceInput.image;
+  // An integer file cannot hold the colour closer than half its step: that much more is allowed
+  // (8 bits: 1.96e-3, more than the stable threshold itself).
+  const double quantization = rasterInput.quantization + referenceInput.quantization;
+  if (quantization > 0.0) {
+    thresholds.stableMaxError += quantization;
+    thresholds.unstableTolerance += quantization;
+    std::cerr << "truelight: note: the thresholds allow " << quantization
+              << " more for the integer channels of the inputs (half a step of each)\n";
+    std::ostringstream text;
+    text << std::setprecision(17) << quantization;
+    run.set("thresholds.quantization", text.str());
+  }
   folder.setProvenance(std::move(run));
-  const auto [raster, reference] = images::readImages(o.raster, o.reference);
   reports::ViewResult view;
   // No scene here: the view is named after the two files.
   view.scene = "compare";
@@ -42,6 +65,8 @@ int runCompare(const CompareOptions& o) {
   view.name = files::slug(view.variant) + "-vs-" + files::slug(view.camera);
   addImageProvenance(view, "raster", o.raster, raster);
   addImageProvenance(view, "reference", o.reference, reference);
+  view.provenance.set("raster.read", rasterInput.description);
+  view.provenance.set("reference.read", referenceInput.description);
   try {
     view.comparison = reports::compareViews(raster, reference, thresholds);
   } catch (const reports::BadImages& e) {
@@ -66,8 +91,25 @@ void addCompareCommand(CLI::App& app, std::function<int()>& run) {
       "the report");
   c->footer(
       exitCodesFooter({kExitSuccess, kExitComparisonFailed, kExitBadInput, kExitEnvironment}));
-  c->add_option("RASTER", o->raster, "The rasterizer's render (EXR)")->required();
-  c->add_option("REFERENCE", o->reference, "The reference render (EXR)")->required();
+  c->add_option("RASTER", o->raster,
+                "The rasterizer's image: truelight's render (EXR), any EXR, or a PNG, JPEG or BMP "
+                "(a screenshot of your own program at the same camera and size)")
+      ->required();
+  c->add_option("REFERENCE", o->reference,
+                "The reference (`truelight render --renderer rt`: its mask and colour range are "
+                "used), or any image as above")
+      ->required();
+  c->add_option("--layer", o->layer,
+                "The EXR layer to compare in both (default: color where there is one, else the "
+                "default layer)");
+  c->add_option("--raster-layer", o->rasterLayer, "The layer of RASTER (overrides --layer)");
+  c->add_option("--reference-layer", o->referenceLayer,
+                "The layer of REFERENCE (overrides --layer)");
+  c->add_option("--encoding", o->encoding,
+                "How PNG, JPEG and BMP values are read: linear (as stored: the course's "
+                "framebuffer) or srgb (decoded)")
+      ->check(CLI::IsMember({"linear", "srgb"}))
+      ->capture_default_str();
   c->add_option("--out", o->out, "The folder to write into")->required();
   c->add_option("--thresholds", o->thresholds, "The thresholds file (default: the project's)");
   c->callback([o, &run] { run = [o] { return runCompare(*o); }; });
