@@ -34,14 +34,16 @@ python3 - "$source" "$name" "$out/report.json" "$code" <<'PY'
 import json, sys
 source, name, report, code = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
 r = json.load(open(report))
-assert r["schema"] == "truelight-report/2", r["schema"]
+assert r["schema"] == "truelight-report/3", r["schema"]
+# A margin is null where nothing was measured against its limit: as far from failing as can be.
+margin = lambda v: float("inf") if v is None else v
 t = r["thresholds"]
 if name == "correct":
     assert code == 0, f"the gate failed the project's shaders (exit {code})"
     for v in r["views"]:
-        assert v["stableMargin"] >= 10 and v["unstableMargin"] >= 10, (v["name"], v["stableMargin"], v["unstableMargin"])
+        assert margin(v["stableMargin"]) >= 10 and margin(v["unstableMargin"]) >= 10, (v["name"], v["stableMargin"], v["unstableMargin"])
     print("correct set: every view passes with margins >= 10x; worst stable margin",
-          min(v["stableMargin"] for v in r["views"]))
+          min(margin(v["stableMargin"]) for v in r["views"]))
     sys.exit(0)
 m = next(m for m in json.load(open(f"{source}/tests/mutants/mutants.json"))["mutants"] if m["name"] == name)
 if m["expect"] == "pass":
