@@ -190,6 +190,15 @@ void fragmentReadings(const ReadingLights& lights, const sh::ShadingConfig& fram
         const glm::dvec3 c = rgb(sh::composeColorUnder(mat, terms, frag.texel, cfg));
         out.low = glm::min(out.low, c);
         out.high = glm::max(out.high, c);
+        if (frag.texelRange) {
+          // The colour is linear in the texel, channel by channel: its extremes over the LOD
+          // range are at the range's ends.
+          for (const glm::vec4& texel : {frag.texelLow, frag.texelHigh}) {
+            const glm::dvec3 e = rgb(sh::composeColorUnder(mat, terms, texel, cfg));
+            out.low = glm::min(out.low, e);
+            out.high = glm::max(out.high, e);
+          }
+        }
         const glm::dvec3 delta = c - glm::dvec3(frag.color);
         const bool frameClamp = level == frame.clampTerms;
         if (side == 1 && g == 0 && frameClamp) {

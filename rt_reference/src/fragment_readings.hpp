@@ -17,7 +17,8 @@ struct ReadingValues {
   bool active = false;
   glm::dvec3 delta[kLinearReadingCount];  // the linear reading's colour minus the frame's
   glm::dvec3 local[kLocalReadingCount];   // the one local reading changed, minus the frame's
-  glm::dvec3 low{0.0}, high{0.0};         // the colour over every combination of local readings
+  // The colour over every combination of local readings, each anywhere in the LOD range.
+  glm::dvec3 low{0.0}, high{0.0};
 };
 
 // The frame's lights in view space, as its shading has them.
@@ -37,6 +38,10 @@ struct ShadedFragment {
   glm::vec3 normal{0.0f};    // the interpolated normal the frame lit with (after facingNormal)
   bool frontFacing = true;
   glm::vec4 texel{1.0f};  // the nominal texel
+  // The per-channel least and greatest texel over the LOD range (a GL implementation may sample
+  // anywhere in between), when they differ from the nominal one.
+  bool texelRange = false;
+  glm::vec4 texelLow{1.0f}, texelHigh{1.0f};
   // The spots the frame summed (indices into ReadingLights::spots, scene order).
   const int* reaching = nullptr;
   int reachingCount = 0;

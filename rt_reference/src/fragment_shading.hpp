@@ -65,6 +65,10 @@ inline void readingsOf(const Frame& f, const SurfaceLook& look, const TriangleDa
   fragment.normal = n;
   fragment.frontFacing = t.frontFacing;
   fragment.texel = toFloat(tex.color[0]);
+  fragment.texelRange = std::memcmp(&tex.color[1], &tex.color[0], sizeof(glm::dvec4)) != 0 ||
+                        std::memcmp(&tex.color[2], &tex.color[0], sizeof(glm::dvec4)) != 0;
+  fragment.texelLow = toFloat(tex.color[1]);
+  fragment.texelHigh = toFloat(tex.color[2]);
   fragment.reaching = reaching.index;
   fragment.reachingCount = reaching.count;
   fragment.terms = terms;

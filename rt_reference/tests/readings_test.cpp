@@ -211,7 +211,9 @@ TEST(ReadingLayers, EachLocalReadingGivesItsRender) {
 }
 
 // The bounds hold the frame rendered under every combination of the local readings (the three
-// gates, the three clamping levels).
+// gates, the three clamping levels), at the nominal texel and, with the frame's own LOD range
+// (what the comparison widens them to), at the ends of the LOD range: a clamped term scales the
+// texel's range as it scales the colour.
 TEST(ReadingLayers, BoundsHoldEveryCombinationOfLocalReadings) {
   for (const View& v : views()) {
     const images::LayeredImage frame = render(v, withLayers());
@@ -221,13 +223,24 @@ TEST(ReadingLayers, BoundsHoldEveryCombinationOfLocalReadings) {
       settings.specularGate = (combination / 2) % 3;
       settings.clampTerms = combination / 6;
       const images::LayeredImage under = render(v, settings);
-      long long outside = 0;
+      long long outside = 0, outsideLod = 0;
       for (std::size_t i = 0; i < static_cast<std::size_t>(kWidth) * kHeight; ++i) {
         const glm::dvec3 c = rgb(under, layers::kColor, i);
-        outside += glm::any(glm::lessThan(c, rgb(frame, kReadingMinLayer, i) - kClose)) ||
-                   glm::any(glm::greaterThan(c, rgb(frame, kReadingMaxLayer, i) + kClose));
+        const glm::dvec3 low = rgb(frame, kReadingMinLayer, i) - kClose;
+        const glm::dvec3 high = rgb(frame, kReadingMaxLayer, i) + kClose;
+        outside += glm::any(glm::lessThan(c, low)) || glm::any(glm::greaterThan(c, high));
+        const glm::dvec3 lodLow = rgb(frame, layers::kColorLodMin, i);
+        const glm::dvec3 lodHigh = rgb(frame, layers::kColorLodMax, i);
+        const glm::dvec3 accepted[2] = {glm::min(low, glm::min(lodLow, lodHigh) - kClose),
+                                        glm::max(high, glm::max(lodLow, lodHigh) + kClose)};
+        for (const char* end : {layers::kColorLodMin, layers::kColorLodMax}) {
+          const glm::dvec3 e = rgb(under, end, i);
+          outsideLod +=
+              glm::any(glm::lessThan(e, accepted[0])) || glm::any(glm::greaterThan(e, accepted[1]));
+        }
       }
       EXPECT_EQ(outside, 0) << v.name << ": combination " << combination;
+      EXPECT_EQ(outsideLod, 0) << v.name << ": combination " << combination << " in its LOD range";
     }
   }
 }
