@@ -104,17 +104,28 @@ void blendGlassAsDrawn(const Frame& f, std::span<const GlassFragment> fragments,
   double current = depth;
   double nearestDrawn = std::numeric_limits<double>::infinity();
   // The readings layers, and what an 8-bit framebuffer holds: each fragment clamped on its way in,
-  // the blend of clamped values.
+  // the blend of clamped values; and so for the bounds of the local readings (clamping and
+  // blending are monotonic: the clamped blend of any combination lies between those of the ends).
   const glm::dvec3 kBlack(0.0), kWhite(1.0);
-  glm::dvec3 clampedBlend = glm::clamp(rgbOf(r.color[0]), kBlack, kWhite);
+  const auto clamped = [&](const glm::dvec3& c) { return glm::clamp(c, kBlack, kWhite); };
+  glm::dvec3 clampedBlend = clamped(rgbOf(r.color[0]));
+  const bool behindActive = r.readings && r.readings->active;
+  glm::dvec3 clampedLow = behindActive ? clamped(r.readings->low) : clampedBlend;
+  glm::dvec3 clampedHigh = behindActive ? clamped(r.readings->high) : clampedBlend;
   bool blended = false;
   for (int k = 0; k < count; ++k) {
     const GlassFragment& g = fragments[order[k]];
     if (!(g.t < current)) continue;
     if (r.readings) {
       const glm::dvec4& src = g.shaded.color[0];
-      blendReadings(*g.shaded.readings, rgbOf(src), src.a, rgbOf(r.color[0]), *r.readings);
-      clampedBlend = src.a * glm::clamp(rgbOf(src), kBlack, kWhite) + (1.0 - src.a) * clampedBlend;
+      const ReadingValues& own = *g.shaded.readings;
+      blendReadings(own, rgbOf(src), src.a, rgbOf(r.color[0]), *r.readings);
+      const auto over = [&](const glm::dvec3& s, const glm::dvec3& d) {
+        return src.a * clamped(s) + (1.0 - src.a) * d;
+      };
+      clampedBlend = over(rgbOf(src), clampedBlend);
+      clampedLow = over(own.active ? own.low : rgbOf(src), clampedLow);
+      clampedHigh = over(own.active ? own.high : rgbOf(src), clampedHigh);
       blended = true;
     }
     for (int i = 0; i < 3; ++i) r.color[i] = blend(g.shaded.color[i], r.color[i]);
@@ -135,8 +146,8 @@ void blendGlassAsDrawn(const Frame& f, std::span<const GlassFragment> fragments,
   if (blended) {
     ReadingValues& v = *r.readings;
     v.local[static_cast<int>(LocalReading::ClampedBlend)] = clampedBlend - rgbOf(r.color[0]);
-    v.low = glm::min(v.low, clampedBlend);
-    v.high = glm::max(v.high, clampedBlend);
+    v.low = glm::min(v.low, glm::min(clampedBlend, clampedLow));
+    v.high = glm::max(v.high, glm::max(clampedBlend, clampedHigh));
   }
 }
 

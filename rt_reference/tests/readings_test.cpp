@@ -211,9 +211,9 @@ TEST(ReadingLayers, EachLocalReadingGivesItsRender) {
 }
 
 // The bounds hold the frame rendered under every combination of the local readings (the three
-// gates, the three clamping levels), at the nominal texel and, with the frame's own LOD range
-// (what the comparison widens them to), at the ends of the LOD range: a clamped term scales the
-// texel's range as it scales the colour.
+// gates, the three clamping levels), its colour and its 8-bit blend, at the nominal texel and, with
+// the frame's own LOD range (what the comparison widens them to), at the ends of the LOD range: a
+// clamped term scales the texel's range as it scales the colour.
 TEST(ReadingLayers, BoundsHoldEveryCombinationOfLocalReadings) {
   for (const View& v : views()) {
     const images::LayeredImage frame = render(v, withLayers());
@@ -222,13 +222,19 @@ TEST(ReadingLayers, BoundsHoldEveryCombinationOfLocalReadings) {
       settings.twoSided = (combination & 1) != 0;
       settings.specularGate = (combination / 2) % 3;
       settings.clampTerms = combination / 6;
+      settings.readingLayers = true;
       const images::LayeredImage under = render(v, settings);
+      const std::string clampedBlend = localReadingLayer(LocalReading::ClampedBlend);
       long long outside = 0, outsideLod = 0;
       for (std::size_t i = 0; i < static_cast<std::size_t>(kWidth) * kHeight; ++i) {
-        const glm::dvec3 c = rgb(under, layers::kColor, i);
         const glm::dvec3 low = rgb(frame, kReadingMinLayer, i) - kClose;
         const glm::dvec3 high = rgb(frame, kReadingMaxLayer, i) + kClose;
-        outside += glm::any(glm::lessThan(c, low)) || glm::any(glm::greaterThan(c, high));
+        // The combination's colour, and what an 8-bit framebuffer holds of it (its glass blended
+        // over clamped colours).
+        for (const glm::dvec3& c : {rgb(under, layers::kColor, i),
+                                    rgb(under, layers::kColor, i) + rgb(under, clampedBlend, i)}) {
+          outside += glm::any(glm::lessThan(c, low)) || glm::any(glm::greaterThan(c, high));
+        }
         const glm::dvec3 lodLow = rgb(frame, layers::kColorLodMin, i);
         const glm::dvec3 lodHigh = rgb(frame, layers::kColorLodMax, i);
         const glm::dvec3 accepted[2] = {glm::min(low, glm::min(lodLow, lodHigh) - kClose),
