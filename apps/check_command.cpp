@@ -161,21 +161,13 @@ reports::ViewResult checkView(const scenes::Scene& scene, int camera,
   for (const auto& [name, value] : raster.attributes()) view.provenance.set(name, value);
   // Every accepted reading of the statement's open points passes (docs/READINGS.md): judged
   // under the one the raster follows, or, where none matches, under the nearest family.
-  const ReadingSearch search = searchReadings(raster, renderReference, settings.thresholds);
+  ReadingSearch search = searchReadings(raster, renderReference, settings.thresholds);
   view.comparison =
       reports::compareViews(raster, search.reference, settings.thresholds, search.view);
   if (!view.comparison.pass && settings.diagnose) {
-    // The known mistakes, each under the nearest reading (and the correct frame under it too, as
-    // what they are measured against).
-    rt::ReferenceSettings nearest = search.settings;
-    nearest.readingLayers = false;
-    const auto render = [&](const std::string& hypothesis) {
-      rt::ReferenceSettings rt = nearest;
-      rt.hypothesis = rt::parseHypothesis(hypothesis);
-      return renderReference(rt);
-    };
-    view.diagnosis = reports::diagnose(raster, renderReference(nearest), view.comparison,
-                                       hypothesesToTry(), render, settings.thresholds);
+    // The known mistakes, each under the nearest reading (reading_search.hpp).
+    view.diagnosis = diagnoseUnderReadings(raster, renderReference, settings.thresholds,
+                                           hypothesesToTry(), search, view.comparison);
   }
   view.diagnosis.specularModel = search.specularModel;
   view.diagnosis.reading = search.description;

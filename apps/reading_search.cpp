@@ -1,11 +1,12 @@
 #include "reading_search.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
-#include "truelight/reports/diagnosis.hpp"
 #include "truelight/rt_reference/readings.hpp"
 #include "truelight/shading/lighting.hpp"
 
@@ -13,22 +14,27 @@ namespace truelight::apps {
 
 namespace {
 
-// A family's frame is shaded under its default linear reading (0): another is its delta layer.
-constexpr int kFrameLinear = 0;
+namespace sh = shading;
 
-reports::ReadingView viewOf(int linear) {
+int linearOf(const rt::ReferenceSettings& s) {
+  return rt::linearReadingIndex({s.spotAmbient, s.textureTint});
+}
+
+// Linear reading `linear` on a reference whose frame is shaded under linear reading `own`: its
+// delta layer (none for the frame's own, whose delta is 0), and the local readings' bounds.
+reports::ReadingView viewOf(int linear, int own) {
   reports::ReadingView view;
-  if (linear != kFrameLinear) view.delta = rt::linearReadingLayer(linear);
+  if (linear != own) view.delta = rt::linearReadingLayer(linear);
   view.boundsMin = rt::kReadingMinLayer;
   view.boundsMax = rt::kReadingMaxLayer;
   return view;
 }
 
 // Whether linear readings a and b draw anything differently in this view (by more than 1e-4).
-bool linearReadingsDiffer(const images::LayeredImage& image, int a, int b) {
+bool linearReadingsDiffer(const images::LayeredImage& image, int a, int b, int own) {
   for (const char* c : {".R", ".G", ".B"}) {
     const auto plane = [&](int k) -> const float* {
-      return k == kFrameLinear ? nullptr : image.channel(rt::linearReadingLayer(k) + c).data();
+      return k == own ? nullptr : image.channel(rt::linearReadingLayer(k) + c).data();
     };
     const float *pa = plane(a), *pb = plane(b);
     const std::size_t n = static_cast<std::size_t>(image.width()) * image.height();
@@ -41,7 +47,7 @@ bool linearReadingsDiffer(const images::LayeredImage& image, int a, int b) {
 
 // One axis of the linear readings: the value found, and whether another value of it would draw
 // this view differently.
-std::string linearAxis(const images::LayeredImage& image, int found, bool spotAmbient) {
+std::string linearAxis(const images::LayeredImage& image, int found, int own, bool spotAmbient) {
   const rt::LinearReading r = rt::linearReading(found);
   bool toldApart = false;
   const int values = spotAmbient ? rt::kSpotAmbientReadings : rt::kTextureTintReadings;
@@ -49,11 +55,35 @@ std::string linearAxis(const images::LayeredImage& image, int found, bool spotAm
     rt::LinearReading other = r;
     (spotAmbient ? other.spotAmbient : other.textureTint) = v;
     const int k = rt::linearReadingIndex(other);
-    toldApart = k != found && linearReadingsDiffer(image, k, found);
+    toldApart = k != found && linearReadingsDiffer(image, k, found, own);
   }
   const std::string name =
       spotAmbient ? rt::spotAmbientName(r.spotAmbient) : rt::textureTintName(r.textureTint);
   return toldApart ? name : name + " (not told apart here)";
+}
+
+// Whether a frame rendered under `frame` has the local reading on: its layer then holds the
+// colour with it off (fragment_readings.cpp: the other value of each).
+bool frameHas(const rt::ReferenceSettings& frame, rt::LocalReading reading) {
+  switch (reading) {
+    case rt::LocalReading::TwoSided:
+      return frame.twoSided;
+    case rt::LocalReading::SpecularGate:
+      return frame.specularGate == sh::SPECULAR_GATE_OWN;
+    case rt::LocalReading::ClampedTerms:
+      return frame.clampTerms != sh::CLAMP_NONE;
+    case rt::LocalReading::ClampedBlend:
+      return false;
+  }
+  return false;
+}
+
+// How far the raster follows `other` rather than `frame` where they differ: the pixels that vote
+// for it less those that vote against (voteBetween; > 0: it does). A raster with a mistake votes
+// only where one of the two explains it, so a reading that merely makes up for part of the
+// mistake (as fitting by the mean error would pick) gains nothing.
+long long preference(const reports::ReadingVote& vote) {
+  return vote.alternative - vote.frame;
 }
 
 // A local reading as the raster follows it, from the pixels where it changes the colour.
@@ -61,25 +91,129 @@ std::string localAxis(const images::LayeredImage& raster, const ReadingSearch& s
                       rt::LocalReading reading, double tolerance) {
   const reports::ReadingVote vote =
       reports::voteReading(raster, s.reference, s.view, rt::localReadingLayer(reading), tolerance);
+  const bool own = frameHas(s.frame, reading);
   if (vote.frame + vote.alternative == 0) {
-    return rt::localReadingName(reading, false) + " (not told apart here)";
+    return rt::localReadingName(reading, own) + " (not told apart here)";
   }
-  const bool on = vote.alternative > vote.frame;
-  return rt::localReadingName(reading, on) + " (" +
-         std::to_string(on ? vote.alternative : vote.frame) + " of " +
+  const bool alternative = vote.alternative > vote.frame;
+  return rt::localReadingName(reading, own != alternative) + " (" +
+         std::to_string(alternative ? vote.alternative : vote.frame) + " of " +
          std::to_string(vote.frame + vote.alternative) + " px that tell)";
 }
 
 std::string describe(const images::LayeredImage& raster, const ReadingSearch& s, int linear,
                      double tolerance) {
+  const int own = linearOf(s.frame);
   std::string out = rt::specularModelName(s.settings.specularModel) + "; " +
                     rt::celTermsName(s.settings.celTerms) + "; " +
-                    linearAxis(s.reference, linear, true) + "; " +
-                    linearAxis(s.reference, linear, false);
+                    linearAxis(s.reference, linear, own, true) + "; " +
+                    linearAxis(s.reference, linear, own, false);
   for (int k = 0; k < rt::kLocalReadingCount; ++k) {
     out += "; " + localAxis(raster, s, static_cast<rt::LocalReading>(k), tolerance);
   }
   return out;
+}
+
+// The reference rendered under `settings`, its readings layers on, judged under its own linear
+// reading.
+ReadingSearch frameUnder(const rt::ReferenceSettings& settings, const ReferenceSource& render) {
+  ReadingSearch s;
+  s.settings = settings;
+  s.settings.readingLayers = true;
+  s.frame = s.settings;
+  s.specularModel = rt::specularModelName(settings.specularModel);
+  s.reference = render(s.frame);
+  s.view = viewOf(linearOf(s.frame), linearOf(s.frame));
+  return s;
+}
+
+// Whether the raster passes s's reference under some linear reading (the frame's own first);
+// s then holds it.
+bool matchLinear(const images::LayeredImage& raster, const reports::Thresholds& thresholds,
+                 ReadingSearch& s) {
+  const int own = linearOf(s.frame);
+  for (int i = 0; i < rt::kLinearReadingCount; ++i) {
+    const int k = (own + i) % rt::kLinearReadingCount;
+    if (!reports::passes(raster, s.reference, thresholds, viewOf(k, own))) continue;
+    s.matched = true;
+    s.view = viewOf(k, own);
+    s.settings.spotAmbient = rt::linearReading(k).spotAmbient;
+    s.settings.textureTint = rt::linearReading(k).textureTint;
+    s.description = describe(raster, s, k, thresholds.stableMaxError);
+    return true;
+  }
+  return false;
+}
+
+// s.settings becomes the reading the raster follows on s's reference: for each axis of the linear
+// and local readings, the value it follows where the values differ, else the frame's.
+void followReadings(const images::LayeredImage& raster, double tolerance, ReadingSearch& s) {
+  const int own = linearOf(s.frame);
+  int linear = own;
+  long long linearPreference = 0;
+  for (int k = 0; k < rt::kLinearReadingCount; ++k) {
+    if (k == own) continue;
+    const long long p = preference(
+        reports::voteBetween(raster, s.reference, s.view, s.reference, viewOf(k, own), tolerance));
+    if (p > linearPreference) {
+      linearPreference = p;
+      linear = k;
+    }
+  }
+  s.view = viewOf(linear, own);
+  s.settings.spotAmbient = rt::linearReading(linear).spotAmbient;
+  s.settings.textureTint = rt::linearReading(linear).textureTint;
+  const auto other = [&](rt::LocalReading reading) {
+    return preference(reports::voteReading(raster, s.reference, s.view,
+                                           rt::localReadingLayer(reading), tolerance)) > 0;
+  };
+  const rt::ReferenceSettings& f = s.frame;
+  if (other(rt::LocalReading::TwoSided)) s.settings.twoSided = !f.twoSided;
+  if (other(rt::LocalReading::SpecularGate)) {
+    s.settings.specularGate =
+        f.specularGate == sh::SPECULAR_GATE_OWN ? sh::SPECULAR_GATE_LAMBERT : sh::SPECULAR_GATE_OWN;
+  }
+  if (other(rt::LocalReading::ClampedTerms)) {
+    s.settings.clampTerms = f.clampTerms == sh::CLAMP_NONE ? sh::CLAMP_EACH_LIGHT : sh::CLAMP_NONE;
+  }
+}
+
+bool sameReading(const rt::ReferenceSettings& a, const rt::ReferenceSettings& b) {
+  return a.specularModel == b.specularModel && a.celTerms == b.celTerms &&
+         a.spotAmbient == b.spotAmbient && a.textureTint == b.textureTint &&
+         a.twoSided == b.twoSided && a.specularGate == b.specularGate &&
+         a.clampTerms == b.clampTerms;
+}
+
+// None matches on s's family: s under the reading the raster follows there, rendered under it
+// itself where that is not s's frame, and judged again. A delta moves the colour at the nominal
+// texel only; a reading that scales the texel (the spot ambient, the tint, a clamp) scales its
+// LOD range too, which only a frame under that reading bounds.
+void underNearest(const images::LayeredImage& raster, const ReferenceSource& render,
+                  const reports::Thresholds& thresholds, ReadingSearch& s) {
+  const double tolerance = thresholds.stableMaxError;
+  followReadings(raster, tolerance, s);
+  if (!sameReading(s.settings, s.frame)) {
+    s = frameUnder(s.settings, render);
+    if (matchLinear(raster, thresholds, s)) return;
+  }
+  s.description = "none matches; nearest " + describe(raster, s, linearOf(s.settings), tolerance);
+}
+
+double mean(const std::vector<float>& v) {
+  double sum = 0.0;
+  for (const float x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
+reports::HypothesisRenderer hypothesesUnder(const ReferenceSource& render,
+                                            const rt::ReferenceSettings& reading) {
+  return [&render, reading](const std::string& hypothesis) {
+    rt::ReferenceSettings rt = reading;
+    rt.readingLayers = false;
+    rt.hypothesis = rt::parseHypothesis(hypothesis);
+    return render(rt);
+  };
 }
 
 }  // namespace
@@ -95,44 +229,24 @@ images::LayeredImage renderReferenceUnder(const RenderRequest& request,
   }
 }
 
-// How far the raster follows `other` rather than `frame` where they differ: the pixels that vote
-// for it less those that vote against (voteBetween; > 0: it does). A raster with a mistake votes
-// only where one of the two explains it, so a reading that merely makes up for part of the
-// mistake (as fitting by the mean error would pick) gains nothing.
-long long preference(const reports::ReadingVote& vote) {
-  return vote.alternative - vote.frame;
-}
-
 ReadingSearch searchReadings(const images::LayeredImage& raster, const ReferenceSource& render,
                              const reports::Thresholds& thresholds) {
-  const double tolerance = thresholds.stableMaxError;
   ReadingSearch first, nearest;
   bool haveFirst = false;
   long long nearestPreference = 0;
   for (const rt::ReadingFamily& family : rt::readingFamilies()) {
-    ReadingSearch s;
-    s.settings.specularModel = family.specularModel;
-    s.settings.celTerms = family.celTerms;
-    s.settings.readingLayers = true;
-    s.specularModel = rt::specularModelName(family.specularModel);
-    s.reference = render(s.settings);
-    s.view = viewOf(kFrameLinear);
-    for (int k = 0; k < rt::kLinearReadingCount; ++k) {
-      if (!reports::passes(raster, s.reference, thresholds, viewOf(k))) continue;
-      s.matched = true;
-      s.view = viewOf(k);
-      s.settings.spotAmbient = rt::linearReading(k).spotAmbient;
-      s.settings.textureTint = rt::linearReading(k).textureTint;
-      s.description = describe(raster, s, k, tolerance);
-      return s;
-    }
+    rt::ReferenceSettings settings;
+    settings.specularModel = family.specularModel;
+    settings.celTerms = family.celTerms;
+    ReadingSearch s = frameUnder(settings, render);
+    if (matchLinear(raster, thresholds, s)) return s;
     if (!haveFirst) {
       first = std::move(s);
       haveFirst = true;
       continue;
     }
-    const long long p = preference(
-        reports::voteBetween(raster, first.reference, first.view, s.reference, s.view, tolerance));
+    const long long p = preference(reports::voteBetween(
+        raster, first.reference, first.view, s.reference, s.view, thresholds.stableMaxError));
     if (p > nearestPreference) {
       nearestPreference = p;
       nearest = std::move(s);
@@ -141,30 +255,67 @@ ReadingSearch searchReadings(const images::LayeredImage& raster, const Reference
   // None matches: the reading the hypotheses are rendered under. The reference's default, but
   // for each axis the value the raster follows where the values differ.
   if (nearestPreference == 0) nearest = std::move(first);
-  int linear = kFrameLinear;
-  long long linearPreference = 0;
-  for (int k = 0; k < rt::kLinearReadingCount; ++k) {
-    if (k == kFrameLinear) continue;
-    const long long p = preference(reports::voteBetween(raster, nearest.reference, nearest.view,
-                                                        nearest.reference, viewOf(k), tolerance));
-    if (p > linearPreference) {
-      linearPreference = p;
-      linear = k;
+  underNearest(raster, render, thresholds, nearest);
+  return nearest;
+}
+
+reports::Diagnosis diagnoseUnderReadings(const images::LayeredImage& raster,
+                                         const ReferenceSource& render,
+                                         const reports::Thresholds& thresholds,
+                                         const std::vector<std::string>& hypotheses,
+                                         ReadingSearch& search,
+                                         reports::ViewComparison& comparison) {
+  reports::Diagnosis d = reports::diagnose(raster, search.reference, comparison, hypotheses,
+                                           hypothesesUnder(render, search.settings), thresholds);
+  if (d.explained) return d;
+  // A mistake can make another family look nearer (a highlight it takes away looks like the
+  // default's banded one): the two best hypotheses under the other families, where one of them
+  // explains the raster as the diagnosis counts it (under a quarter of the correct residual).
+  std::vector<std::string> best;
+  for (const reports::Candidate& c : d.ranked) {
+    if (best.size() == 2) break;
+    if (std::find(hypotheses.begin(), hypotheses.end(), c.name) != hypotheses.end()) {
+      best.push_back(c.name);
     }
   }
-  nearest.view = viewOf(linear);
-  nearest.settings.spotAmbient = rt::linearReading(linear).spotAmbient;
-  nearest.settings.textureTint = rt::linearReading(linear).textureTint;
-  const auto follows = [&](rt::LocalReading reading) {
-    return preference(reports::voteReading(raster, nearest.reference, nearest.view,
-                                           rt::localReadingLayer(reading), tolerance)) > 0;
-  };
-  nearest.settings.twoSided = follows(rt::LocalReading::TwoSided);
-  nearest.settings.specularGate = follows(rt::LocalReading::SpecularGate) ? 1 : 0;
-  nearest.settings.clampTerms =
-      follows(rt::LocalReading::ClampedTerms) ? shading::CLAMP_EACH_LIGHT : shading::CLAMP_NONE;
-  nearest.description = "none matches; nearest " + describe(raster, nearest, linear, tolerance);
-  return nearest;
+  double bestResidual = 0.25 * d.baseResidual;
+  std::optional<rt::ReferenceSettings> found;
+  for (const rt::ReadingFamily& family : rt::readingFamilies()) {
+    if (family.specularModel == search.settings.specularModel &&
+        family.celTerms == search.settings.celTerms) {
+      continue;
+    }
+    rt::ReferenceSettings reading = search.settings;
+    reading.specularModel = family.specularModel;
+    reading.celTerms = family.celTerms;
+    for (const std::string& h : best) {
+      const double residual =
+          mean(reports::neighbourhoodError(raster, hypothesesUnder(render, reading)(h)));
+      if (residual < bestResidual) {
+        bestResidual = residual;
+        found = reading;
+      }
+    }
+  }
+  if (!found) return d;
+  ReadingSearch other = frameUnder(*found, render);
+  if (matchLinear(raster, thresholds, other)) {
+    // Under its local readings the raster passes there after all: the view passes.
+    comparison = reports::compareViews(raster, other.reference, thresholds, other.view);
+    search = std::move(other);
+    return {};
+  }
+  const int own = linearOf(other.frame);
+  other.description =
+      "none matches; nearest " + describe(raster, other, own, thresholds.stableMaxError);
+  reports::ViewComparison c =
+      reports::compareViews(raster, other.reference, thresholds, other.view);
+  reports::Diagnosis again = reports::diagnose(raster, other.reference, c, hypotheses,
+                                               hypothesesUnder(render, other.settings), thresholds);
+  if (!again.explained) return d;
+  search = std::move(other);
+  comparison = std::move(c);
+  return again;
 }
 
 }  // namespace truelight::apps
