@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The gate on one shader set of sets.json, made in the build folder from its base and patches.
 #   shader_set_test.sh TRUELIGHT SOURCE_DIR BUILD_DIR NAME
-# expect "pass": the gate passes every view of the project's suite (tests/suite/suite.json), and
-# the readings of its views name each of the set's `names`. expect HYPOTHESIS: the gate fails the
-# mutant suite (exit 1), its worst view at least 10x over a threshold, and every view whose
-# diagnosis explains the failure names HYPOTHESIS first (at least one does).
+# expect "pass": the gate passes every view of the project's suite (tests/suite/suite.json) and
+# of probes.json, and the readings of their views name each of the set's `names`. expect
+# HYPOTHESIS: the gate fails the mutant suite (exit 1), its worst view at least 10x over a
+# threshold, and every view whose diagnosis explains the failure names HYPOTHESIS first (at least
+# one does).
 set -euo pipefail
 truelight=$1 source=$2 build=$3 name=$4
 sets="$source/tests/student_sets"
@@ -28,30 +29,40 @@ set +e
 export TRUELIGHT_RENDER_TIMEOUT=0
 if [ "$expect" = pass ]; then
   "$truelight" gate --shaders "$shaders" --out "$out" --no-diagnosis
+  code=$?
+  # The probe (probes.json): the one view where the clamping readings draw differently.
+  if [ "$code" = 0 ]; then
+    "$truelight" gate --suite "$sets/probes.json" --shaders "$shaders" --out "$out/probe" \
+      --no-diagnosis
+    code=$?
+  fi
 else
   "$truelight" gate --suite "$source/tests/suite/mutants.json" --shaders "$shaders" \
     --diagnose-limit 1 --out "$out"
+  code=$?
 fi
-code=$?
 set -e
 if [ "$code" = 3 ]; then
   echo "SKIP: no EGL/OpenGL here (exit 3)"
   exit 0
 fi
 python3 - "$sets/sets.json" "$name" "$out/report.json" "$code" <<'PY'
-import json, sys
+import json, os, sys
 sets, name, report, code = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
 s = next(s for s in json.load(open(sets))["sets"] if s["name"] == name)
 r = json.load(open(report))
 t = r["thresholds"]
 if s["expect"] == "pass":
-    failed = [v["name"] for v in r["views"] if not v["pass"]]
+    probe = os.path.join(os.path.dirname(report), "probe", "report.json")
+    views = r["views"] + (json.load(open(probe))["views"] if os.path.exists(probe) else [])
+    failed = [v["name"] for v in views if not v["pass"]]
     assert code == 0 and not failed, f"{name}: an accepted reading, yet exit {code}, failing {failed}"
-    readings = [v["diagnosis"]["reading"] for v in r["views"]]
+    assert os.path.exists(probe), f"{name}: the probe wrote no report"
+    readings = [v["diagnosis"]["reading"] for v in views]
     for wanted in s["names"]:
         assert any(wanted in reading for reading in readings), \
             f"{name}: no view's reading names {wanted!r}; readings: {sorted(set(readings))}"
-    print(f"{name}: passes {len(r['views'])} views; readings name {s['names']}")
+    print(f"{name}: passes {len(views)} views (the probe's included); readings name {s['names']}")
     sys.exit(0)
 assert code == 1, f"{name}: a deviation from the statement, expected exit 1, got {code}"
 worst = max(max(v["stable"]["max"] / t["stableMaxError"],
