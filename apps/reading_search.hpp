@@ -22,8 +22,8 @@ struct ReadingSearch {
   // The family and linear reading found; or the nearest ones, with the local readings the raster
   // follows where they tell (the reading the hypotheses are rendered under).
   rt::ReferenceSettings settings;
-  // What `reference` was rendered under, its readings layers on: the family's frame where a
-  // reading matched there; `settings` itself where none matches.
+  // What `reference` was rendered under, its readings layers on: a family's frame, or the
+  // nearest reading's where the search rendered that too; `settings` itself where none matches.
   rt::ReferenceSettings frame;
   images::LayeredImage reference{1, 1};
   reports::ReadingView view;  // how the comparison reads it
