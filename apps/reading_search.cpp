@@ -216,6 +216,26 @@ reports::HypothesisRenderer hypothesesUnder(const ReferenceSource& render,
   };
 }
 
+// The hypotheses of the best candidates, a pair's each, at most `count`: a single that changes
+// nothing in this view ranks above one that fits part of it under the wrong family and spoils the
+// rest, and the pair of the latter with another ranks first.
+std::vector<std::string> bestHypotheses(const reports::Diagnosis& d,
+                                        const std::vector<std::string>& hypotheses,
+                                        std::size_t count) {
+  std::vector<std::string> best;
+  for (const reports::Candidate& c : d.ranked) {
+    std::size_t from = 0;
+    while (best.size() < count && from <= c.name.size()) {
+      const std::size_t plus = std::min(c.name.find('+', from), c.name.size());
+      const std::string name = c.name.substr(from, plus - from);
+      from = plus + 1;
+      const bool known = std::find(hypotheses.begin(), hypotheses.end(), name) != hypotheses.end();
+      if (known && std::find(best.begin(), best.end(), name) == best.end()) best.push_back(name);
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 images::LayeredImage renderReferenceUnder(const RenderRequest& request,
@@ -269,25 +289,19 @@ reports::Diagnosis diagnoseUnderReadings(const images::LayeredImage& raster,
                                            hypothesesUnder(render, search.settings), thresholds);
   if (d.explained) return d;
   // A mistake can make another family look nearer (a highlight it takes away looks like the
-  // default's banded one): the two best hypotheses under the other families, where one of them
-  // explains the raster as the diagnosis counts it (under a quarter of the correct residual).
-  std::vector<std::string> best;
-  for (const reports::Candidate& c : d.ranked) {
-    if (best.size() == 2) break;
-    if (std::find(hypotheses.begin(), hypotheses.end(), c.name) != hypotheses.end()) {
-      best.push_back(c.name);
-    }
-  }
+  // default's banded one): the two best hypotheses under the other families, to find one where
+  // either explains the raster as the diagnosis counts it (under a quarter of the correct
+  // residual).
+  const std::vector<std::string> best = bestHypotheses(d, hypotheses, 2);
   double bestResidual = 0.25 * d.baseResidual;
   std::optional<rt::ReferenceSettings> found;
   for (const rt::ReadingFamily& family : rt::readingFamilies()) {
-    if (family.specularModel == search.settings.specularModel &&
-        family.celTerms == search.settings.celTerms) {
-      continue;
-    }
+    // The gate's default too: a mistake in the highlights (observer-world) sways its vote.
     rt::ReferenceSettings reading = search.settings;
     reading.specularModel = family.specularModel;
     reading.celTerms = family.celTerms;
+    reading.specularGate = sh::SPECULAR_GATE_LAMBERT;
+    if (sameReading(reading, search.settings)) continue;
     for (const std::string& h : best) {
       const double residual =
           mean(reports::neighbourhoodError(raster, hypothesesUnder(render, reading)(h)));
