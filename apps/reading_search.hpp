@@ -43,9 +43,9 @@ ReadingSearch searchReadings(const images::LayeredImage& raster, const Reference
 
 // The diagnosis of a view no reading matches (`search` unmatched, `comparison` the raster
 // against its reference): the hypotheses rendered under the nearest reading. Where none explains
-// the raster there, the best two are tried under every other family, and where one explains it
-// under another family that family becomes the nearest (`search` and `comparison` with it) and
-// the diagnosis is rendered under it.
+// the raster there, the best two are tried under every family at the default gate, and where one
+// explains it under such a reading that reading becomes the nearest (`search` and `comparison`
+// with it) and the diagnosis is rendered under it.
 reports::Diagnosis diagnoseUnderReadings(const images::LayeredImage& raster,
                                          const ReferenceSource& render,
                                          const reports::Thresholds& thresholds,
