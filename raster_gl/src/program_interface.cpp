@@ -1,32 +1,40 @@
 #include "truelight/raster_gl/program_interface.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "truelight/raster_gl/block_layout.hpp"
 #include "truelight/raster_gl/gl_error.hpp"
 
 namespace truelight::raster_gl {
 
-ProgramInterface readProgramInterface(GLuint program) {
-  ProgramInterface out;
+std::vector<ActiveUniform> activeUniformsOf(GLuint program) {
+  std::vector<ActiveUniform> out;
   GLint count = 0, maxLength = 0;
   glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
   glGetProgramiv(program, GL_ACTIVE_UNIFORM_MAX_LENGTH, &maxLength);
   std::string name(static_cast<std::size_t>(std::max(maxLength, 1)), '\0');
   for (GLint i = 0; i < count; ++i) {
     const auto index = static_cast<GLuint>(i);
-    GLint block = -1;
-    glGetActiveUniformsiv(program, 1, &index, GL_UNIFORM_BLOCK_INDEX, &block);
-    if (block != -1) continue;  // a block's member: the block is listed instead
+    ActiveUniform u;
+    glGetActiveUniformsiv(program, 1, &index, GL_UNIFORM_BLOCK_INDEX, &u.block);
     GLsizei length = 0;
     GLint size = 0;
-    GLenum type = 0;
-    glGetActiveUniform(program, index, maxLength, &length, &size, &type, name.data());
+    glGetActiveUniform(program, index, maxLength, &length, &size, &u.type, name.data());
+    u.name.assign(name.data(), static_cast<std::size_t>(std::max(length, 0)));
+    out.push_back(std::move(u));
+  }
+  return out;
+}
+
+ProgramInterface readProgramInterface(GLuint program) {
+  ProgramInterface out;
+  for (const ActiveUniform& u : activeUniformsOf(program)) {
+    if (u.block != -1) continue;  // a block's member: the block is listed instead
     // One word: a type glslTypeName does not know reads "GL type N".
-    std::string typeName = glslTypeName(type);
+    std::string typeName = glslTypeName(u.type);
     std::replace(typeName.begin(), typeName.end(), ' ', '_');
-    out.uniforms.push_back(
-        {std::string(name.data(), static_cast<std::size_t>(std::max(length, 0))), typeName});
+    out.uniforms.push_back({u.name, typeName});
   }
   GLint blocks = 0, maxBlockLength = 0;
   glGetProgramiv(program, GL_ACTIVE_UNIFORM_BLOCKS, &blocks);

@@ -15,6 +15,7 @@
 #include "truelight/raster_gl/fault.hpp"
 #include "truelight/raster_gl/gl_error.hpp"
 #include "truelight/raster_gl/gl_mesh.hpp"
+#include "truelight/raster_gl/program_interface.hpp"
 #include "truelight/raster_gl/shader_program.hpp"
 #include "truelight/raster_gl/texture_2d.hpp"
 #include "truelight/raster_gl/uniform_buffer.hpp"
@@ -106,25 +107,15 @@ const ExpectedUniform kSkyUniforms[] = {
 // The program's active uniforms by name (array elements under their first element's name:
 // "spotLights[0].ambient"), with their types and locations (-1 inside blocks), as the linked
 // program reports them (glGetActiveUniform: OpenGL 3.1, where program interface queries are 4.3).
-struct ActiveUniform {
+struct UniformSlot {
   GLenum type;
   GLint location;
 };
 
-std::map<std::string, ActiveUniform> activeUniforms(GLuint program) {
-  std::map<std::string, ActiveUniform> uniforms;
-  GLint count = 0, maxLength = 0;
-  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
-  glGetProgramiv(program, GL_ACTIVE_UNIFORM_MAX_LENGTH, &maxLength);
-  std::string name(static_cast<std::size_t>(std::max(maxLength, 1)), '\0');
-  for (GLint i = 0; i < count; ++i) {
-    GLsizei length = 0;
-    GLint size = 0;
-    GLenum type = 0;
-    glGetActiveUniform(program, static_cast<GLuint>(i), maxLength, &length, &size, &type,
-                       name.data());
-    const std::string text(name.data(), static_cast<std::size_t>(std::max(length, 0)));
-    uniforms[text] = {type, glGetUniformLocation(program, text.c_str())};
+std::map<std::string, UniformSlot> activeUniforms(GLuint program) {
+  std::map<std::string, UniformSlot> uniforms;
+  for (const ActiveUniform& u : activeUniformsOf(program)) {
+    uniforms[u.name] = {u.type, glGetUniformLocation(program, u.name.c_str())};
   }
   return uniforms;
 }
@@ -135,7 +126,7 @@ template <std::size_t N>
 Uniforms readUniforms(const ShaderProgram& program, const ExpectedUniform (&expected)[N]) {
   Uniforms uniforms;
   const GLuint id = program.id();
-  const std::map<std::string, ActiveUniform> active = activeUniforms(id);
+  const std::map<std::string, UniformSlot> active = activeUniforms(id);
   for (const ExpectedUniform& u : expected) {
     const auto found = active.find(u.name);
     // Absent, or unused (the driver dropped it): not set, silently, as the course's program

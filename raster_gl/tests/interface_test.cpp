@@ -15,6 +15,13 @@ namespace {
 
 class InterfaceTest : public GlTest {};
 
+// The smallest vertex shader a foreign set may have: a position, transformed.
+constexpr const char* kPositionOnlyVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+
 GLint memberOffset(GLuint program, const std::string& name) {
   const char* names[] = {name.c_str()};
   GLuint index = GL_INVALID_INDEX;
@@ -75,11 +82,7 @@ TEST_F(InterfaceTest, PhongBlockOffsetsEqualTheCppStructs) {
 // that the test can see what landed where.
 std::filesystem::path foreignSet(const std::string& name, int slots,
                                  const std::string& exponentType) {
-  const std::string vs = R"(#version 330 core
-layout(location = 0) in vec3 position;
-uniform mat4 mvp;
-void main() { gl_Position = mvp * vec4(position, 1.0); }
-)";
+  const std::string vs = kPositionOnlyVertexShader;
   const std::string fs =
       "#version 330 core\n"
       "struct Material { vec3 emission; vec3 ambient; vec3 diffuse; vec3 specular; "
@@ -146,11 +149,7 @@ TEST_F(InterfaceTest, NineSlotSpotArrayWorks) {
 // OpenGL 3.3 cannot list a program's outputs: they are named from the fragment source and located
 // by the linked program, whatever they are called.
 TEST_F(InterfaceTest, OutputsAreLocatedByTheirNames) {
-  const std::string vs = R"(#version 330 core
-layout(location = 0) in vec3 position;
-uniform mat4 mvp;
-void main() { gl_Position = mvp * vec4(position, 1.0); }
-)";
+  const std::string vs = kPositionOnlyVertexShader;
   const std::string fs = R"(#version 330 core
 uniform int objectId;
 out vec4 colour;  // the only output without a location: the linker puts it at 0
@@ -192,11 +191,7 @@ TEST_F(InterfaceTest, TooFewSlotsFailsNamingTheMember) {
 // A 12-slot array (a student's MAX_SPOTS) with the scene's 3 spots: the slots past them are
 // zero, whatever the shader reads there (a loop over the whole array sees no light from them).
 TEST_F(InterfaceTest, SlotsPastTheScenesSpotsAreOff) {
-  const std::string vs = R"(#version 330 core
-layout(location = 0) in vec3 position;
-uniform mat4 mvp;
-void main() { gl_Position = mvp * vec4(position, 1.0); }
-)";
+  const std::string vs = kPositionOnlyVertexShader;
   const std::string fs = R"(#version 330 core
 struct SpotLight { vec3 ambient; vec3 diffuse; vec3 specular; vec3 position; vec3 direction;
   float exponent; float openingAngle; };

@@ -128,43 +128,39 @@ valid gate/junit.xml "$views" "$views"
 report_names gate shader-compile broken/phong.fs.glsl
 echo "gate, broken shaders: exit 1, $views views reported as shader-compile errors"
 
-# A set that compiles but does not link: the fragment shader's block holds a member the vertex
-# shader does not write (GLSL 3.30 section 4.3.7: the blocks must match).
-mkdir unlinked
-cp "$source_dir"/raster_gl/shaders/*.glsl unlinked/
-sed -i 's/^  vec2 texCoords;$/&\n  vec3 tangentView;/' unlinked/phong.fs.glsl
-grep -q tangentView unlinked/phong.fs.glsl || fail "the block member was not added (phong.fs.glsl changed?)"
-"$truelight" check "$spots" --camera above --size $size --shaders unlinked --out unlinked-out \
-  >log 2>&1
-rc=$?
-[ $rc -eq 2 ] || fail "check of shaders that do not link exited $rc, expected 2: $(cat log)"
-grep -q "do not link" log || fail "check: stderr does not say the shaders do not link: $(cat log)"
-valid unlinked-out/junit.xml 1 1
-[ "$(xpath unlinked-out/junit.xml 'string(//error/@type)')" = shader-link ] ||
-  fail "check: no shader-link error: $(cat unlinked-out/junit.xml)"
-xpath unlinked-out/junit.xml 'string(//testcase/system-out)' | grep -qi 'Attribs' ||
-  fail "check: system-out holds no linker log naming the block: $(cat unlinked-out/junit.xml)"
-report_names unlinked-out shader-link unlinked/phong.fs.glsl
-echo "check, shaders that do not link: exit 2, $(xpath unlinked-out/junit.xml \
-  'string(//error/@message)' | head -c 100)"
+# stopped_set NAME TYPE SED_SCRIPT STDERR_TEXT: a copy of the project's shaders changed in
+# phong.fs.glsl by SED_SCRIPT, checked: exit 2, stderr saying STDERR_TEXT, a valid junit.xml with
+# one <error type="TYPE">, report.json and index.html naming the file.
+stopped_set() {
+  local name=$1 type=$2 script=$3 text=$4
+  mkdir "$name"
+  cp "$source_dir"/raster_gl/shaders/*.glsl "$name"/
+  sed -i "$script" "$name/phong.fs.glsl"
+  ! cmp -s "$name/phong.fs.glsl" "$source_dir/raster_gl/shaders/phong.fs.glsl" ||
+    fail "$name: phong.fs.glsl was not changed (the project's shader changed?)"
+  "$truelight" check "$spots" --camera above --size $size --shaders "$name" --out "$name-out" \
+    >log 2>&1
+  rc=$?
+  [ $rc -eq 2 ] || fail "$name: check exited $rc, expected 2: $(cat log)"
+  grep -q "$text" log || fail "$name: stderr does not say '$text': $(cat log)"
+  valid "$name-out/junit.xml" 1 1
+  [ "$(xpath "$name-out/junit.xml" 'string(//error/@type)')" = "$type" ] ||
+    fail "$name: no $type error: $(cat "$name-out/junit.xml")"
+  report_names "$name-out" "$type" "$name/phong.fs.glsl"
+  echo "check, $name: exit 2, $(xpath "$name-out/junit.xml" 'string(//error/@message)' |
+    head -c 100)"
+}
 
+# A set that compiles but does not link: the fragment shader's block holds a member the vertex
+# shader does not write (GLSL 3.30 section 4.3.7: the blocks must match). The linker's log, in
+# system-out, names the block.
+stopped_set unlinked shader-link 's/^  vec2 texCoords;$/&\n  vec3 tangentView;/' "do not link"
+xpath unlinked-out/junit.xml 'string(//testcase/system-out)' | grep -qi 'Attribs' ||
+  fail "unlinked: system-out holds no linker log naming the block: $(cat unlinked-out/junit.xml)"
 # An #include of a file that is not there: a source error, located at the including line.
-mkdir unresolved
-cp "$source_dir"/raster_gl/shaders/*.glsl unresolved/
-sed -i 's|^#include "truelight/shading/lighting.glsl"$|#include "truelight/shading/lightning.glsl"|' \
-  unresolved/phong.fs.glsl
-grep -q lightning unresolved/phong.fs.glsl || fail "the include was not changed (phong.fs.glsl changed?)"
-"$truelight" check "$spots" --camera above --size $size --shaders unresolved \
-  --out unresolved-out >log 2>&1
-rc=$?
-[ $rc -eq 2 ] || fail "check of a missing #include exited $rc, expected 2: $(cat log)"
-grep -q "lightning.glsl" log || fail "check: stderr does not name the missing include: $(cat log)"
-valid unresolved-out/junit.xml 1 1
-[ "$(xpath unresolved-out/junit.xml 'string(//error/@type)')" = shader-source ] ||
-  fail "check: no shader-source error: $(cat unresolved-out/junit.xml)"
-report_names unresolved-out shader-source unresolved/phong.fs.glsl
-echo "check, missing #include: exit 2, $(xpath unresolved-out/junit.xml \
-  'string(//error/@message)' | head -c 100)"
+stopped_set unresolved shader-source \
+  's|^#include "truelight/shading/lighting.glsl"$|#include "truelight/shading/lightning.glsl"|' \
+  "lightning.glsl"
 
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$truelight" check "$spots" --camera above \
   --size $size --out noegl >log 2>&1

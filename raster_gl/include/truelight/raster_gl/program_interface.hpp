@@ -26,6 +26,17 @@ struct ProgramInterface {
 
 ProgramInterface readProgramInterface(GLuint program);
 
+// Every active uniform of a linked program, in the driver's order (glGetActiveUniform): its name
+// (an array's first element as the driver names it), its type, and the index of the uniform
+// block that holds it (-1: the default block). What readProgramInterface and the renderer's
+// uniform binding both read.
+struct ActiveUniform {
+  std::string name;
+  GLenum type = 0;
+  GLint block = -1;
+};
+std::vector<ActiveUniform> activeUniformsOf(GLuint program);
+
 // One line each, "uniform NAME TYPE" then "block NAME": the text grading reads
 // (grading/set_interface.hpp), which crosses the render process as an image attribute.
 std::string interfaceText(const ProgramInterface& interface);
