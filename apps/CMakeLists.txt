@@ -69,5 +69,6 @@ add_test(NAME apps.compare_images
                  $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(apps.compare_images PROPERTIES LABELS gl TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME apps.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/soak_test.sh
-                                $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR})
+                                $<TARGET_FILE:truelight> ${PROJECT_SOURCE_DIR}
+                                ${truelight_sanitized})
 set_tests_properties(apps.soak PROPERTIES LABELS gl TIMEOUT 600 SKIP_RETURN_CODE 77 COST 85)
