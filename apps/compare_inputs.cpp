@@ -18,9 +18,13 @@ namespace {
 
 constexpr const char* kColor = "color";
 
-// The file's first bytes, for what it is (its content, not its name).
+// The file's first bytes, for what it is (its content, not its name); zeros for anything but a
+// regular file (opening a FIFO would wait for a writer), which the decoders then refuse by what
+// it is.
 std::array<unsigned char, 32> headOf(const fs::path& file) {
   std::array<unsigned char, 32> head{};
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return head;
   std::ifstream in(file, std::ios::binary);
   in.read(reinterpret_cast<char*>(head.data()), head.size());
   return head;

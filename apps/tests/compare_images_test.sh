@@ -88,7 +88,12 @@ compared missing 2 plain.exr "$reference" --layer nothere
 grep -q "no layer 'nothere'.*its layers: image" missing.log || fail "missing: $(cat missing.log)"
 compared not-exr 2 shot.png "$reference" --raster-layer raster
 grep -q "not an EXR" not-exr.log || fail "not-exr: $(cat not-exr.log)"
-for d in sizes missing not-exr; do
+mkfifo pipe.png
+timeout 60 "$truelight" compare pipe.png "$reference" --out pipe >pipe.log 2>&1
+rc=$?
+[ $rc -eq 2 ] || fail "pipe: compare of a FIFO exited $rc, expected 2 (124: it waited): $(cat pipe.log)"
+grep -q "named pipe" pipe.log || fail "pipe: $(cat pipe.log)"
+for d in sizes missing not-exr pipe; do
   [ ! -e "$d" ] || fail "$d: compare exited 2 and left $(ls -A "$d")"
 done
 echo "compare: 8-bit and 16-bit PNG, sRGB PNG, JPEG, plain and layered EXR judged; the wrong" \
