@@ -10,7 +10,7 @@
 #   renamed          vertex colour vec3 at location 1 (used), instance names on both uniform
 #                    blocks and other ones on the in/out blocks, other sampler names, the
 #                    normal matrix computed in the shader (no normalMatrix), unused uniforms
-#   starter          the course's starter: declarations, main() bodies left as TODOs
+#   starter          the course's starter: declarations, main() bodies left for the student to write
 #   does-not-compile a misspelt name in phong.fs.glsl
 #   interfaces_test.sh TRUELIGHT SOURCE_DIR BUILD_DIR   (exit 77: skipped, no EGL here)
 set -uo pipefail
